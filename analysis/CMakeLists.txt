@@ -1,0 +1,7 @@
+# analysis: dataset audit, per-edge mode tables, relation indicators,
+# scenario and mode-shift statistics, neighbourhoods. Eigen for the numbers.
+modescope_add_library(modescope_analysis
+  audit.cpp
+  audit_format.cpp
+)
+target_link_libraries(modescope_analysis PUBLIC modescope_model Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

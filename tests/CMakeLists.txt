@@ -1,0 +1,20 @@
+# Catch2 2.13 tests, a few executables (each LibTorch process costs ~0.65 s to
+# start), each registered with CTest once per tag.
+add_library(modescope_catch_main STATIC catch_main.cpp)
+target_link_libraries(modescope_catch_main PUBLIC Catch2::Catch2)
+
+modescope_add_test(test_model
+  TAGS data
+  SOURCES model/scene_test.cpp model/window_test.cpp
+  LIBS modescope_model)
+
+modescope_add_test(test_analysis
+  TAGS audit
+  SOURCES analysis/audit_test.cpp
+  LIBS modescope_analysis)
+
+modescope_add_test(test_cli
+  TAGS cli assets
+  SOURCES cli/cli_test.cpp cli/assets_test.cpp
+  LIBS modescope_model)
+add_dependencies(test_cli modescope)

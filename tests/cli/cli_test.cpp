@@ -1,0 +1,104 @@
+// End-to-end runs of the `modescope` binary: exit codes, one-line errors, outputs.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/test_util.h"
+
+using namespace modescope;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `modescope ARGS` with stdout and stderr captured in `dir`.
+Run Modescope(const std::string& args, const test::TempDir& dir) {
+  const std::string out = dir.Path("stdout.txt"), err = dir.Path("stderr.txt");
+  const std::string cmd = std::string(MODESCOPE_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+size_t Lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+}  // namespace
+
+TEST_CASE("CLI: help lists the commands; unknown command fails", "[cli]") {
+  test::TempDir dir;
+  Run r = Modescope("--help", dir);
+  CHECK(r.code == 0);
+  CHECK(r.out.find("audit") != std::string::npos);
+  r = Modescope("audit --help", dir);
+  CHECK(r.code == 0);
+  CHECK(r.out.find("--format") != std::string::npos);
+  r = Modescope("frobnicate", dir);
+  CHECK(r.code == 2);
+  CHECK(Lines(r.err) == 1);
+}
+
+TEST_CASE("CLI: audit of a split writes JSON atomically with the documented keys", "[cli]") {
+  test::TempDir dir;
+  const std::string out = dir.Path("audit.json");
+  Run r = Modescope("audit " + test::EthUcyDir() + "/zara1/test --format json --out " + out, dir);
+  REQUIRE(r.code == 0);
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  REQUIRE(j["files"].size() == 1);
+  CHECK(j["files"][0]["rows"] == 5153);
+  CHECK(j["files"][0]["windows"]["min2"] == 2253);
+  CHECK(j["total"]["pedestrians"] == 148);
+  // Nothing but the report is left in the folder.
+  size_t entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.Path())) entries += e.path().filename() != "stdout.txt" && e.path().filename() != "stderr.txt";
+  CHECK(entries == 1);
+}
+
+TEST_CASE("CLI: bad input gives one line naming file and line, non-zero exit, no output file", "[cli]") {
+  test::TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"empty.txt", ""},
+      {"columns.txt", "0 1 2 3\n10 1 2\n"},
+      {"number.txt", "0 1 x 3\n"},
+      {"nan.txt", "0 1 NaN 3\n"},
+      {"duplicate.txt", "0 1 2 3\n0 1 2 3\n"},
+      {"grid.txt", "0 1 2 3\n13 1 2 3\n"},
+      {"binary.txt", std::string("\x7f" "ELF\x02\x01\x01\x00\x00", 9)},
+  };
+  for (const auto& [name, text] : cases) {
+    INFO(name);
+    const std::string file = test::WriteText(dir.Path("in/" + name), text);
+    const std::string out = dir.Path("report.md");
+    Run r = Modescope("audit " + file + " --out " + out, dir);
+    CHECK(r.code == 1);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.find(file + ":") != std::string::npos);
+    CHECK(!std::filesystem::exists(out));
+  }
+  Run r = Modescope("audit " + dir.Path("missing-folder"), dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("missing-folder: no such file or folder") != std::string::npos);
+  r = Modescope("audit " + test::EthUcyDir() + "/zara1/test --format xml", dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("--format") != std::string::npos);
+  r = Modescope("audit " + test::EthUcyDir() + "/zara1/test --out " + dir.Path("no/such/dir/a.md"), dir);
+  CHECK(r.code == 1);
+  CHECK(Lines(r.err) == 1);
+}

@@ -1,0 +1,9 @@
+# viewer: the `modescope` command; composes views from analysis, model and renderer.
+modescope_add_library(modescope_viewer
+  commands.cpp
+  command_audit.cpp
+)
+target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts)
+
+add_executable(modescope main.cpp)
+target_link_libraries(modescope PRIVATE modescope_viewer modescope_warnings)

@@ -1,0 +1,47 @@
+#include <cxxopts.hpp>
+#include <iostream>
+
+#include "analysis/audit.h"
+#include "model/atomic_file.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+
+namespace modescope {
+
+int RunAudit(int argc, char** argv) {
+  cxxopts::Options opts("modescope audit", "Statistics and anomalies of trajectory files (ETH/UCY text format).\n"
+                                           "PATH may be a file, a split folder or a whole tree of .txt files.");
+  AuditOptions o;
+  std::string format = "md", out;
+  opts.add_options()
+      ("format", "md (readable tables) or json", cxxopts::value(format)->default_value("md"))
+      ("out", "write the report to FILE (atomically) instead of stdout", cxxopts::value(out))
+      ("teleport-mps", "a step faster than this (m/s) is a teleport", cxxopts::value(o.teleport_mps)->default_value("6"))
+      ("collision-m", "two people closer than this (m) in one frame", cxxopts::value(o.collision_m)->default_value("0.2"))
+      ("still-m", "a track that stays within this radius (m) never moves", cxxopts::value(o.still_m)->default_value("0.1"))
+      ("max-warnings", "warnings listed per file", cxxopts::value(o.max_warnings)->default_value("20"))
+      ("frame-step", "frame ids per step", cxxopts::value(o.scene.frame_step)->default_value("10"))
+      ("step-s", "seconds per step", cxxopts::value(o.scene.step_s)->default_value("0.4"))
+      ("paths", "files or folders", cxxopts::value<std::vector<std::string>>())
+      ("h,help", "show this help");
+  opts.parse_positional({"paths"});
+  opts.positional_help("PATH...");
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope audit assets/data/eth_ucy --out audit.md\n";
+    return 0;
+  }
+  CheckUser(args.count("paths") > 0, "audit: expected at least one PATH (see modescope audit --help)");
+  CheckUser(format == "md" || format == "json", "--format: expected md or json, got \"" + format + "\"");
+  const AuditReport report = Audit(args["paths"].as<std::vector<std::string>>(), o);
+  const std::string text = format == "json" ? FormatAuditJson(report) : FormatAuditMarkdown(report);
+  if (out.empty()) {
+    std::cout << text;
+  } else {
+    WriteFileAtomically(out, text);
+    std::cerr << "audit: " << report.total.files << " files, " << report.total.rows << " rows -> " << out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace modescope

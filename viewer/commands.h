@@ -1,0 +1,26 @@
+#pragma once
+// The `modescope` subcommands. Each parses its options (cxxopts) into an
+// options struct and calls a library function; `main` maps names to these.
+#include <string>
+#include <vector>
+
+namespace modescope {
+
+using CommandFn = int (*)(int argc, char** argv);
+
+struct Command {
+  const char* name;
+  CommandFn run;
+  const char* summary;
+};
+
+// The table of subcommands, in the order `modescope --help` lists them.
+const std::vector<Command>& Commands();
+
+int RunAudit(int argc, char** argv);
+
+// Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
+// source tree's assets/ folder the binary was built from.
+std::string AssetsDir();
+
+}  // namespace modescope
