@@ -1,9 +1,21 @@
 # model: data loading and windows, the network, losses, training, sampling,
-# evaluation, baselines, checkpoints. The only target that knows LibTorch.
+# evaluation, baselines, checkpoints. The only target that knows LibTorch;
+# headers under internal/ include it and are for model/ and its tests only.
 modescope_add_library(modescope_model
   atomic_file.cpp
   scene.cpp
   window.cpp
+  model_options.cpp
+  predictor.cpp
+  evaluate.cpp
+  baselines.cpp
+  trainer.cpp
+  bench.cpp
+  internal/batch.cpp
+  internal/edges.cpp
+  internal/coding_rate.cpp
+  internal/mdn.cpp
+  internal/mode_network.cpp
 )
-target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch)
+target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)

@@ -2,8 +2,13 @@
 modescope_add_library(modescope_viewer
   commands.cpp
   command_audit.cpp
+  command_train.cpp
+  command_eval.cpp
+  command_sample.cpp
+  command_bench.cpp
+  model_flags.cpp
 )
-target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts)
+target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(modescope main.cpp)
 target_link_libraries(modescope PRIVATE modescope_viewer modescope_warnings)

@@ -7,6 +7,10 @@ namespace modescope {
 const std::vector<Command>& Commands() {
   static const std::vector<Command> table = {
       {"audit", RunAudit, "statistics and anomalies of trajectory files, splits or trees"},
+      {"train", RunTrain, "train the interaction-mode model on an ETH/UCY set"},
+      {"eval", RunEval, "ADE/FDE of a model or baseline, best-of-K in both conventions"},
+      {"sample", RunSample, "sampled futures of the agents of one window, as JSON"},
+      {"bench", RunBench, "speed of training and sampling"},
   };
   return table;
 }

@@ -18,6 +18,10 @@ struct Command {
 const std::vector<Command>& Commands();
 
 int RunAudit(int argc, char** argv);
+int RunTrain(int argc, char** argv);
+int RunEval(int argc, char** argv);
+int RunSample(int argc, char** argv);
+int RunBench(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

@@ -1,0 +1,77 @@
+#include "model/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/user_error.h"
+
+namespace modescope {
+
+Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps) {
+  CheckUser(windows.size() == futures.size(), "ScoreFutures: one set of futures per window expected");
+  Metrics m;
+  m.k = futures.empty() ? 0 : futures[0].k;
+  for (size_t wi = 0; wi < windows.size(); ++wi) {
+    const Window& w = *windows[wi];
+    const Futures& f = futures[wi];
+    CheckUser(f.agents == w.NumAgents() && obs_steps + f.pred_steps <= w.num_steps,
+              "ScoreFutures: futures do not match window " + std::to_string(wi));
+    auto err = [&](auto&& pos_at, int a, int t) {
+      const double dx = pos_at(a, t, 0) - w.Pos(a, obs_steps + t, 0);
+      const double dy = pos_at(a, t, 1) - w.Pos(a, obs_steps + t, 1);
+      return std::sqrt(dx * dx + dy * dy);
+    };
+    std::vector<double> ade(static_cast<size_t>(f.k) * f.agents), fde(ade.size());
+    for (int s = 0; s < f.k; ++s) {
+      auto at = [&](int a, int t, int xy) { return f.At(s, a, t, xy); };
+      for (int a = 0; a < f.agents; ++a) {
+        double sum = 0;
+        for (int t = 0; t < f.pred_steps; ++t) sum += err(at, a, t);
+        ade[s * f.agents + a] = sum / f.pred_steps;
+        fde[s * f.agents + a] = err(at, a, f.pred_steps - 1);
+      }
+    }
+    std::vector<double> win_ade(f.k, 0.0), win_fde(f.k, 0.0);
+    for (int a = 0; a < f.agents; ++a) {
+      double best_ade = std::numeric_limits<double>::infinity(), best_fde = best_ade;
+      for (int s = 0; s < f.k; ++s) {
+        best_ade = std::min(best_ade, ade[s * f.agents + a]);
+        best_fde = std::min(best_fde, fde[s * f.agents + a]);
+        win_ade[s] += ade[s * f.agents + a];
+        win_fde[s] += fde[s * f.agents + a];
+      }
+      m.ade_ped += best_ade;
+      m.fde_ped += best_fde;
+      auto ml = [&](int ag, int t, int xy) { return f.MostLikely(ag, t, xy); };
+      double sum = 0;
+      for (int t = 0; t < f.pred_steps; ++t) sum += err(ml, a, t);
+      m.ade_k1 += sum / f.pred_steps;
+      m.fde_k1 += err(ml, a, f.pred_steps - 1);
+    }
+    m.ade_joint += *std::min_element(win_ade.begin(), win_ade.end());
+    m.fde_joint += *std::min_element(win_fde.begin(), win_fde.end());
+    m.agents += f.agents;
+    ++m.windows;
+  }
+  if (m.agents > 0) {
+    for (double* v : {&m.ade_ped, &m.fde_ped, &m.ade_joint, &m.fde_joint, &m.ade_k1, &m.fde_k1}) *v /= m.agents;
+  }
+  return m;
+}
+
+Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch) {
+  std::vector<const Window*> all;
+  std::vector<Futures> futures;
+  for (size_t i = 0; i < windows.size(); i += batch) {
+    std::vector<const Window*> chunk;
+    for (size_t j = i; j < std::min(windows.size(), i + batch); ++j) chunk.push_back(&windows[j]);
+    // Each chunk its own seed stream, so results do not depend on what ran before.
+    auto f = model.Sample(chunk, k, seed + i);
+    all.insert(all.end(), chunk.begin(), chunk.end());
+    futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+  }
+  return ScoreFutures(all, futures, model.Options().window.obs_steps);
+}
+
+}  // namespace modescope

@@ -1,0 +1,33 @@
+#pragma once
+// Internal to model/: a batch of windows as dense tensors. Windows are stacked
+// along the agent axis; an agent's window id keeps edges inside its window.
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "model/window.h"
+
+namespace modescope::internal {
+
+struct Batch {
+  torch::Tensor pos;        // [N, T, 2] metres
+  torch::Tensor offset;     // [N, T, 2] metres per step
+  torch::Tensor window_of;  // [N] int64, which window each agent belongs to
+  int num_windows = 0;
+  std::vector<int> first_agent;  // per window, index of its first agent; plus N at the end
+  // Every ordered pair (i, j), i != j, of agents in the same window: the
+  // candidates of the neighbourhood rule, so edges never cost N x N.
+  torch::Tensor pair_i, pair_j;  // [P] int64
+  int64_t NumAgents() const { return pos.size(0); }
+};
+
+Batch MakeBatch(const std::vector<const Window*>& windows);
+
+// The ordered intra-window pairs of windows laid out by first_agent.
+void MakePairs(Batch& b);
+
+// The same batch repeated k times along the agent axis, each copy its own
+// window (k independent joint rollouts): copy c of window w is window c*W + w.
+Batch Repeat(const Batch& b, int k);
+
+}  // namespace modescope::internal

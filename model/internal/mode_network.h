@@ -1,0 +1,71 @@
+#pragma once
+// Internal to model/: the interaction-mode network (paper Sec. III.B-III.E) as
+// a LibTorch module. See docs/MODEL.md for the tensor shapes.
+#include <torch/torch.h>
+
+#include "model/internal/batch.h"
+#include "model/internal/edges.h"
+#include "model/internal/mdn.h"
+#include "model/model_options.h"
+
+namespace modescope::internal {
+
+// What the social layer gives for a set of edges.
+struct SocialOutput {
+  torch::Tensor eta;     // [rows, R] aggregated interaction feature per (agent[, step]) row
+  torch::Tensor log_p;   // [E, G] log p(G | E_ij) (undefined for v4)
+  torch::Tensor chosen;  // [E, G] one-hot (straight-through in training) or soft (v5)
+  torch::Tensor slice;   // [E, R] feature of the chosen mode, E_hat_ij,g(ij)
+};
+
+struct TeacherOutput {
+  torch::Tensor mdn;     // scalar, mean over predicted agent-steps (NLL, or MSE for v5)
+  torch::Tensor social;  // scalar, L_social = -lambda * mean_t (R - R_c) (0 when unused)
+};
+
+// How the modes are picked outside training.
+enum class ModePick { kArgmax, kSample };
+
+class ModeNetworkImpl : public torch::nn::Module {
+ public:
+  explicit ModeNetworkImpl(const ModelOptions& o);
+
+  // Edge embedding, mode distribution, mode choice and pattern aggregation.
+  // row_of_edge maps each edge to its output row of eta (agent, or agent*steps + step).
+  SocialOutput Social(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows, bool training,
+                      ModePick pick, at::Generator& gen);
+
+  // Teacher-forced pass over whole windows with the training losses.
+  TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen);
+
+  // Encodes the observed steps; returns the LSTM state after the last one.
+  std::pair<torch::Tensor, torch::Tensor> Encode(const Batch& b, ModePick pick, at::Generator& gen);
+
+  // Rolls the decoder forward jointly for all agents of b from state (h, c):
+  // sampled = draw an offset from the mixture each step, else the most likely mean.
+  // Returns predicted positions [N, pred, 2].
+  torch::Tensor Rollout(const Batch& b, torch::Tensor h, torch::Tensor c, bool sampled, ModePick pick,
+                        at::Generator& gen);
+
+  const ModelOptions& options() const { return o_; }
+
+ private:
+  // One LSTM step of all agents from (pos, offset) [N, 2], edges from b's pairs; returns the head output.
+  torch::Tensor Step(const torch::Tensor& pos, const torch::Tensor& offset, const Batch& b, torch::Tensor& h,
+                     torch::Tensor& c, ModePick pick, at::Generator& gen);
+
+  ModelOptions o_;
+  torch::nn::Linear edge_embed_{nullptr}, mode_score_{nullptr}, pattern_embed_{nullptr};
+  torch::nn::Linear attn_score_{nullptr}, attn_value_{nullptr};
+  torch::nn::Linear offset_embed_{nullptr}, head_{nullptr};
+  torch::nn::LSTMCell lstm_{nullptr};
+};
+TORCH_MODULE(ModeNetwork);
+
+// Straight-through Gumbel-softmax: one-hot forward, softmax((log p + g) / tau) gradient.
+torch::Tensor GumbelStraightThrough(const torch::Tensor& log_p, double tau, at::Generator& gen);
+
+// A generator every random draw of a run comes from.
+at::Generator MakeGenerator(uint64_t seed);
+
+}  // namespace modescope::internal

@@ -1,0 +1,84 @@
+#include "model/model_options.h"
+
+#include <nlohmann/json.hpp>
+
+#include "model/user_error.h"
+
+namespace modescope {
+
+NeighborhoodRule NeighborhoodRule::Parse(const std::string& text, const std::string& option) {
+  NeighborhoodRule r;
+  if (text == "all") {
+    r.kind = "all";
+    return r;
+  }
+  if (text == "radius") return r;
+  if (text.rfind("radius:", 0) == 0) {
+    try {
+      size_t used = 0;
+      r.radius_m = std::stod(text.substr(7), &used);
+      if (used == text.size() - 7 && r.radius_m > 0) return r;
+    } catch (const std::exception&) {
+    }
+  }
+  throw UserError(option + ": expected radius:METRES or all, got \"" + text + "\"");
+}
+
+std::string NeighborhoodRule::ToString() const {
+  if (kind == "all") return "all";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "radius:%g", radius_m);
+  return buf;
+}
+
+void ModelOptions::Check() const {
+  CheckUser(variant == "v1" || variant == "v3" || variant == "v4" || variant == "v5" || variant == "lstm",
+            "--variant: expected v1, v3, v4, v5 or lstm, got \"" + variant + "\"");
+  CheckUser(modes >= 1, "--modes: expected at least 1, got " + std::to_string(modes));
+  CheckUser(mode_dim >= 1 && hidden >= 1 && components >= 1, "--mode-dim/--hidden/--components: expected positive sizes");
+  CheckUser(embed == mode_dim, "--embed: must equal --mode-dim (f_i + eta_i adds them)");
+  CheckUser(tau > 0, "--tau: expected a positive temperature");
+  CheckUser(eps2 > 0, "--eps2: expected a positive distortion");
+  CheckUser(beta >= 0 && lambda >= 0, "--beta/--lambda: expected non-negative weights");
+  window.Check();
+}
+
+std::string ModelOptions::ToJson() const {
+  nlohmann::json j = {{"variant", variant},           {"modes", modes},
+                      {"mode_dim", mode_dim},         {"hidden", hidden},
+                      {"embed", embed},               {"components", components},
+                      {"tau", tau},                   {"eps2", eps2},
+                      {"lambda", lambda},             {"beta", beta},
+                      {"log_sigma_min", log_sigma_min}, {"neighborhood", neighborhood.ToString()},
+                      {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
+                      {"min_agents", window.min_agents}};
+  return j.dump();
+}
+
+ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& source) {
+  ModelOptions o;
+  try {
+    const auto j = nlohmann::json::parse(text);
+    o.variant = j.at("variant");
+    o.modes = j.at("modes");
+    o.mode_dim = j.at("mode_dim");
+    o.hidden = j.at("hidden");
+    o.embed = j.at("embed");
+    o.components = j.at("components");
+    o.tau = j.at("tau");
+    o.eps2 = j.at("eps2");
+    o.lambda = j.at("lambda");
+    o.beta = j.at("beta");
+    o.log_sigma_min = j.at("log_sigma_min");
+    o.neighborhood = NeighborhoodRule::Parse(j.at("neighborhood").get<std::string>(), source);
+    o.window.obs_steps = j.at("obs_steps");
+    o.window.pred_steps = j.at("pred_steps");
+    o.window.min_agents = j.at("min_agents");
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(source + ": bad model options (" + e.what() + ")");
+  }
+  o.Check();
+  return o;
+}
+
+}  // namespace modescope

@@ -1,0 +1,46 @@
+#pragma once
+// Every hyperparameter of the interaction-mode model (SPEC.md, "The model"),
+// with the defaults there. The same struct is stored in each checkpoint.
+#include <string>
+
+#include "model/window.h"
+
+namespace modescope {
+
+// The neighbourhood rule that makes the edge mask at each step.
+struct NeighborhoodRule {
+  std::string kind = "radius";  // radius | all
+  double radius_m = 4.0;
+  // Parses "radius:4", "radius" or "all"; throws UserError naming `option`.
+  static NeighborhoodRule Parse(const std::string& text, const std::string& option = "--neighborhood");
+  std::string ToString() const;
+};
+
+struct ModelOptions {
+  // v1: full model; v3: no social loss; v4: attention pooling, no modes;
+  // v5: MSE on offsets with soft modes; lstm: no social term at all.
+  std::string variant = "v1";
+  int modes = 3;                 // G
+  int mode_dim = 128;            // R
+  int hidden = 128;              // LSTM hidden size
+  int embed = 128;               // offset embedding size (= R so f + eta adds)
+  int components = 5;            // B, mixture components
+  double tau = 0.5;              // Gumbel-softmax temperature
+  double eps2 = 0.5;             // coding-rate distortion epsilon^2
+  double lambda = 1.0;           // weight inside L_social
+  double beta = 0.1;             // weight of L_social in L_all
+  double log_sigma_min = -4.0;   // floor of log sigma (SPEC pitfall: sigma keeps shrinking)
+  NeighborhoodRule neighborhood;
+  WindowOptions window;
+
+  bool UsesModes() const { return variant == "v1" || variant == "v3" || variant == "v5"; }
+  bool UsesSocialLoss() const { return variant == "v1" && beta > 0; }
+  bool UsesEdges() const { return variant != "lstm"; }
+  bool SoftModes() const { return variant == "v5"; }
+  bool MseLoss() const { return variant == "v5"; }
+  void Check() const;
+  std::string ToJson() const;
+  static ModelOptions FromJson(const std::string& json, const std::string& source);
+};
+
+}  // namespace modescope

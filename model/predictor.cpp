@@ -1,0 +1,211 @@
+#include "model/predictor.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "model/atomic_file.h"
+#include "model/internal/predictor_impl.h"
+#include "model/user_error.h"
+
+namespace modescope {
+
+namespace {
+constexpr int kFormatVersion = 1;
+constexpr const char* kMagicKey = "modescope_format";
+}  // namespace
+
+Predictor::Predictor(const ModelOptions& options, uint64_t seed) : impl_(std::make_unique<Impl>()) {
+  options.Check();
+  impl_->options = options;
+  impl_->info.format_version = kFormatVersion;
+  torch::manual_seed(seed);  // LibTorch's initialisers draw from its default generator
+  impl_->net = internal::ModeNetwork(options);
+  impl_->net->eval();
+}
+
+Predictor::Predictor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Predictor::~Predictor() = default;
+Predictor::Predictor(Predictor&&) noexcept = default;
+Predictor& Predictor::operator=(Predictor&&) noexcept = default;
+
+const ModelOptions& Predictor::Options() const { return impl_->options; }
+const CheckpointInfo& Predictor::Info() const { return impl_->info; }
+void Predictor::SetInfo(const CheckpointInfo& info) {
+  impl_->info = info;
+  impl_->info.format_version = kFormatVersion;
+}
+
+void Predictor::Save(const std::string& path) const {
+  torch::serialize::OutputArchive archive;
+  archive.write(kMagicKey, c10::IValue(static_cast<int64_t>(kFormatVersion)));
+  archive.write("options", c10::IValue(impl_->options.ToJson()));
+  archive.write("train_set", c10::IValue(impl_->info.train_set));
+  archive.write("train_checksum", c10::IValue(impl_->info.train_checksum));
+  archive.write("epoch", c10::IValue(static_cast<int64_t>(impl_->info.epoch)));
+  archive.write("val_ade", c10::IValue(impl_->info.val_ade));
+  archive.write("command", c10::IValue(impl_->info.command));
+  torch::serialize::OutputArchive weights;
+  impl_->net->save(weights);
+  archive.write("weights", weights);
+  const std::string tmp = TemporaryPathFor(path);
+  try {
+    archive.save_to(tmp);
+  } catch (const c10::Error&) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw UserError(path + ": cannot write checkpoint");
+  }
+  CommitTemporary(tmp, path);
+}
+
+Predictor Predictor::Load(const std::string& path) {
+  std::error_code ec;
+  CheckUser(std::filesystem::is_regular_file(path, ec), path + ": no such checkpoint file");
+  {
+    std::ifstream in(path, std::ios::binary);
+    char magic[2] = {0, 0};
+    in.read(magic, 2);
+    CheckUser(in && magic[0] == 'P' && magic[1] == 'K', path + ": not a modescope checkpoint (not a zip archive)");
+  }
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error&) {
+    throw UserError(path + ": not a readable modescope checkpoint (truncated or corrupt)");
+  }
+  c10::IValue v;
+  CheckUser(archive.try_read(kMagicKey, v) && v.isInt(), path + ": not a modescope checkpoint (no format version)");
+  CheckUser(v.toInt() == kFormatVersion, path + ": checkpoint format version " + std::to_string(v.toInt()) +
+                                             ", this modescope reads version " + std::to_string(kFormatVersion));
+  auto read_string = [&](const char* key) {
+    c10::IValue s;
+    CheckUser(archive.try_read(key, s) && s.isString(), path + ": checkpoint lacks \"" + std::string(key) + "\"");
+    return s.toStringRef();
+  };
+  auto impl = std::make_unique<Impl>();
+  impl->options = ModelOptions::FromJson(read_string("options"), path);
+  impl->info.format_version = kFormatVersion;
+  impl->info.train_set = read_string("train_set");
+  impl->info.train_checksum = read_string("train_checksum");
+  impl->info.command = read_string("command");
+  c10::IValue epoch, val;
+  if (archive.try_read("epoch", epoch) && epoch.isInt()) impl->info.epoch = static_cast<int>(epoch.toInt());
+  if (archive.try_read("val_ade", val) && val.isDouble()) impl->info.val_ade = val.toDouble();
+  impl->net = internal::ModeNetwork(impl->options);
+  try {
+    torch::serialize::InputArchive weights;
+    CheckUser(archive.try_read("weights", weights), path + ": checkpoint lacks weights");
+    impl->net->load(weights);
+  } catch (const c10::Error&) {
+    throw UserError(path + ": checkpoint weights do not match its options (corrupt file)");
+  }
+  impl->net->eval();
+  return Predictor(std::move(impl));
+}
+
+std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
+                                           const std::vector<Eigen::Vector2d>& offset_m) const {
+  CheckUser(pos_m.size() == offset_m.size(), "EdgeModes: positions and offsets differ in count");
+  std::vector<EdgeMode> result;
+  const ModelOptions& o = impl_->options;
+  if (pos_m.size() < 2 || !o.UsesEdges() || o.variant == "v4") return result;
+  torch::NoGradGuard no_grad;
+  const int64_t n = static_cast<int64_t>(pos_m.size());
+  auto pos = torch::empty({n, 2});
+  auto off = torch::empty({n, 2});
+  for (int64_t i = 0; i < n; ++i) {
+    for (int xy = 0; xy < 2; ++xy) {
+      pos[i][xy] = static_cast<float>(pos_m[i][xy]);
+      off[i][xy] = static_cast<float>(offset_m[i][xy]);
+    }
+  }
+  internal::Batch all;
+  all.first_agent = {0, static_cast<int>(n)};
+  internal::MakePairs(all);
+  auto edges = internal::EdgesOverSteps(pos, all.pair_i, all.pair_j, torch::Tensor(), o.neighborhood);
+  const int64_t e = edges.agent.size(0);
+  if (e == 0) return result;
+  auto gen = internal::MakeGenerator(0);
+  auto s = impl_->net->Social(internal::EdgeFeatures(edges, pos, off), edges.agent, n, /*training=*/false,
+                              internal::ModePick::kArgmax, gen);
+  auto probs = s.log_p.exp().contiguous();
+  auto agent = edges.agent.accessor<int64_t, 1>();
+  auto neighbor = edges.neighbor.accessor<int64_t, 1>();
+  const float* p = probs.data_ptr<float>();
+  result.reserve(e);
+  for (int64_t k = 0; k < e; ++k) {
+    EdgeMode m;
+    m.agent = static_cast<int>(agent[k]);
+    m.neighbor = static_cast<int>(neighbor[k]);
+    m.probs.assign(p + k * o.modes, p + (k + 1) * o.modes);
+    m.mode = static_cast<int>(std::max_element(m.probs.begin(), m.probs.end()) - m.probs.begin());
+    result.push_back(std::move(m));
+  }
+  return result;
+}
+
+std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows, int k, uint64_t seed) const {
+  CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
+  const ModelOptions& o = impl_->options;
+  for (const Window* w : windows) {
+    CheckUser(w->num_steps >= o.window.obs_steps, "sample: window shorter than the model's observation");
+  }
+  torch::NoGradGuard no_grad;
+  auto gen = internal::MakeGenerator(seed);
+  internal::Batch b = internal::MakeBatch(windows);
+  auto& net = impl_->net;
+  auto [h, c] = net->Encode(b, internal::ModePick::kArgmax, gen);
+  auto most_likely = net->Rollout(b, h, c, /*sampled=*/false, internal::ModePick::kArgmax, gen).contiguous();
+  internal::Batch rb = internal::Repeat(b, k);
+  auto samples = net->Rollout(rb, h.repeat({k, 1}), c.repeat({k, 1}), /*sampled=*/true, internal::ModePick::kArgmax, gen)
+                     .contiguous();  // [k*N, pred, 2]
+  const int64_t n = b.NumAgents(), pred = o.window.pred_steps;
+  const float* ps = samples.data_ptr<float>();
+  const float* pm = most_likely.data_ptr<float>();
+  std::vector<Futures> out;
+  for (size_t wi = 0; wi < windows.size(); ++wi) {
+    Futures f;
+    f.k = k;
+    f.agents = windows[wi]->NumAgents();
+    f.pred_steps = static_cast<int>(pred);
+    const int64_t a0 = b.first_agent[wi];
+    f.most_likely_m.assign(pm + a0 * pred * 2, pm + (a0 + f.agents) * pred * 2);
+    f.pos_m.reserve(static_cast<size_t>(k) * f.agents * pred * 2);
+    for (int s = 0; s < k; ++s) {
+      const float* base = ps + (s * n + a0) * pred * 2;
+      f.pos_m.insert(f.pos_m.end(), base, base + f.agents * pred * 2);
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+std::string ChecksumFiles(const std::vector<std::string>& files) {
+  // Written by hand: no hashing library is among our dependencies, and this
+  // only has to tell training sets apart, not resist attacks.
+  uint64_t h = 1469598103934665603ull;
+  for (const std::string& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    CheckUser(static_cast<bool>(in), f + ": cannot open for reading");
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+      for (std::streamsize i = 0; i < in.gcount(); ++i) {
+        h ^= static_cast<unsigned char>(buf[i]);
+        h *= 1099511628211ull;
+      }
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace modescope
+
+namespace modescope {
+void SetComputeThreads(int threads) {
+  torch::set_num_threads(threads);
+  torch::set_num_interop_threads(threads);
+}
+}  // namespace modescope

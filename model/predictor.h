@@ -1,0 +1,90 @@
+#pragma once
+// The trained interaction-mode model behind a small API that speaks std and
+// Eigen types: load a checkpoint, ask for per-edge mode distributions, sample
+// futures. LibTorch stays behind the pointer.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/model_options.h"
+#include "model/window.h"
+
+namespace modescope {
+
+// What a checkpoint says about how it was made.
+struct CheckpointInfo {
+  int format_version = 0;
+  std::string train_set;       // e.g. "zara1"
+  std::string train_checksum;  // FNV-1a 64 of the training files, hex
+  int epoch = 0;
+  double val_ade = 0;          // the model-selection metric at that epoch
+  std::string command;         // the command line that trained it
+};
+
+// One agent-neighbour edge at one step and its mode distribution.
+struct EdgeMode {
+  int agent = 0;     // index into the positions given
+  int neighbor = 0;
+  std::vector<float> probs;  // G probabilities, summing to 1
+  int mode = 0;              // argmax, 0-based
+};
+
+// K sampled futures of every agent of a window.
+struct Futures {
+  int k = 0, agents = 0, pred_steps = 0;
+  std::vector<float> pos_m;          // [k][agent][step][xy]
+  std::vector<float> most_likely_m;  // [agent][step][xy], the K = 1 rollout
+  float At(int sample, int agent, int step, int xy) const {
+    return pos_m[((static_cast<size_t>(sample) * agents + agent) * pred_steps + step) * 2 + xy];
+  }
+  float MostLikely(int agent, int step, int xy) const {
+    return most_likely_m[(static_cast<size_t>(agent) * pred_steps + step) * 2 + xy];
+  }
+};
+
+class Predictor {
+ public:
+  // A freshly initialised network (weights drawn from `seed`).
+  Predictor(const ModelOptions& options, uint64_t seed);
+  // Loads a checkpoint; throws UserError for a missing, truncated, foreign or wrong-version file.
+  static Predictor Load(const std::string& path);
+  ~Predictor();
+  Predictor(Predictor&&) noexcept;
+  Predictor& operator=(Predictor&&) noexcept;
+
+  const ModelOptions& Options() const;
+  const CheckpointInfo& Info() const;
+  void SetInfo(const CheckpointInfo& info);
+
+  // Writes the checkpoint atomically (one file: weights, options, info, format version).
+  void Save(const std::string& path) const;
+
+  // Mode distribution of every edge of the neighbourhood rule among the given
+  // agents at one step: positions and offsets (displacement since the
+  // previous step) in metres. Deterministic.
+  std::vector<EdgeMode> EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
+                                  const std::vector<Eigen::Vector2d>& offset_m) const;
+
+  // K joint futures of each window (observation part used), plus the K = 1
+  // rollout; the same seed gives the same samples.
+  std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed) const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  explicit Predictor(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// FNV-1a 64-bit hash of the bytes of the files, in order, as 16 hex digits.
+std::string ChecksumFiles(const std::vector<std::string>& files);
+
+}  // namespace modescope
+
+namespace modescope {
+// LibTorch intra-op threads; one is fastest on this 2-core machine (two oversubscribe).
+void SetComputeThreads(int threads);
+}  // namespace modescope

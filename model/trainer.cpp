@@ -1,0 +1,142 @@
+#include "model/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <random>
+
+#include "model/atomic_file.h"
+#include "model/evaluate.h"
+#include "model/internal/predictor_impl.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+#include "model/user_error.h"
+
+namespace modescope {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<Window> LoadWindows(const std::string& folder, const WindowOptions& w, long max_windows,
+                                std::vector<std::string>* files) {
+  std::vector<Window> windows;
+  for (const std::string& f : ListSceneFiles(folder)) {
+    if (files) files->push_back(f);
+    for (Window& win : BuildWindows(LoadScene(f), w)) windows.push_back(std::move(win));
+  }
+  if (max_windows > 0 && static_cast<long>(windows.size()) > max_windows) windows.resize(max_windows);
+  return windows;
+}
+
+void AppendLog(const std::string& path, const EpochReport& r) {
+  const bool fresh = !fs::exists(path);
+  std::ofstream log(path, std::ios::app);
+  if (fresh) log << "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best\n";
+  log << r.epoch << "," << r.mdn << "," << r.social << "," << r.grad_norm << "," << r.val_ade << "," << r.val_fde
+      << "," << r.seconds << "," << (r.best ? 1 : 0) << "\n";
+}
+
+}  // namespace
+
+void TrainOptions::Check() const {
+  CheckUser(!out_dir.empty(), "--out: expected a run folder");
+  CheckUser(epochs >= 1, "--epochs: expected at least 1, got " + std::to_string(epochs));
+  CheckUser(batch >= 1, "--batch: expected at least 1, got " + std::to_string(batch));
+  CheckUser(lr > 0, "--lr: expected a positive learning rate");
+  CheckUser(clip > 0, "--clip: expected a positive gradient-norm bound");
+  CheckUser(val_k >= 1, "--val-k: expected at least 1");
+  model.Check();
+}
+
+EpochReport Train(const TrainOptions& o, const std::function<void(const EpochReport&)>& on_epoch) {
+  o.Check();
+  const std::string set_dir = o.data_root + "/" + o.set;
+  CheckUser(fs::is_directory(set_dir + "/train"), "--set: no folder " + set_dir + "/train");
+  std::vector<std::string> train_files;
+  const std::vector<Window> train = LoadWindows(set_dir + "/train", o.model.window, o.max_windows, &train_files);
+  const std::vector<Window> val = LoadWindows(set_dir + "/val", o.model.window, o.max_windows, nullptr);
+  CheckUser(!train.empty(), set_dir + "/train: no training windows");
+  fs::create_directories(o.out_dir);
+  const std::string last_path = o.out_dir + "/last.pt", best_path = o.out_dir + "/best.pt";
+  const std::string opt_path = o.out_dir + "/optimizer.pt", log_path = o.out_dir + "/train.log";
+
+  Predictor model(o.model, o.seed);
+  CheckpointInfo info;
+  info.train_set = o.set;
+  info.train_checksum = ChecksumFiles(train_files);
+  info.command = o.command;
+  int start_epoch = 1;
+  double best_ade = std::numeric_limits<double>::infinity();
+  if (o.resume && fs::exists(last_path)) {
+    model = Predictor::Load(last_path);
+    CheckUser(model.Info().train_set == o.set, last_path + ": trained on " + model.Info().train_set + ", not " + o.set);
+    start_epoch = model.Info().epoch + 1;
+    if (fs::exists(best_path)) best_ade = Predictor::Load(best_path).Info().val_ade;
+    info.command = model.Info().command;
+  } else if (!o.resume) {
+    std::error_code ec;
+    fs::remove(log_path, ec);
+  }
+  auto& net = model.impl().net;
+  torch::optim::RMSprop optimizer(net->parameters(), torch::optim::RMSpropOptions(o.lr));
+  if (o.resume && start_epoch > 1 && fs::exists(opt_path)) torch::load(optimizer, opt_path);
+
+  EpochReport report;
+  std::vector<size_t> order(train.size());
+  for (int epoch = start_epoch; epoch <= o.epochs; ++epoch) {
+    const auto t0 = std::chrono::steady_clock::now();
+    net->train();
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 rng(o.seed * 1000003ull + epoch);  // per-epoch stream: resume replays it exactly
+    std::shuffle(order.begin(), order.end(), rng);
+    auto gen = internal::MakeGenerator(o.seed * 7919ull + epoch);
+    double sum_mdn = 0, sum_social = 0, sum_norm = 0;
+    int batches = 0;
+    for (size_t i = 0; i < order.size(); i += o.batch) {
+      std::vector<const Window*> chunk;
+      for (size_t j = i; j < std::min(order.size(), i + o.batch); ++j) chunk.push_back(&train[order[j]]);
+      internal::Batch b = internal::MakeBatch(chunk);
+      auto out = net->ForwardTeacher(b, gen);
+      // Step 9: L_all = L_mdn + beta * L_social.
+      auto loss = out.mdn + o.model.beta * out.social;
+      optimizer.zero_grad();
+      loss.backward();
+      sum_norm += torch::nn::utils::clip_grad_norm_(net->parameters(), o.clip);
+      optimizer.step();
+      sum_mdn += out.mdn.item<double>();
+      sum_social += out.social.item<double>();
+      ++batches;
+    }
+    net->eval();
+    report = EpochReport{};
+    report.epoch = epoch;
+    report.mdn = sum_mdn / batches;
+    report.social = sum_social / batches;
+    report.grad_norm = sum_norm / batches;
+    if (!val.empty()) {
+      const Metrics m = Evaluate(model, val, o.val_k, o.val_seed);
+      report.val_ade = m.ade_ped;
+      report.val_fde = m.fde_ped;
+    }
+    report.best = report.val_ade < best_ade;
+    info.epoch = epoch;
+    info.val_ade = report.val_ade;
+    model.SetInfo(info);
+    model.Save(last_path);
+    torch::save(optimizer, TemporaryPathFor(opt_path));
+    CommitTemporary(TemporaryPathFor(opt_path), opt_path);
+    if (report.best) {
+      best_ade = report.val_ade;
+      model.Save(best_path);
+    }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.eta_s = report.seconds * (o.epochs - epoch);
+    AppendLog(log_path, report);
+    if (on_epoch) on_epoch(report);
+  }
+  return report;
+}
+
+}  // namespace modescope

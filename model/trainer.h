@@ -1,0 +1,38 @@
+#pragma once
+// Training on a leave-one-out set: train/ windows, model selection on val/.
+#include <functional>
+#include <string>
+
+#include "model/model_options.h"
+
+namespace modescope {
+
+struct TrainOptions {
+  std::string set = "zara1";
+  std::string data_root;        // holds <set>/train and <set>/val
+  std::string out_dir;          // run folder: last.pt, best.pt, optimizer.pt, train.log
+  int epochs = 200;
+  uint64_t seed = 1;
+  int batch = 8;                // windows per step
+  double lr = 1e-3;             // RMSprop
+  double clip = 10.0;           // gradient-norm clip
+  int val_k = 20;               // samples for the model-selection ADE
+  uint64_t val_seed = 12345;    // fixed, so epochs are compared on the same draws
+  long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
+  bool resume = false;
+  std::string command;          // stored in checkpoints
+  ModelOptions model;
+  void Check() const;
+};
+
+struct EpochReport {
+  int epoch = 0;
+  double mdn = 0, social = 0, grad_norm = 0, val_ade = 0, val_fde = 0, seconds = 0, eta_s = 0;
+  bool best = false;
+};
+
+// Trains, writing a checkpoint every epoch (atomically) and keeping the best
+// on val ADE apart; `on_epoch` sees each epoch's report. Returns the last report.
+EpochReport Train(const TrainOptions& options, const std::function<void(const EpochReport&)>& on_epoch = {});
+
+}  // namespace modescope

@@ -1,0 +1,99 @@
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "model/internal/coding_rate.h"
+
+using namespace modescope::internal;
+
+namespace {
+
+// Reference: the formulas of Eqs. (5)-(6) in Eigen, with Z as d x M (columns are features).
+double EigenCodingRate(const Eigen::MatrixXd& z, double eps2) {
+  const double d = z.rows(), m = z.cols();
+  Eigen::MatrixXd g = Eigen::MatrixXd::Identity(z.rows(), z.rows()) + d / (m * eps2) * z * z.transpose();
+  return 0.5 * std::log(g.determinant());
+}
+
+double EigenCodingRateOfModes(const Eigen::MatrixXd& z, const std::vector<int>& mode, int modes, double eps2) {
+  const double d = z.rows(), m = z.cols();
+  double total = 0;
+  for (int g = 0; g < modes; ++g) {
+    Eigen::MatrixXd pi = Eigen::MatrixXd::Zero(z.cols(), z.cols());
+    for (int e = 0; e < z.cols(); ++e) pi(e, e) = mode[e] == g;
+    const double tr = pi.trace();
+    if (tr == 0) continue;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Identity(z.rows(), z.rows()) + d / (tr * eps2) * z * pi * z.transpose();
+    total += tr / (2 * m) * std::log(a.determinant());
+  }
+  return total;
+}
+
+torch::Tensor ToTorch(const Eigen::MatrixXd& z_dm) {
+  auto t = torch::empty({z_dm.cols(), z_dm.rows()}, torch::kDouble);
+  for (int e = 0; e < z_dm.cols(); ++e)
+    for (int k = 0; k < z_dm.rows(); ++k) t[e][k] = z_dm(k, e);
+  return t;
+}
+
+torch::Tensor OneHot(const std::vector<int>& mode, int modes) {
+  auto p = torch::zeros({static_cast<int64_t>(mode.size()), modes}, torch::kDouble);
+  for (size_t e = 0; e < mode.size(); ++e) p[e][mode[e]] = 1.0;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("CodingRate: d x d and M x M forms agree with an Eigen computation", "[model]") {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  // d < M, d > M and d == M, with an empty mode in some draws.
+  for (auto [d, m] : {std::pair{3, 7}, std::pair{6, 4}, std::pair{5, 5}, std::pair{2, 9}}) {
+    for (int trial = 0; trial < 5; ++trial) {
+      Eigen::MatrixXd z(d, m);
+      for (int i = 0; i < d; ++i)
+        for (int j = 0; j < m; ++j) z(i, j) = normal(rng);
+      std::vector<int> mode(m);
+      for (int e = 0; e < m; ++e) mode[e] = static_cast<int>(rng() % (trial == 0 ? 2 : 3));  // trial 0: mode 2 empty
+      const double eps2 = 0.5;
+      const auto zt = ToTorch(z);
+      const auto pi = OneHot(mode, 3);
+      const double r_ref = EigenCodingRate(z, eps2), rc_ref = EigenCodingRateOfModes(z, mode, 3, eps2);
+      INFO("d=" << d << " M=" << m << " trial " << trial);
+      for (LogDetForm form : {LogDetForm::kFeature, LogDetForm::kSample, LogDetForm::kAuto}) {
+        CHECK(CodingRate(zt, eps2, form).item<double>() == Approx(r_ref).epsilon(1e-9));
+        CHECK(CodingRateOfModes(zt, pi, eps2, form).item<double>() == Approx(rc_ref).epsilon(1e-9));
+      }
+      CHECK(RateReduction(zt, pi, eps2).item<double>() == Approx(r_ref - rc_ref).epsilon(1e-9).margin(1e-9));
+    }
+  }
+}
+
+TEST_CASE("CodingRate: gradient of L_social matches finite differences", "[model]") {
+  torch::manual_seed(3);
+  for (auto [m, d] : {std::pair{9, 4}, std::pair{3, 6}}) {  // d x d and M x M paths of RateReduction
+    auto z = torch::randn({m, d}, torch::kDouble).requires_grad_(true);
+    auto pi = torch::softmax(torch::randn({m, 3}, torch::kDouble), 1).requires_grad_(true);  // soft memberships
+    auto loss = [&](const torch::Tensor& zz, const torch::Tensor& pp) {
+      auto zn = zz * torch::rsqrt((zz * zz).sum(1, true));  // L2-normalised as in training
+      return -RateReduction(zn, pp, 0.5);                   // lambda = 1
+    };
+    loss(z, pi).backward();
+    const double h = 1e-6;
+    for (auto* pair : {&z, &pi}) {
+      torch::Tensor& x = *pair;
+      auto grad = x.grad().clone();
+      auto flat = x.detach().clone().view(-1);
+      for (int64_t i = 0; i < flat.size(0); ++i) {
+        auto plus = flat.clone(), minus = flat.clone();
+        plus[i] += h;
+        minus[i] -= h;
+        auto fp = (pair == &z ? loss(plus.view(x.sizes()), pi.detach()) : loss(z.detach(), plus.view(x.sizes())));
+        auto fm = (pair == &z ? loss(minus.view(x.sizes()), pi.detach()) : loss(z.detach(), minus.view(x.sizes())));
+        const double numeric = (fp.item<double>() - fm.item<double>()) / (2 * h);
+        INFO((pair == &z ? "z" : "pi") << "[" << i << "] M=" << m << " d=" << d);
+        CHECK(grad.view(-1)[i].item<double>() == Approx(numeric).epsilon(1e-5).margin(1e-7));
+      }
+    }
+  }
+}

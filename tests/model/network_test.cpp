@@ -1,0 +1,202 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "model/internal/mdn.h"
+#include "model/internal/predictor_impl.h"
+#include "model/predictor.h"
+#include "model/user_error.h"
+#include "tests/test_util.h"
+
+using namespace modescope;
+using namespace modescope::internal;
+
+namespace {
+
+// A window built in code: agent a starts at start[a] and walks with velocity vel[a] (m/step).
+Window MakeWalkWindow(const std::vector<Eigen::Vector2f>& start, const std::vector<Eigen::Vector2f>& vel, int steps = 20) {
+  Window w;
+  w.scene = "synthetic";
+  w.num_steps = steps;
+  for (size_t a = 0; a < start.size(); ++a) {
+    w.ped_ids.push_back(static_cast<int>(a) + 1);
+    for (int t = 0; t < steps; ++t) {
+      const Eigen::Vector2f p = start[a] + vel[a] * t;
+      // A little curvature so the network sees non-trivial offsets.
+      w.pos_m.push_back(p.x());
+      w.pos_m.push_back(p.y() + 0.02f * std::sin(0.7f * t + a));
+    }
+  }
+  w.offset_m.resize(w.pos_m.size());
+  for (size_t a = 0; a < start.size(); ++a) {
+    for (int t = 0; t < steps; ++t) {
+      for (int xy = 0; xy < 2; ++xy) {
+        const size_t i = (a * steps + t) * 2 + xy;
+        w.offset_m[i] = t == 0 ? 0.0f : w.pos_m[i] - w.pos_m[i - 2];
+      }
+    }
+  }
+  return w;
+}
+
+Window ThreeWalkers() {
+  return MakeWalkWindow({{0, 0}, {1.5f, 0.5f}, {3, -1}}, {{0.4f, 0}, {-0.3f, 0.1f}, {0.1f, 0.35f}});
+}
+
+}  // namespace
+
+TEST_CASE("MDN: negative log-likelihood equals a hand-computed mixture", "[model]") {
+  // B = 2: alpha = (0.25, 0.75), mu = (0,0), (1,-1), sigma = (1, 2), (0.5, 0.5); y = (0.5, -0.5).
+  auto raw = torch::tensor({std::log(0.25), std::log(0.75), 0.0, 0.0, 1.0, -1.0, 0.0, std::log(2.0), std::log(0.5),
+                            std::log(0.5)},
+                           torch::kDouble);
+  Mixture m = SplitMixture(raw, 2, /*log_sigma_min=*/-30.0);
+  auto y = torch::tensor({0.5, -0.5}, torch::kDouble);
+  auto gauss = [](double x, double mu, double s) { return std::exp(-0.5 * std::pow((x - mu) / s, 2)) / (std::sqrt(2 * M_PI) * s); };
+  const double p = 0.25 * gauss(0.5, 0, 1) * gauss(-0.5, 0, 2) + 0.75 * gauss(0.5, 1, 0.5) * gauss(-0.5, -1, 0.5);
+  CHECK(MixtureNll(m, y).item<double>() == Approx(-std::log(p)).epsilon(1e-9));
+  // The most likely component's mean and the mixture mean.
+  CHECK(MostLikelyMean(m)[0].item<double>() == Approx(1.0));
+  CHECK(MixtureMean(m)[1].item<double>() == Approx(-0.75));
+  // The sigma floor: a very negative raw log sigma stays above the floor.
+  auto tiny = raw.clone();
+  tiny[6] = -50.0;
+  CHECK(SplitMixture(tiny, 2, -4.0).log_sigma[0][0].item<double>() >= -4.0);
+}
+
+TEST_CASE("Gumbel straight-through: one-hot forward, gradient flows, frequencies follow p", "[model]") {
+  auto gen = MakeGenerator(11);
+  const std::vector<double> p = {0.2, 0.5, 0.3};
+  auto logits = torch::log(torch::tensor(p)).repeat({20000, 1}).requires_grad_(true);
+  auto y = GumbelStraightThrough(logits, /*tau=*/0.5, gen);
+  CHECK((y.detach().sum(1) - 1).abs().max().item<double>() < 1e-6);
+  CHECK(((y.detach() == 0) | (y.detach() - 1).abs().lt(1e-6)).all().item<bool>());
+  (y * torch::arange(3, torch::kFloat)).sum().backward();
+  CHECK(logits.grad().abs().sum().item<double>() > 0);
+  auto freq = y.detach().mean(0);
+  for (int g = 0; g < 3; ++g) CHECK(freq[g].item<double>() == Approx(p[g]).margin(0.015));
+}
+
+TEST_CASE("Network: a pedestrian outside the radius changes nothing for the agent", "[model]") {
+  Predictor model(ModelOptions{}, 5);
+  const Window near = ThreeWalkers();
+  // The same three plus one walking in parallel 40 m away (never within 4 m).
+  Window far = MakeWalkWindow({{0, 0}, {1.5f, 0.5f}, {3, -1}, {0, 40}}, {{0.4f, 0}, {-0.3f, 0.1f}, {0.1f, 0.35f}, {0.4f, 0}});
+  const Futures a = model.Sample({&near}, 4, 9)[0];
+  const Futures b = model.Sample({&far}, 4, 9)[0];
+  for (int agent = 0; agent < 3; ++agent) {
+    for (int t = 0; t < a.pred_steps; ++t) {
+      for (int xy = 0; xy < 2; ++xy) CHECK(a.MostLikely(agent, t, xy) == Approx(b.MostLikely(agent, t, xy)).margin(1e-5));
+    }
+  }
+  // The far pedestrian has no edge at all.
+  std::vector<Eigen::Vector2d> pos = {{0, 0}, {1, 1}, {0, 40}}, off = {{0.4, 0}, {-0.3, 0}, {0.4, 0}};
+  for (const EdgeMode& e : model.EdgeModes(pos, off)) {
+    CHECK(e.agent != 2);
+    CHECK(e.neighbor != 2);
+  }
+  CHECK(model.EdgeModes(pos, off).size() == 2);
+}
+
+TEST_CASE("Network: permuting agents permutes outputs", "[model]") {
+  Predictor model(ModelOptions{}, 6);
+  const Window w = ThreeWalkers();
+  const Window p = MakeWalkWindow({{3, -1}, {0, 0}, {1.5f, 0.5f}}, {{0.1f, 0.35f}, {0.4f, 0}, {-0.3f, 0.1f}});
+  // The curvature term depends on the agent index; rebuild it so the permuted agents move identically.
+  Window q = p;
+  const int perm[3] = {2, 0, 1};  // q's agent k is w's agent perm[k]
+  for (int k = 0; k < 3; ++k) {
+    for (int t = 0; t < 20; ++t) {
+      for (int xy = 0; xy < 2; ++xy) {
+        q.pos_m[(k * 20 + t) * 2 + xy] = w.Pos(perm[k], t, xy);
+        q.offset_m[(k * 20 + t) * 2 + xy] = w.Offset(perm[k], t, xy);
+      }
+    }
+  }
+  const Futures a = model.Sample({&w}, 1, 3)[0];
+  const Futures b = model.Sample({&q}, 1, 3)[0];
+  for (int k = 0; k < 3; ++k) {
+    for (int t = 0; t < a.pred_steps; ++t) {
+      for (int xy = 0; xy < 2; ++xy) CHECK(b.MostLikely(k, t, xy) == Approx(a.MostLikely(perm[k], t, xy)).margin(1e-5));
+    }
+  }
+}
+
+TEST_CASE("Network: the loss of a few windows falls far in a few seconds of training", "[model]") {
+  ModelOptions o;
+  Predictor model(o, 2);
+  auto& net = model.impl().net;
+  net->train();
+  const Window w1 = ThreeWalkers();
+  const Window w2 = MakeWalkWindow({{5, 5}, {6, 5.5f}}, {{0.2f, -0.2f}, {0.25f, -0.2f}});
+  Batch b = MakeBatch({&w1, &w2});
+  torch::optim::RMSprop opt(net->parameters(), torch::optim::RMSpropOptions(1e-3));
+  auto gen = MakeGenerator(1);
+  double first = 0, last = 0;
+  for (int it = 0; it < 150; ++it) {
+    auto out = net->ForwardTeacher(b, gen);
+    auto loss = out.mdn + o.beta * out.social;
+    if (it == 0) first = out.mdn.item<double>();
+    last = out.mdn.item<double>();
+    opt.zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(net->parameters(), 10.0);
+    opt.step();
+  }
+  INFO("first NLL " << first << ", last " << last);
+  CHECK(last < first - 3.0);  // nats per predicted offset
+}
+
+TEST_CASE("Network: the same seed gives the same samples, another seed others", "[model]") {
+  Predictor model(ModelOptions{}, 8);
+  const Window w = ThreeWalkers();
+  const Futures a = model.Sample({&w}, 5, 42)[0];
+  const Futures b = model.Sample({&w}, 5, 42)[0];
+  const Futures c = model.Sample({&w}, 5, 43)[0];
+  CHECK(a.pos_m == b.pos_m);
+  CHECK(a.pos_m != c.pos_m);
+  CHECK(a.most_likely_m == c.most_likely_m);  // K = 1 rollout is deterministic
+}
+
+TEST_CASE("Checkpoint: save and load give identical outputs; bad files give clear errors", "[model]") {
+  test::TempDir dir;
+  ModelOptions o;
+  o.components = 4;  // a non-default option must survive the round trip
+  Predictor model(o, 4);
+  CheckpointInfo info;
+  info.train_set = "zara1";
+  info.train_checksum = "0123456789abcdef";
+  info.epoch = 7;
+  info.val_ade = 0.5;
+  model.SetInfo(info);
+  const std::string path = dir.Path("m.pt");
+  model.Save(path);
+  const Predictor loaded = Predictor::Load(path);
+  CHECK(loaded.Options().ToJson() == o.ToJson());
+  CHECK(loaded.Info().train_set == "zara1");
+  CHECK(loaded.Info().epoch == 7);
+  const Window w = ThreeWalkers();
+  CHECK(model.Sample({&w}, 3, 1)[0].pos_m == loaded.Sample({&w}, 3, 1)[0].pos_m);
+  std::vector<Eigen::Vector2d> pos = {{0, 0}, {1, 1}}, off = {{0.4, 0}, {-0.3, 0}};
+  CHECK(model.EdgeModes(pos, off)[0].probs == loaded.EdgeModes(pos, off)[0].probs);
+
+  CHECK_THROWS_WITH(Predictor::Load(dir.Path("none.pt")), dir.Path("none.pt") + ": no such checkpoint file");
+  // Truncated: the first half of a real checkpoint.
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  test::WriteText(dir.Path("half.pt"), bytes.substr(0, bytes.size() / 2));
+  CHECK_THROWS_WITH(Predictor::Load(dir.Path("half.pt")), Catch::Contains("truncated or corrupt"));
+  test::WriteText(dir.Path("text.pt"), "0 1 2 3\n");
+  CHECK_THROWS_WITH(Predictor::Load(dir.Path("text.pt")), Catch::Contains("not a zip archive"));
+  // Foreign: a valid LibTorch archive that is not ours.
+  torch::serialize::OutputArchive foreign;
+  foreign.write("something", torch::ones({2}));
+  foreign.save_to(dir.Path("foreign.pt"));
+  CHECK_THROWS_WITH(Predictor::Load(dir.Path("foreign.pt")), Catch::Contains("no format version"));
+  // Wrong version.
+  torch::serialize::OutputArchive future;
+  future.write("modescope_format", c10::IValue(static_cast<int64_t>(99)));
+  future.save_to(dir.Path("v99.pt"));
+  CHECK_THROWS_WITH(Predictor::Load(dir.Path("v99.pt")), Catch::Contains("format version 99"));
+}

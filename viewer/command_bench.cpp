@@ -1,0 +1,96 @@
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cxxopts.hpp>
+#include <iostream>
+
+#include "model/bench.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+#include "viewer/model_flags.h"
+
+namespace modescope {
+namespace {
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<Window> FolderWindows(const std::string& folder, const WindowOptions& w, size_t limit) {
+  std::vector<Window> out;
+  for (const Scene& s : LoadScenes(folder)) {
+    for (Window& win : BuildWindows(s, w)) out.push_back(std::move(win));
+  }
+  if (limit > 0 && out.size() > limit) {
+    // An even spread over the files, not just the first one.
+    std::vector<Window> spread;
+    for (size_t i = 0; i < limit; ++i) spread.push_back(out[i * out.size() / limit]);
+    out.swap(spread);
+  }
+  return out;
+}
+
+}  // namespace
+
+int RunBench(int argc, char** argv) {
+  cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
+                                           "or `bench sample` (K-sample rollouts of windows per second).");
+  std::string what, folder, model_path;
+  int repeats = 5, windows = 400, k = 20;
+  ModelOptions model;
+  opts.add_options()
+      ("what", "train or sample", cxxopts::value(what))
+      ("data", "split folder", cxxopts::value(folder))
+      ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(model_path))
+      ("windows", "windows per pass", cxxopts::value(windows)->default_value("400"))
+      ("repeats", "passes; the median is reported", cxxopts::value(repeats)->default_value("5"))
+      ("k", "samples per window for bench sample", cxxopts::value(k)->default_value("20"))
+      ("h,help", "show this help");
+  AddModelFlags(opts, model);
+  opts.parse_positional({"what"});
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExamples: modescope bench train    modescope bench sample --k 20\n";
+    return 0;
+  }
+  CheckUser(what == "train" || what == "sample", "bench: expected `train` or `sample`, got \"" + what + "\"");
+  ApplyModelFlags(args, model);
+  SetComputeThreads(1);
+  if (folder.empty()) folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
+  const auto ws = FolderWindows(folder, model.window, windows);
+  CheckUser(!ws.empty(), folder + ": no windows");
+  long agents = 0;
+  for (const Window& w : ws) agents += w.NumAgents();
+  if (what == "train") {
+    const auto rates = TimeTrainingPasses(model, ws, 8, repeats, 1);
+    std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch 8, %d passes\n", ws.size(), agents,
+                folder.c_str(), model.variant.c_str(), repeats);
+    std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
+                *std::min_element(rates.begin(), rates.end()), *std::max_element(rates.begin(), rates.end()),
+                2785.0 / Median(rates));
+    return 0;
+  }
+  const Predictor p = model_path.empty() ? Predictor(model, 1) : Predictor::Load(model_path);
+  std::vector<const Window*> ptrs;
+  for (const Window& w : ws) ptrs.push_back(&w);
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < ptrs.size(); i += 64) {
+      std::vector<const Window*> chunk(ptrs.begin() + i, ptrs.begin() + std::min(ptrs.size(), i + 64));
+      p.Sample(chunk, k, r);
+    }
+    rates.push_back(ws.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("bench sample: %zu windows (%ld agents) of %s, K = %d, batches of 64 windows, %d passes\n", ws.size(),
+              agents, folder.c_str(), k, repeats);
+  std::printf("  windows/s median %.1f (K = %d rollouts each: %.0f agent-rollouts/s)\n", Median(rates), k,
+              Median(rates) * k * agents / ws.size());
+  return 0;
+}
+
+}  // namespace modescope

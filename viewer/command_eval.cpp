@@ -1,0 +1,119 @@
+#include <cstdio>
+#include <cxxopts.hpp>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "model/atomic_file.h"
+#include "model/baselines.h"
+#include "model/evaluate.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+
+namespace modescope {
+namespace {
+
+const std::vector<std::string> kSets = {"eth", "hotel", "univ", "zara1", "zara2"};
+
+std::vector<Window> SplitWindows(const std::string& folder, const WindowOptions& w) {
+  std::vector<Window> windows;
+  for (const Scene& s : LoadScenes(folder)) {
+    for (Window& win : BuildWindows(s, w)) windows.push_back(std::move(win));
+  }
+  return windows;
+}
+
+std::string Replace(std::string text, const std::string& key, const std::string& value) {
+  for (size_t p; (p = text.find(key)) != std::string::npos;) text.replace(p, key.size(), value);
+  return text;
+}
+
+}  // namespace
+
+int RunEval(int argc, char** argv) {
+  cxxopts::Options opts("modescope eval", "ADE/FDE of a model (or a baseline) on a set's split, best-of-K in both "
+                                          "conventions: per pedestrian and joint per window.");
+  std::string model_path, set, split, baseline, data_root = AssetsDir() + "/data/eth_ucy", out;
+  int k = 20;
+  uint64_t seed = 1;
+  opts.add_options()
+      ("model", "checkpoint; with --all, {set} in the name is replaced by each set", cxxopts::value(model_path))
+      ("baseline", "cv or kalman instead of a model", cxxopts::value(baseline))
+      ("set", "eth, hotel, univ, zara1 or zara2", cxxopts::value(set)->default_value("zara1"))
+      ("split", "test, val or train", cxxopts::value(split)->default_value("test"))
+      ("all", "the five sets and their average")
+      ("k", "samples per window", cxxopts::value(k)->default_value("20"))
+      ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
+      ("data-root", "folder holding the sets", cxxopts::value(data_root))
+      ("json", "print JSON")
+      ("out", "also write the JSON to FILE", cxxopts::value(out))
+      ("h,help", "show this help");
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExamples:\n  modescope eval --model assets/models/zara1-v1.pt --set zara1\n"
+                 "  modescope eval --baseline kalman --all\n  modescope eval --model 'runs/{set}-v1/best.pt' --all --json\n";
+    return 0;
+  }
+  CheckUser(model_path.empty() != baseline.empty(), "eval: give exactly one of --model FILE or --baseline cv|kalman");
+  CheckUser(baseline.empty() || baseline == "cv" || baseline == "kalman",
+            "--baseline: expected cv or kalman, got \"" + baseline + "\"");
+  CheckUser(split == "test" || split == "val" || split == "train", "--split: expected test, val or train, got \"" + split + "\"");
+  const bool all = args.count("all") > 0;
+  std::vector<std::string> sets = all ? kSets : std::vector<std::string>{set};
+  SetComputeThreads(1);
+  nlohmann::json rows = nlohmann::json::array();
+  double sum[6] = {0, 0, 0, 0, 0, 0};
+  const std::string what = baseline.empty() ? model_path : baseline;
+  if (!args.count("json")) {
+    std::printf("%-6s %-5s %7s %8s %8s   %s   %s   %s\n", "set", "split", "windows", "agents", "K",
+                "ADE/FDE per-ped", "ADE/FDE joint", "ADE/FDE K=1");
+  }
+  for (const std::string& s : sets) {
+    CheckUser(std::find(kSets.begin(), kSets.end(), s) != kSets.end(),
+              "--set: expected eth, hotel, univ, zara1 or zara2, got \"" + s + "\"");
+    Metrics m;
+    if (baseline.empty()) {
+      const Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
+      const auto windows = SplitWindows(data_root + "/" + s + "/" + split, model.Options().window);
+      m = Evaluate(model, windows, k, seed);
+    } else {
+      const WindowOptions w;
+      const auto windows = SplitWindows(data_root + "/" + s + "/" + split, w);
+      std::vector<const Window*> ptrs;
+      std::vector<Futures> futures;
+      for (const Window& win : windows) {
+        ptrs.push_back(&win);
+        futures.push_back(baseline == "cv" ? PredictConstantVelocity(win, w.obs_steps, w.pred_steps)
+                                           : PredictKalman(win, w.obs_steps, w.pred_steps));
+      }
+      m = ScoreFutures(ptrs, futures, w.obs_steps);
+    }
+    const double v[6] = {m.ade_ped, m.fde_ped, m.ade_joint, m.fde_joint, m.ade_k1, m.fde_k1};
+    for (int i = 0; i < 6; ++i) sum[i] += v[i];
+    rows.push_back({{"set", s}, {"split", split}, {"windows", m.windows}, {"agents", m.agents}, {"k", m.k},
+                    {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
+                    {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint},
+                    {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1}});
+    if (!args.count("json")) {
+      std::printf("%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n", s.c_str(), split.c_str(),
+                  m.windows, m.agents, m.k, v[0], v[1], v[2], v[3], v[4], v[5]);
+    }
+  }
+  nlohmann::json j = {{"model", what}, {"seed", seed}, {"sets", rows}};
+  if (all) {
+    const double n = static_cast<double>(sets.size());
+    j["average"] = {{"ade_per_pedestrian", sum[0] / n}, {"fde_per_pedestrian", sum[1] / n},
+                    {"ade_joint", sum[2] / n},          {"fde_joint", sum[3] / n},
+                    {"ade_k1", sum[4] / n},             {"fde_k1", sum[5] / n}};
+    if (!args.count("json")) {
+      std::printf("%-6s %-5s %7s %8s %8s   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n", "avg", split.c_str(), "", "",
+                  "", sum[0] / n, sum[1] / n, sum[2] / n, sum[3] / n, sum[4] / n, sum[5] / n);
+    }
+  }
+  if (args.count("json")) std::cout << j.dump(2) << "\n";
+  if (!out.empty()) WriteFileAtomically(out, j.dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace modescope

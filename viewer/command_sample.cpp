@@ -1,0 +1,67 @@
+#include <cxxopts.hpp>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "model/atomic_file.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+
+namespace modescope {
+
+int RunSample(int argc, char** argv) {
+  cxxopts::Options opts("modescope sample", "Sampled futures of every agent of the window whose observation ends at "
+                                            "frame F, as JSON (metres, world frame).");
+  std::string model_path, data, out;
+  int frame = 0, k = 20;
+  uint64_t seed = 1;
+  opts.add_options()
+      ("model", "checkpoint", cxxopts::value(model_path))
+      ("data", "trajectory file", cxxopts::value(data))
+      ("frame", "frame id of the last observed step", cxxopts::value(frame))
+      ("k", "samples", cxxopts::value(k)->default_value("20"))
+      ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
+      ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
+      ("h,help", "show this help");
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope sample --model assets/models/zara1-v1.pt "
+                 "--data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --frame 800 --k 20\n";
+    return 0;
+  }
+  CheckUser(!model_path.empty(), "sample: --model FILE is required");
+  CheckUser(!data.empty(), "sample: --data FILE is required");
+  CheckUser(args.count("frame") > 0, "sample: --frame F is required");
+  SetComputeThreads(1);
+  const Predictor model = Predictor::Load(model_path);
+  const Scene scene = LoadScene(data);
+  WindowOptions w = model.Options().window;
+  w.min_agents = 1;
+  const Window window = WindowEndingObservationAt(scene, frame, w);
+  const Futures f = model.Sample({&window}, k, seed)[0];
+  nlohmann::json agents = nlohmann::json::array();
+  for (int a = 0; a < f.agents; ++a) {
+    nlohmann::json past = nlohmann::json::array(), truth = nlohmann::json::array(), ml = nlohmann::json::array();
+    for (int t = 0; t < window.num_steps; ++t) {
+      (t < w.obs_steps ? past : truth).push_back({window.Pos(a, t, 0), window.Pos(a, t, 1)});
+    }
+    nlohmann::json samples = nlohmann::json::array();
+    for (int s = 0; s < f.k; ++s) {
+      nlohmann::json path = nlohmann::json::array();
+      for (int t = 0; t < f.pred_steps; ++t) path.push_back({f.At(s, a, t, 0), f.At(s, a, t, 1)});
+      samples.push_back(path);
+    }
+    for (int t = 0; t < f.pred_steps; ++t) ml.push_back({f.MostLikely(a, t, 0), f.MostLikely(a, t, 1)});
+    agents.push_back({{"ped", window.ped_ids[a]}, {"past", past}, {"future_truth", truth}, {"most_likely", ml},
+                      {"samples", samples}});
+  }
+  nlohmann::json j = {{"data", data},     {"frame", frame},   {"first_frame", window.start_frame},
+                      {"k", k},           {"seed", seed},     {"obs_steps", w.obs_steps},
+                      {"pred_steps", w.pred_steps}, {"step_s", scene.options.step_s}, {"agents", agents}};
+  if (out.empty()) std::cout << j.dump() << "\n";
+  else WriteFileAtomically(out, j.dump() + "\n");
+  return 0;
+}
+
+}  // namespace modescope

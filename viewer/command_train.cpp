@@ -1,0 +1,51 @@
+#include <cstdio>
+#include <cxxopts.hpp>
+#include <iostream>
+
+#include "model/predictor.h"
+#include "model/trainer.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+#include "viewer/model_flags.h"
+
+namespace modescope {
+
+int RunTrain(int argc, char** argv) {
+  cxxopts::Options opts("modescope train", "Train the interaction-mode model on a leave-one-out ETH/UCY set.");
+  TrainOptions o;
+  o.data_root = AssetsDir() + "/data/eth_ucy";
+  std::string seed_text;
+  opts.add_options()
+      ("set", "eth, hotel, univ, zara1 or zara2 (trains on SET/train, selects on SET/val)", cxxopts::value(o.set)->default_value("zara1"))
+      ("data-root", "folder holding the sets", cxxopts::value(o.data_root))
+      ("out", "run folder (last.pt, best.pt, optimizer.pt, train.log)", cxxopts::value(o.out_dir))
+      ("epochs", "epochs", cxxopts::value(o.epochs)->default_value("200"))
+      ("seed", "seed of every random draw", cxxopts::value(o.seed)->default_value("1"))
+      ("batch", "windows per step", cxxopts::value(o.batch)->default_value("8"))
+      ("lr", "RMSprop learning rate", cxxopts::value(o.lr)->default_value("0.001"))
+      ("clip", "gradient-norm clip", cxxopts::value(o.clip)->default_value("10"))
+      ("val-k", "samples for the validation ADE", cxxopts::value(o.val_k)->default_value("20"))
+      ("max-windows", "use only the first N train and val windows (0: all)", cxxopts::value(o.max_windows)->default_value("0"))
+      ("resume", "continue the run in --out where it stopped")
+      ("h,help", "show this help");
+  AddModelFlags(opts, o.model);
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope train --set zara1 --epochs 40 --out runs/zara1-v1\n";
+    return 0;
+  }
+  ApplyModelFlags(args, o.model);
+  o.resume = args.count("resume") > 0;
+  std::string command = "modescope";
+  for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
+  o.command = command;
+  SetComputeThreads(1);
+  Train(o, [](const EpochReport& r) {
+    std::fprintf(stderr, "epoch %4d  mdn %8.4f  social %8.4f  |grad| %7.2f  val ADE %.3f FDE %.3f  %5.1fs  ETA %s%s\n",
+                 r.epoch, r.mdn, r.social, r.grad_norm, r.val_ade, r.val_fde, r.seconds,
+                 FormatDuration(r.eta_s).c_str(), r.best ? "  *best" : "");
+  });
+  return 0;
+}
+
+}  // namespace modescope

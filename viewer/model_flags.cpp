@@ -1,0 +1,54 @@
+#include "viewer/model_flags.h"
+
+#include <cstdio>
+
+namespace modescope {
+
+void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
+  auto s = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  opts.add_options("Model")
+      ("variant", "v1 (full), v3 (no social loss), v4 (attention, no modes), v5 (MSE, soft modes), lstm (no social term)",
+       cxxopts::value<std::string>()->default_value(d.variant))
+      ("modes", "G, number of interaction modes", cxxopts::value<int>()->default_value(std::to_string(d.modes)))
+      ("mode-dim", "R, feature size of each mode", cxxopts::value<int>()->default_value(std::to_string(d.mode_dim)))
+      ("hidden", "LSTM hidden size", cxxopts::value<int>()->default_value(std::to_string(d.hidden)))
+      ("components", "B, mixture components", cxxopts::value<int>()->default_value(std::to_string(d.components)))
+      ("tau", "Gumbel-softmax temperature", cxxopts::value<double>()->default_value(s(d.tau)))
+      ("eps2", "coding-rate distortion epsilon^2", cxxopts::value<double>()->default_value(s(d.eps2)))
+      ("lambda", "weight inside L_social", cxxopts::value<double>()->default_value(s(d.lambda)))
+      ("beta", "weight of L_social in L_all", cxxopts::value<double>()->default_value(s(d.beta)))
+      ("log-sigma-min", "floor of log sigma", cxxopts::value<double>()->default_value(s(d.log_sigma_min)))
+      ("neighborhood", "radius:METRES or all", cxxopts::value<std::string>()->default_value(d.neighborhood.ToString()));
+}
+
+void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
+  o.variant = a["variant"].as<std::string>();
+  o.modes = a["modes"].as<int>();
+  o.mode_dim = a["mode-dim"].as<int>();
+  o.embed = o.mode_dim;
+  o.hidden = a["hidden"].as<int>();
+  o.components = a["components"].as<int>();
+  o.tau = a["tau"].as<double>();
+  o.eps2 = a["eps2"].as<double>();
+  o.lambda = a["lambda"].as<double>();
+  o.beta = a["beta"].as<double>();
+  o.log_sigma_min = a["log-sigma-min"].as<double>();
+  o.neighborhood = NeighborhoodRule::Parse(a["neighborhood"].as<std::string>());
+  if (o.variant == "v3" || o.variant == "v5") o.beta = 0;  // ablations without the social loss
+  o.Check();
+}
+
+std::string FormatDuration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh %02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm %02lds", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", s);
+  return buf;
+}
+
+}  // namespace modescope
