@@ -3,5 +3,6 @@
 modescope_add_library(modescope_analysis
   audit.cpp
   audit_format.cpp
+  frame_modes.cpp
 )
 target_link_libraries(modescope_analysis PUBLIC modescope_model Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -1,7 +1,12 @@
 # renderer: OSMesa context, 2D primitives and text, charts, PNG and video sinks.
 # Knows no model and no LibTorch.
+find_file(MODESCOPE_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
 modescope_add_library(modescope_renderer
+  gl_context.cpp
+  canvas.cpp
+  camera.cpp
   image_sink.cpp
+  video_sink.cpp
 )
-target_link_libraries(modescope_renderer PUBLIC ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE)
-target_compile_definitions(modescope_renderer PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(modescope_renderer PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE)
+target_compile_definitions(modescope_renderer PRIVATE GL_GLEXT_PROTOTYPES MODESCOPE_FONT_PATH="${MODESCOPE_FONT}")

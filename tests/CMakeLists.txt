@@ -15,6 +15,16 @@ modescope_add_test(test_analysis
   SOURCES analysis/audit_test.cpp
   LIBS modescope_analysis)
 
+modescope_add_test(test_renderer
+  TAGS renderer
+  SOURCES renderer/canvas_test.cpp
+  LIBS modescope_renderer)
+
+modescope_add_test(test_viewer
+  TAGS viewer
+  SOURCES viewer/scene_view_test.cpp
+  LIBS modescope_viewer)
+
 modescope_add_test(test_cli
   TAGS cli assets
   SOURCES cli/cli_test.cpp cli/assets_test.cpp

@@ -7,6 +7,8 @@ modescope_add_library(modescope_viewer
   command_sample.cpp
   command_bench.cpp
   model_flags.cpp
+  scene_view.cpp
+  command_render.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,4 +1,7 @@
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <cstdio>
 #include <cxxopts.hpp>
@@ -9,7 +12,10 @@
 #include "model/scene.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "renderer/image_sink.h"
+#include "renderer/video_sink.h"
 #include "viewer/model_flags.h"
+#include "viewer/scene_view.h"
 
 namespace modescope {
 namespace {
@@ -34,11 +40,52 @@ std::vector<Window> FolderWindows(const std::string& folder, const WindowOptions
   return out;
 }
 
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Frames per second of the edges view of the zara1 test scene at 1280x720 (4x MSAA):
+// drawing and read-back only, with PNG encoding, and into an MP4.
+int BenchRender(const std::string& model_path, const ModelOptions& options, int repeats) {
+  const std::string data = AssetsDir() + "/data/eth_ucy/zara1/test/crowds_zara01.txt";
+  const Scene scene = LoadScene(data);
+  const Predictor p = model_path.empty() ? Predictor(options, 1) : Predictor::Load(model_path);
+  ViewOptions o;
+  o.view = "edges";
+  SceneViewer viewer(scene, p, o);
+  const auto busy = viewer.BusyFrames();
+  const int n = std::min<int>(100, static_cast<int>(busy.size()));
+  const std::string tmp = std::filesystem::temp_directory_path() / ("modescope-bench-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(tmp);
+  std::vector<double> draw, png, video;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = Clock::now();
+    for (int i = 0; i < n; ++i) viewer.Render(busy[i]);
+    draw.push_back(n / Since(t0));
+    t0 = Clock::now();
+    for (int i = 0; i < n; ++i) WriteImage(tmp + "/f.png", viewer.Render(busy[i]));
+    png.push_back(n / Since(t0));
+    t0 = Clock::now();
+    {
+      VideoSink sink(tmp + "/v.mp4", 10, o.width, o.height);
+      for (int i = 0; i < n; ++i) sink.Write(viewer.Render(busy[i]));
+      sink.Close();
+    }
+    video.push_back(n / Since(t0));
+  }
+  std::filesystem::remove_all(tmp);
+  std::printf("bench render: %d frames of %s, edges view, 1280x720, 4x MSAA, %d passes (median fps)\n", n,
+              scene.name.c_str(), repeats);
+  std::printf("  draw + read-back %.1f fps   + PNG %.1f fps   + MP4 (avc1) %.1f fps\n", Median(draw), Median(png),
+              Median(video));
+  std::printf("  whole scene (%zu frames) as MP4 ~ %.1f s\n", busy.size(), busy.size() / Median(video));
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
-                                           "or `bench sample` (K-sample rollouts of windows per second).");
+                                           "`bench sample` (K-sample rollouts of windows per second) or `bench render` (frames per second).");
   std::string what, folder, model_path;
   int repeats = 5, windows = 400, k = 20;
   ModelOptions model;
@@ -57,9 +104,11 @@ int RunBench(int argc, char** argv) {
     std::cout << opts.help() << "\nExamples: modescope bench train    modescope bench sample --k 20\n";
     return 0;
   }
-  CheckUser(what == "train" || what == "sample", "bench: expected `train` or `sample`, got \"" + what + "\"");
+  CheckUser(what == "train" || what == "sample" || what == "render",
+            "bench: expected `train`, `sample` or `render`, got \"" + what + "\"");
   ApplyModelFlags(args, model);
   SetComputeThreads(1);
+  if (what == "render") return BenchRender(model_path, model, repeats);
   if (folder.empty()) folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
   const auto ws = FolderWindows(folder, model.window, windows);
   CheckUser(!ws.empty(), folder + ": no windows");

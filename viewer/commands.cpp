@@ -10,7 +10,10 @@ const std::vector<Command>& Commands() {
       {"train", RunTrain, "train the interaction-mode model on an ETH/UCY set"},
       {"eval", RunEval, "ADE/FDE of a model or baseline, best-of-K in both conventions"},
       {"sample", RunSample, "sampled futures of the agents of one window, as JSON"},
-      {"bench", RunBench, "speed of training and sampling"},
+      {"render", RunRender, "a mode overlay, edges or trajectory fan at one frame, as PNG"},
+      {"video", RunVideo, "the view over a range of frames, as MP4 or AVI"},
+      {"sheet", RunSheet, "a contact sheet of views at several frames, as PNG"},
+      {"bench", RunBench, "speed of training, sampling and rendering"},
   };
   return table;
 }

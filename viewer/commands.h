@@ -22,6 +22,9 @@ int RunTrain(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunSample(int argc, char** argv);
 int RunBench(int argc, char** argv);
+int RunRender(int argc, char** argv);
+int RunVideo(int argc, char** argv);
+int RunSheet(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

@@ -1,5 +1,8 @@
 // modescope: learn, compute and show pedestrian interaction modes.
+#include <cctype>
 #include <cstring>
+#include <string>
+#include <vector>
 #include <cxxopts.hpp>
 #include <iostream>
 
@@ -16,6 +19,19 @@ void PrintUsage() {
   }
 }
 
+// cxxopts reads one-letter option names only as short options ("-k 20"); the
+// documented spelling is "--k 20", so one-letter long options are rewritten.
+std::vector<std::string> NormalizeArgs(int argc, char** argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  for (std::string& a : args) {
+    if (a.size() >= 3 && a[0] == '-' && a[1] == '-' && std::isalpha(static_cast<unsigned char>(a[2])) &&
+        (a.size() == 3 || a[3] == '=')) {
+      a = "-" + a.substr(2, 1) + (a.size() > 4 ? a.substr(4) : "");
+    }
+  }
+  return args;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -25,8 +41,11 @@ int main(int argc, char** argv) {
   }
   for (const auto& c : modescope::Commands()) {
     if (std::strcmp(argv[1], c.name) != 0) continue;
+    std::vector<std::string> args = NormalizeArgs(argc - 1, argv + 1);
+    std::vector<char*> ptrs;
+    for (std::string& a : args) ptrs.push_back(a.data());
     try {
-      return c.run(argc - 1, argv + 1);
+      return c.run(static_cast<int>(ptrs.size()), ptrs.data());
     } catch (const cxxopts::exceptions::exception& e) {
       std::cerr << "modescope " << c.name << ": " << e.what() << "\n";
       return 2;

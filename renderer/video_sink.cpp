@@ -1,0 +1,68 @@
+#include "renderer/video_sink.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <stdexcept>
+
+namespace modescope {
+
+namespace fs = std::filesystem;
+
+struct VideoSink::Impl {
+  cv::VideoWriter writer;
+  std::string path, tmp;
+  int width = 0, height = 0;
+  bool closed = false;
+};
+
+VideoSink::VideoSink(const std::string& path, double fps, int width, int height) : impl_(std::make_unique<Impl>()) {
+  const std::string ext = fs::path(path).extension().string();
+  int fourcc = 0;
+  if (ext == ".mp4") fourcc = cv::VideoWriter::fourcc('a', 'v', 'c', '1');
+  else if (ext == ".avi") fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  else throw std::runtime_error(path + ": expected a .mp4 or .avi video file name");
+  if (fps <= 0) throw std::runtime_error("--fps: expected a positive frame rate");
+  const fs::path p(path);
+  impl_->path = path;
+  impl_->tmp = (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + ext)).string();
+  impl_->width = width;
+  impl_->height = height;
+  if (!impl_->writer.open(impl_->tmp, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height))) {
+    throw std::runtime_error(path + ": cannot open video for writing");
+  }
+}
+
+VideoSink::~VideoSink() {
+  if (!impl_->closed) {
+    impl_->writer.release();
+    std::error_code ec;
+    fs::remove(impl_->tmp, ec);
+  }
+}
+
+void VideoSink::Write(const Image& frame) {
+  if (frame.width != impl_->width || frame.height != impl_->height) {
+    throw std::runtime_error(impl_->path + ": frame size differs from the video's");
+  }
+  cv::Mat rgba(frame.height, frame.width, CV_8UC4, const_cast<std::uint8_t*>(frame.rgba.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  impl_->writer.write(bgr);
+  ++frames_;
+}
+
+void VideoSink::Close() {
+  impl_->writer.release();
+  std::error_code ec;
+  fs::rename(impl_->tmp, impl_->path, ec);
+  impl_->closed = true;
+  if (ec) {
+    fs::remove(impl_->tmp, ec);
+    throw std::runtime_error(impl_->path + ": cannot write video");
+  }
+}
+
+}  // namespace modescope

@@ -1,0 +1,99 @@
+#include <catch2/catch.hpp>
+
+#include "analysis/frame_modes.h"
+#include "model/user_error.h"
+#include "viewer/scene_view.h"
+
+using namespace modescope;
+
+namespace {
+
+// Four pedestrians on straight lines for 30 steps: 1 and 2 approach head-on,
+// 3 walks beside 1, 4 is 8 m away (outside the 4 m radius of everyone).
+Scene SyntheticScene() {
+  std::string text;
+  for (int s = 0; s < 30; ++s) {
+    const std::string f = std::to_string(s * 10) + " ";
+    text += f + "1 " + std::to_string(0.4 * s) + " 5\n";
+    text += f + "2 " + std::to_string(14 - 0.4 * s) + " 5.5\n";
+    text += f + "3 " + std::to_string(0.4 * s) + " 6.2\n";
+    text += f + "4 " + std::to_string(0.4 * s) + " 14\n";
+  }
+  return ParseScene(text, "synthetic.txt");
+}
+
+bool Near(const std::uint8_t* p, const Color& c, int tol = 12) {
+  return std::abs(p[0] - c.r * 255) <= tol && std::abs(p[1] - c.g * 255) <= tol && std::abs(p[2] - c.b * 255) <= tol;
+}
+
+}  // namespace
+
+TEST_CASE("Mode overlay: agent red, neighbours in their edge's mode colour, others grey, background elsewhere", "[viewer]") {
+  const Scene scene = SyntheticScene();
+  const Predictor model(ModelOptions{}, 3);
+  ViewOptions o;
+  o.view = "modes";
+  o.agent = 1;
+  o.width = 640;
+  o.height = 480;
+  SceneViewer viewer(scene, model, o);
+  const int frame = 100;  // step 10: 1 at (4, 5), 2 at (10, 5.5): 6 m apart; 3 at (4, 6.2)
+  const Image img = viewer.Render(frame);
+  const FrameModes fm = ModesAtStep(model, scene, 10);
+  auto pixel = [&](int ped) {
+    const Eigen::Vector2f p = viewer.camera().ToPixel(fm.pos_m[fm.IndexOf(ped)].cast<float>());
+    return img.Pixel(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+  };
+  CHECK(Near(pixel(1), Color::Rgb(220, 30, 30)));
+  int neighbours = 0;
+  for (const EdgeMode& e : fm.edges) {
+    if (fm.ped_ids[e.agent] != 1) continue;
+    ++neighbours;
+    INFO("neighbour " << fm.ped_ids[e.neighbor] << " mode " << e.mode);
+    CHECK(Near(pixel(fm.ped_ids[e.neighbor]), ModeColor(e.mode)));
+  }
+  CHECK(neighbours == 1);  // only pedestrian 3 is within 4 m of 1
+  CHECK(Near(pixel(2), Color::Rgb(150, 150, 150)));
+  CHECK(Near(pixel(4), Color::Rgb(150, 150, 150)));
+  // An empty spot between grid lines shows the background.
+  const Eigen::Vector2f empty = viewer.camera().ToPixel({7.5f, 10.5f});
+  CHECK(Near(img.Pixel(static_cast<int>(empty.x()), static_cast<int>(empty.y())), Color::Rgb(250, 250, 248), 3));
+  // Title text: dark pixels inside the title bar.
+  int dark = 0;
+  for (int y = 0; y < 480 / 20; ++y)
+    for (int x = 0; x < 320; ++x) dark += img.Pixel(x, y)[0] < 100;
+  CHECK(dark > 30);
+}
+
+TEST_CASE("Fan: the same seed renders the same image, another seed another", "[viewer]") {
+  const Scene scene = SyntheticScene();
+  const Predictor model(ModelOptions{}, 3);
+  ViewOptions o;
+  o.view = "fan";
+  o.width = 320;
+  o.height = 240;
+  o.k = 5;
+  SceneViewer a(scene, model, o);
+  const Image first = a.Render(70);
+  CHECK(a.Render(70).rgba == first.rgba);
+  o.seed = 2;
+  SceneViewer b(scene, model, o);
+  CHECK(b.Render(70).rgba != first.rgba);
+}
+
+TEST_CASE("Views: no window, unknown agent, bad size and bad view give clear errors", "[viewer]") {
+  const Scene scene = SyntheticScene();
+  const Predictor model(ModelOptions{}, 3);
+  ViewOptions o;
+  o.view = "fan";
+  SceneViewer v(scene, model, o);
+  CHECK_THROWS_AS(v.Render(250), UserError);  // step 25: fewer than 12 future steps left
+  o.view = "modes";
+  o.agent = 99;
+  SceneViewer w(scene, model, o);
+  CHECK_THROWS_WITH(w.Render(100), Catch::Contains("--agent: pedestrian 99 is not present"));
+  ViewOptions bad;
+  CHECK_THROWS_WITH(bad.ParseSize("12x"), "--size: expected WIDTHxHEIGHT, got \"12x\"");
+  bad.view = "pie";
+  CHECK_THROWS_WITH(bad.Check(), Catch::Contains("--view"));
+}

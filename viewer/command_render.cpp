@@ -1,0 +1,181 @@
+// `render`, `video` and `sheet`: the scene views written as PNG, MP4/AVI or a contact sheet.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cxxopts.hpp>
+#include <iostream>
+#include <sstream>
+
+#include "model/user_error.h"
+#include "renderer/image_sink.h"
+#include "renderer/video_sink.h"
+#include "viewer/commands.h"
+#include "viewer/scene_view.h"
+
+namespace modescope {
+namespace {
+
+struct ViewArgs {
+  std::string data, model, out, agent = "all", size = "1280x720";
+  ViewOptions view;
+};
+
+void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view) {
+  opts.add_options()
+      ("data", "trajectory file", cxxopts::value(a.data))
+      ("model", "checkpoint", cxxopts::value(a.model))
+      ("agent", "pedestrian id, or all", cxxopts::value(a.agent)->default_value("all"))
+      ("view", "modes, edges, fan or both", cxxopts::value(a.view.view)->default_value(default_view))
+      ("k", "sampled futures in fans", cxxopts::value(a.view.k)->default_value("20"))
+      ("size", "WIDTHxHEIGHT in pixels", cxxopts::value(a.size)->default_value("1280x720"))
+      ("seed", "sampling seed", cxxopts::value(a.view.seed)->default_value("1"))
+      ("out", "output file", cxxopts::value(a.out))
+      ("h,help", "show this help");
+}
+
+// Checks and completes the view arguments; returns the loaded scene and model.
+std::pair<Scene, Predictor> Prepare(ViewArgs& a) {
+  CheckUser(!a.data.empty(), "--data FILE is required");
+  CheckUser(!a.model.empty(), "--model CKPT is required");
+  CheckUser(!a.out.empty(), "--out FILE is required");
+  a.view.ParseSize(a.size);
+  if (a.agent != "all") {
+    try {
+      size_t used = 0;
+      a.view.agent = std::stoi(a.agent, &used);
+      if (used != a.agent.size() || a.view.agent < 0) throw std::invalid_argument(a.agent);
+    } catch (const std::exception&) {
+      throw UserError("--agent: expected a pedestrian id or all, got \"" + a.agent + "\"");
+    }
+  }
+  a.view.Check();
+  SetComputeThreads(1);
+  return {LoadScene(a.data), Predictor::Load(a.model)};
+}
+
+// A progress bar on a terminal; on a log file, a line at every quarter.
+void ProgressBar(const char* what, int done, int total) {
+  if (!isatty(fileno(stderr))) {
+    if (done == total || (done * 4 / total) != ((done - 1) * 4 / total)) std::fprintf(stderr, "%s %d/%d\n", what, done, total);
+    return;
+  }
+  const int width = 30, filled = total > 0 ? width * done / total : width;
+  std::fprintf(stderr, "\r%s [%s%s] %d/%d", what, std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+               done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
+}  // namespace
+
+int RunRender(int argc, char** argv) {
+  cxxopts::Options opts("modescope render", "One view of a scene at a frame, as PNG: modes (paper Fig. 6: one agent's "
+                                            "edges by mode), edges (every agent's), fan (sampled futures) or both.");
+  ViewArgs a;
+  int frame = 0;
+  AddViewFlags(opts, a, "modes");
+  opts.add_options()("frame", "frame id (for fans: the last observed step)", cxxopts::value(frame));
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope render --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
+                 "--model assets/models/zara1-v1.pt --frame 800 --agent 12 --view both --out fig.png\n";
+    return 0;
+  }
+  CheckUser(args.count("frame") > 0, "--frame F is required");
+  auto [scene, model] = Prepare(a);
+  SceneViewer viewer(scene, model, a.view);
+  WriteImage(a.out, viewer.Render(frame));
+  std::cerr << "render: " << a.out << "\n";
+  return 0;
+}
+
+int RunVideo(int argc, char** argv) {
+  cxxopts::Options opts("modescope video", "The view at every step from --from to --to as MP4 (avc1) or AVI (MJPG).");
+  ViewArgs a;
+  int from = -1, to = -1;
+  double fps = 10;
+  AddViewFlags(opts, a, "edges");
+  opts.add_options()
+      ("from", "first frame id (default: the scene's first)", cxxopts::value(from))
+      ("to", "last frame id (default: the scene's last)", cxxopts::value(to))
+      ("fps", "frames per second of the video", cxxopts::value(fps)->default_value("10"));
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope video --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
+                 "--model assets/models/zara1-v1.pt --from 0 --to 2000 --out zara1.mp4\n";
+    return 0;
+  }
+  auto [scene, model] = Prepare(a);
+  SceneViewer viewer(scene, model, a.view);
+  std::vector<int> frames;
+  for (int f : viewer.BusyFrames()) {
+    if ((from < 0 || f >= from) && (to < 0 || f <= to)) frames.push_back(f);
+  }
+  CheckUser(!frames.empty(), "--from/--to: no frame with pedestrians in that range of " + scene.name);
+  VideoSink sink = [&]() {
+    try {
+      return VideoSink(a.out, fps, a.view.width, a.view.height);
+    } catch (const std::runtime_error& e) {
+      throw UserError(e.what());
+    }
+  }();
+  for (size_t i = 0; i < frames.size(); ++i) {
+    sink.Write(viewer.Render(frames[i], /*strict=*/false));
+    ProgressBar("video", static_cast<int>(i + 1), static_cast<int>(frames.size()));
+  }
+  sink.Close();
+  std::cerr << "video: " << frames.size() << " frames -> " << a.out << "\n";
+  return 0;
+}
+
+int RunSheet(int argc, char** argv) {
+  cxxopts::Options opts("modescope sheet", "A contact sheet: the view at N frames (or the given ones) in one PNG grid.");
+  ViewArgs a;
+  std::string frames_text;
+  int count = 6, cols = 3;
+  AddViewFlags(opts, a, "modes");
+  opts.add_options()
+      ("frames", "comma-separated frame ids (default: --count frames spread over the scene)", cxxopts::value(frames_text))
+      ("count", "number of frames when --frames is not given", cxxopts::value(count)->default_value("6"))
+      ("cols", "tiles per row", cxxopts::value(cols)->default_value("3"));
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope sheet --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
+                 "--model assets/models/zara1-v1.pt --view edges --count 6 --size 640x360 --out sheet.png\n";
+    return 0;
+  }
+  CheckUser(cols >= 1 && count >= 1, "--cols/--count: expected positive numbers");
+  auto [scene, model] = Prepare(a);
+  SceneViewer viewer(scene, model, a.view);
+  std::vector<int> frames;
+  if (!frames_text.empty()) {
+    std::stringstream ss(frames_text);
+    for (std::string item; std::getline(ss, item, ',');) {
+      try {
+        frames.push_back(std::stoi(item));
+      } catch (const std::exception&) {
+        throw UserError("--frames: expected comma-separated frame ids, got \"" + item + "\"");
+      }
+    }
+  } else {
+    const auto busy = viewer.BusyFrames();
+    for (int i = 0; i < count; ++i) frames.push_back(busy[(2 * i + 1) * busy.size() / (2 * count)]);
+  }
+  const int rows = (static_cast<int>(frames.size()) + cols - 1) / cols;
+  const int tw = a.view.width, th = a.view.height;
+  CheckUser(static_cast<long>(tw) * cols <= 3840 * 4 && static_cast<long>(th) * rows <= 2160 * 8,
+            "--size/--cols: the sheet would be too large");
+  Image sheet(tw * cols, th * rows);
+  std::fill(sheet.rgba.begin(), sheet.rgba.end(), 255);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const Image tile = viewer.Render(frames[i]);
+    const int x0 = static_cast<int>(i % cols) * tw, y0 = static_cast<int>(i / cols) * th;
+    for (int y = 0; y < th; ++y) std::copy_n(tile.Pixel(0, y), tw * 4, sheet.Pixel(x0, y0 + y));
+    ProgressBar("sheet", static_cast<int>(i + 1), static_cast<int>(frames.size()));
+  }
+  WriteImage(a.out, sheet);
+  std::cerr << "sheet: " << frames.size() << " tiles -> " << a.out << "\n";
+  return 0;
+}
+
+}  // namespace modescope
