@@ -29,7 +29,7 @@ struct ModelOptions {
   double eps2 = 0.5;             // coding-rate distortion epsilon^2
   double lambda = 1.0;           // weight inside L_social
   double beta = 0.1;             // weight of L_social in L_all
-  double log_sigma_min = -4.0;   // floor of log sigma (SPEC pitfall: sigma keeps shrinking)
+  double log_sigma_min = -2.5;   // floor of log sigma, 0.08 m (SPEC pitfall: sigma keeps shrinking)
   NeighborhoodRule neighborhood;
   WindowOptions window;
 

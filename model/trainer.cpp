@@ -47,6 +47,8 @@ void TrainOptions::Check() const {
   CheckUser(lr > 0, "--lr: expected a positive learning rate");
   CheckUser(clip > 0, "--clip: expected a positive gradient-norm bound");
   CheckUser(val_k >= 1, "--val-k: expected at least 1");
+  CheckUser(free_run_max >= 0 && free_run_max <= 1, "--free-run: expected a share in [0, 1]");
+  CheckUser(free_run_warmup >= 1, "--free-run-warmup: expected at least 1 epoch");
   model.Check();
 }
 
@@ -92,13 +94,15 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     std::mt19937_64 rng(o.seed * 1000003ull + epoch);  // per-epoch stream: resume replays it exactly
     std::shuffle(order.begin(), order.end(), rng);
     auto gen = internal::MakeGenerator(o.seed * 7919ull + epoch);
+    const double free_share = o.free_run_max * std::min(1.0, (epoch - 1.0) / o.free_run_warmup);
+    std::uniform_real_distribution<double> coin(0.0, 1.0);
     double sum_mdn = 0, sum_social = 0, sum_norm = 0;
     int batches = 0;
     for (size_t i = 0; i < order.size(); i += o.batch) {
       std::vector<const Window*> chunk;
       for (size_t j = i; j < std::min(order.size(), i + o.batch); ++j) chunk.push_back(&train[order[j]]);
       internal::Batch b = internal::MakeBatch(chunk);
-      auto out = net->ForwardTeacher(b, gen);
+      auto out = net->ForwardTeacher(b, gen, /*free_run=*/coin(rng) < free_share);
       // Step 9: L_all = L_mdn + beta * L_social.
       auto loss = out.mdn + o.model.beta * out.social;
       optimizer.zero_grad();

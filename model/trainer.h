@@ -18,6 +18,10 @@ struct TrainOptions {
   double clip = 10.0;           // gradient-norm clip
   int val_k = 20;               // samples for the model-selection ADE
   uint64_t val_seed = 12345;    // fixed, so epochs are compared on the same draws
+  // Scheduled sampling: the share of batches that run free (feed back their own
+  // predictions) ramps linearly from 0 to free_run_max over free_run_warmup epochs.
+  double free_run_max = 0.0;  // off by default: measured to hurt best-of-20 (docs/MODEL.md)
+  int free_run_warmup = 10;
   long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
   bool resume = false;
   std::string command;          // stored in checkpoints

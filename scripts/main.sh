@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: builds modescope and runs it on the shipped data (and model,
-# once shipped), writing everything into out/ (or the folder given as $1).
+# The main job: builds modescope and runs it on the shipped data and model,
+# writing everything into out/ (or the folder given as $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out}"
@@ -8,7 +8,24 @@ out="${1:-out}"
 export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 mkdir -p "$out"
 ms=build/viewer/modescope
+model=assets/models/zara1-v1.pt
+zara1=assets/data/eth_ucy/zara1/test/crowds_zara01.txt
+
+echo "main: audit of the shipped ETH/UCY tree"
 $ms audit assets/data/eth_ucy --out "$out/audit.md"
 $ms audit assets/data/eth_ucy --format json --out "$out/audit.json"
+
+echo "main: accuracy of $model on zara1/test, and the baselines"
+$ms eval --model "$model" --set zara1 --k 20 --out "$out/eval-zara1.json"
+$ms eval --baseline cv --all --out "$out/eval-cv.json" >/dev/null
+$ms eval --baseline kalman --all --out "$out/eval-kalman.json" >/dev/null
+
+echo "main: figures and a video of zara1"
+$ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view modes --out "$out/modes-zara1-f800.png"
+$ms render --data "$zara1" --model "$model" --frame 800 --view both --out "$out/fan-zara1-f800.png"
+$ms sheet --data "$zara1" --model "$model" --view edges --count 6 --size 640x360 --out "$out/sheet-zara1.png"
+$ms video --data "$zara1" --model "$model" --view edges --from 0 --to 2000 --out "$out/edges-zara1.mp4"
+$ms sample --model "$model" --data "$zara1" --frame 800 --k 20 --out "$out/sample-zara1-f800.json"
+
 echo "main: outputs are in $out/"
 ls -1 "$out"

@@ -27,6 +27,6 @@ modescope_add_test(test_viewer
 
 modescope_add_test(test_cli
   TAGS cli assets
-  SOURCES cli/cli_test.cpp cli/assets_test.cpp
-  LIBS modescope_model)
+  SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp
+  LIBS modescope_model modescope_renderer)
 add_dependencies(test_cli modescope)

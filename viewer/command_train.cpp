@@ -26,6 +26,9 @@ int RunTrain(int argc, char** argv) {
       ("clip", "gradient-norm clip", cxxopts::value(o.clip)->default_value("10"))
       ("val-k", "samples for the validation ADE", cxxopts::value(o.val_k)->default_value("20"))
       ("max-windows", "use only the first N train and val windows (0: all)", cxxopts::value(o.max_windows)->default_value("0"))
+      ("free-run", "largest share of batches trained on their own rollouts (scheduled sampling)",
+       cxxopts::value(o.free_run_max)->default_value("0"))
+      ("free-run-warmup", "epochs over which that share ramps up from 0", cxxopts::value(o.free_run_warmup)->default_value("10"))
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
   AddModelFlags(opts, o.model);

@@ -68,63 +68,79 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
   return out;
 }
 
-TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen) {
+TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run) {
   const int64_t n = b.NumAgents(), obs = o_.window.obs_steps, steps = o_.window.Steps();
-  const int64_t inputs = steps - 1;  // the last step is only a target
-  auto pos_in = b.pos.narrow(1, 0, inputs);
-  auto off_in = b.offset.narrow(1, 0, inputs);
   TeacherOutput out;
   out.social = torch::zeros({});
-  torch::Tensor eta;
-  if (o_.UsesEdges()) {
-    // Teacher forcing: every input step is known, so all edges are built at once.
-    Edges edges = EdgesOverSteps(pos_in, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
-    auto features = EdgeFeatures(edges, pos_in, off_in);
-    auto rows = edges.agent * inputs + edges.step;
-    SocialOutput s = Social(features, rows, n * inputs, /*training=*/true, ModePick::kArgmax, gen);
-    eta = s.eta.view({n, inputs, -1});
-    if (o_.UsesSocialLoss()) {
-      // Step 5: L_social = -lambda * sum_t (R - R_c) over the steps that predict the future.
-      // Edges come sorted by step, so one split gives each step's rows (a single cat backward,
-      // where per-step index_select would zero-fill the whole gradient every step).
-      auto z = s.slice * torch::rsqrt((s.slice * s.slice).sum(1, /*keepdim=*/true) + 1e-12);
-      auto counts = torch::bincount(edges.step, {}, inputs).to(torch::kCPU);
-      std::vector<int64_t> sizes(counts.data_ptr<int64_t>(), counts.data_ptr<int64_t>() + inputs);
-      auto z_t = z.split_with_sizes(sizes, 0);
-      auto pi_t = s.chosen.split_with_sizes(sizes, 0);
-      int counted = 0;
-      auto sum = torch::zeros({});
-      for (int64_t t = obs - 1; t < inputs; ++t) {
-        if (sizes[t] < 2) continue;
-        sum = sum + RateReduction(z_t[t], pi_t[t], o_.eps2);
-        ++counted;
-      }
-      if (counted > 0) out.social = -o_.lambda * sum / counted;
-    }
-  }
   auto h = torch::zeros({n, o_.hidden});
   auto c = torch::zeros({n, o_.hidden});
-  std::vector<torch::Tensor> raw;
-  // unbind once: a select per step would zero-fill the whole eta gradient every step.
-  std::vector<torch::Tensor> eta_t = eta.defined() ? eta.unbind(1) : std::vector<torch::Tensor>{};
-  const auto off_t = off_in.unbind(1);
-  for (int64_t t = 0; t < inputs; ++t) {
+  auto lstm_step = [&](const torch::Tensor& offset, const torch::Tensor& eta) {
     // Step 7: f_i = ReLU(FC(2 -> 128)(u, v)); h_i = LSTM(f_i + eta_i, h_i).
-    auto f = torch::relu(offset_embed_(off_t[t]));
-    if (!eta_t.empty()) f = f + eta_t[t];
+    auto f = torch::relu(offset_embed_(offset));
+    if (eta.defined()) f = f + eta;
     auto hc = lstm_(f, std::make_tuple(h, c));
     h = std::get<0>(hc);
     c = std::get<1>(hc);
-    if (t >= obs - 1) raw.push_back(head_(h));
+  };
+
+  // Observed steps before the last: every input is known, so their edges are built at once.
+  const int64_t early = obs - 1;
+  {
+    auto pos_in = b.pos.narrow(1, 0, early);
+    auto off_in = b.offset.narrow(1, 0, early);
+    std::vector<torch::Tensor> eta_t;
+    if (o_.UsesEdges() && early > 0) {
+      Edges edges = EdgesOverSteps(pos_in, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
+      auto rows = edges.agent * early + edges.step;
+      SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in), rows, n * early, /*training=*/true,
+                              ModePick::kArgmax, gen);
+      eta_t = s.eta.view({n, early, -1}).unbind(1);  // one unbind: per-step selects would zero-fill gradients
+    }
+    const auto off_t = off_in.unbind(1);
+    for (int64_t t = 0; t < early; ++t) lstm_step(off_t[t], eta_t.empty() ? torch::Tensor() : eta_t[t]);
   }
-  auto mixture = SplitMixture(torch::stack(raw, 1), o_.components, o_.log_sigma_min);
-  auto target = b.offset.narrow(1, obs, steps - obs);
-  if (o_.MseLoss()) {
-    out.mdn = (MixtureMean(mixture) - target).pow(2).sum(-1).mean();
-  } else {
-    // Step 8: L_mdn, averaged over agents and predicted steps (docs/MODEL.md).
-    out.mdn = MixtureNll(mixture, target).mean();
+
+  // From the last observed step on, step by step: each step's edges come from the
+  // positions fed in, which in a free-running pass are the model's own predictions.
+  auto pos = b.pos.select(1, early);
+  auto offset = b.offset.select(1, early);
+  std::vector<torch::Tensor> losses;
+  auto social_sum = torch::zeros({});
+  int counted = 0;
+  for (int64_t t = early; t < steps - 1; ++t) {
+    torch::Tensor eta;
+    if (o_.UsesEdges()) {
+      Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
+      if (edges.agent.size(0) > 0) {
+        SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true,
+                                ModePick::kArgmax, gen);
+        eta = s.eta;
+        // Step 5: the coding-rate reduction of this step's edge features (L2-normalised).
+        if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
+          auto z = s.slice * torch::rsqrt((s.slice * s.slice).sum(1, /*keepdim=*/true) + 1e-12);
+          social_sum = social_sum + RateReduction(z, s.chosen, o_.eps2);
+          ++counted;
+        }
+      }
+    }
+    lstm_step(offset, eta);
+    auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
+    // The target is the offset that reaches the true next position from where the agent is now;
+    // under teacher forcing that is the true offset, when free-running it corrects the drift.
+    auto target = b.pos.select(1, t + 1) - pos;
+    // Step 8: L_mdn (or MSE for V5), averaged over agents and predicted steps (docs/MODEL.md).
+    losses.push_back(o_.MseLoss() ? (MixtureMean(mixture) - target).pow(2).sum(-1) : MixtureNll(mixture, target));
+    if (free_run) {
+      torch::NoGradGuard no_grad;
+      offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
+      pos = pos + offset;
+    } else {
+      offset = b.offset.select(1, t + 1);
+      pos = b.pos.select(1, t + 1);
+    }
   }
+  out.mdn = torch::stack(losses, 1).mean();
+  if (counted > 0) out.social = -o_.lambda * social_sum / counted;
   return out;
 }
 

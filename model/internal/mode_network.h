@@ -35,8 +35,10 @@ class ModeNetworkImpl : public torch::nn::Module {
   SocialOutput Social(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows, bool training,
                       ModePick pick, at::Generator& gen);
 
-  // Teacher-forced pass over whole windows with the training losses.
-  TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen);
+  // Training pass over whole windows with the losses. Teacher-forced, or with
+  // free_run the prediction steps feed back the model's own most likely offsets
+  // (scheduled sampling against the K = 1 drift; SPEC.md pitfalls).
+  TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run = false);
 
   // Encodes the observed steps; returns the LSTM state after the last one.
   std::pair<torch::Tensor, torch::Tensor> Encode(const Batch& b, ModePick pick, at::Generator& gen);

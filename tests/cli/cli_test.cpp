@@ -1,6 +1,4 @@
 // End-to-end runs of the `modescope` binary: exit codes, one-line errors, outputs.
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -8,38 +6,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/cli/run_modescope.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
 
-namespace {
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `modescope ARGS` with stdout and stderr captured in `dir`.
-Run Modescope(const std::string& args, const test::TempDir& dir) {
-  const std::string out = dir.Path("stdout.txt"), err = dir.Path("stderr.txt");
-  const std::string cmd = std::string(MODESCOPE_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-size_t Lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
-
-}  // namespace
 
 TEST_CASE("CLI: help lists the commands; unknown command fails", "[cli]") {
   test::TempDir dir;

@@ -1,0 +1,91 @@
+// End-to-end runs of train, eval, sample, render and video on tiny inputs.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "renderer/image_sink.h"
+#include "tests/cli/run_modescope.h"
+#include "tests/test_util.h"
+
+using namespace modescope;
+
+namespace {
+
+std::string ZaraTest() { return test::EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
+
+}  // namespace
+
+TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[cli]") {
+  test::TempDir dir;
+  const std::string run = dir.Path("run");
+  // Two epochs on 16 windows, then resume to a third.
+  Run r = Modescope("train --set zara1 --epochs 2 --max-windows 16 --val-k 2 --out " + run, dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("epoch    2") != std::string::npos);
+  CHECK(std::filesystem::exists(run + "/best.pt"));
+  r = Modescope("train --set zara1 --epochs 3 --max-windows 16 --val-k 2 --resume --out " + run, dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("epoch    3") != std::string::npos);
+  CHECK(r.err.find("epoch    1") == std::string::npos);  // resumed, not restarted
+  std::ifstream log(run + "/train.log");
+  int lines = 0;
+  for (std::string line; std::getline(log, line);) ++lines;
+  CHECK(lines == 4);  // header + three epochs
+
+  const std::string model = run + "/last.pt";
+  r = Modescope("eval --model " + model + " --set zara1 --k 3 --json", dir);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["sets"][0]["windows"] == 602);
+  CHECK(j["sets"][0]["agents"] == 2253);
+  CHECK(j["sets"][0]["ade_per_pedestrian"].get<double>() <= j["sets"][0]["ade_joint"].get<double>() + 1e-9);
+
+  r = Modescope("sample --model " + model + " --data " + ZaraTest() + " --frame 800 --k 4", dir);
+  REQUIRE(r.code == 0);
+  const auto s = nlohmann::json::parse(r.out);
+  REQUIRE(s["agents"].size() == 5);  // pedestrians 8, 16, 17, 18, 19 are present 730..920
+  CHECK(s["agents"][0]["samples"].size() == 4);
+  CHECK(s["agents"][0]["samples"][0].size() == 12);
+  CHECK(s["agents"][0]["past"].size() == 8);
+  CHECK(Modescope("sample --model " + model + " --data " + ZaraTest() + " --frame 800 --k 4", dir).out == r.out);
+
+  const std::string png = dir.Path("fig.png");
+  r = Modescope("render --data " + ZaraTest() + " --model " + model + " --frame 800 --agent 17 --view both --size 640x360 --out " + png, dir);
+  REQUIRE(r.code == 0);
+  const Image img = ReadImage(png);
+  CHECK(img.width == 640);
+  CHECK(img.height == 360);
+
+  const std::string mp4 = dir.Path("clip.mp4");
+  r = Modescope("video --data " + ZaraTest() + " --model " + model + " --from 800 --to 1000 --size 320x240 --out " + mp4, dir);
+  REQUIRE(r.code == 0);
+  cv::VideoCapture cap(mp4);
+  REQUIRE(cap.isOpened());
+  CHECK(cap.get(cv::CAP_PROP_FRAME_COUNT) == 21);
+}
+
+TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]") {
+  test::TempDir dir;
+  const std::string out = dir.Path("x.png");
+  test::WriteText(dir.Path("bogus.pt"), "not a model");
+  const std::vector<std::string> bad = {
+      "eval --model " + dir.Path("missing.pt") + " --set zara1",
+      "eval --model " + dir.Path("bogus.pt") + " --set zara1",
+      "eval --baseline cv --set atlantis",
+      "eval --baseline magic --set zara1",
+      "train --set zara1 --variant v9 --out " + dir.Path("run"),
+      "train --set atlantis --out " + dir.Path("run"),
+      "render --data " + ZaraTest() + " --model " + dir.Path("bogus.pt") + " --frame 800 --out " + out,
+      "sample --model " + dir.Path("missing.pt") + " --data " + ZaraTest() + " --frame 800",
+  };
+  for (const std::string& args : bad) {
+    INFO(args);
+    Run r = Modescope(args, dir);
+    CHECK(r.code != 0);
+    CHECK(Lines(r.err) == 1);
+    CHECK(!std::filesystem::exists(out));
+  }
+  CHECK(!std::filesystem::exists(dir.Path("run/last.pt")));
+}
