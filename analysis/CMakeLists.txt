@@ -4,5 +4,8 @@ modescope_add_library(modescope_analysis
   audit.cpp
   audit_format.cpp
   frame_modes.cpp
+  relation.cpp
+  mode_table.cpp
+  mode_stats.cpp
 )
 target_link_libraries(modescope_analysis PUBLIC modescope_model Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

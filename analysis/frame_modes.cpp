@@ -9,7 +9,7 @@ int FrameModes::IndexOf(int ped_id) const {
   return it != ped_ids.end() && *it == ped_id ? static_cast<int>(it - ped_ids.begin()) : -1;
 }
 
-FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step) {
+FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const NeighborhoodRule* rule) {
   FrameModes f;
   f.step = step;
   f.frame = scene.FrameOfStep(step);
@@ -20,7 +20,7 @@ FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step) {
     f.pos_m.push_back(t.pos_m[p.index]);
     f.offset_m.push_back(t.offset_m[p.index]);
   }
-  f.edges = model.EdgeModes(f.pos_m, f.offset_m);
+  f.edges = model.EdgeModes(f.pos_m, f.offset_m, rule);
   return f;
 }
 

@@ -20,6 +20,7 @@ struct FrameModes {
   int IndexOf(int ped_id) const;
 };
 
-FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step);
+// `rule` overrides the model's neighbourhood rule when given.
+FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const NeighborhoodRule* rule = nullptr);
 
 }  // namespace modescope

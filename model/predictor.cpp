@@ -105,7 +105,8 @@ Predictor Predictor::Load(const std::string& path) {
 }
 
 std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
-                                           const std::vector<Eigen::Vector2d>& offset_m) const {
+                                           const std::vector<Eigen::Vector2d>& offset_m,
+                                           const NeighborhoodRule* rule) const {
   CheckUser(pos_m.size() == offset_m.size(), "EdgeModes: positions and offsets differ in count");
   std::vector<EdgeMode> result;
   const ModelOptions& o = impl_->options;
@@ -123,7 +124,7 @@ std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& p
   internal::Batch all;
   all.first_agent = {0, static_cast<int>(n)};
   internal::MakePairs(all);
-  auto edges = internal::EdgesOverSteps(pos, all.pair_i, all.pair_j, torch::Tensor(), o.neighborhood);
+  auto edges = internal::EdgesOverSteps(pos, all.pair_i, all.pair_j, torch::Tensor(), rule ? *rule : o.neighborhood);
   const int64_t e = edges.agent.size(0);
   if (e == 0) return result;
   auto gen = internal::MakeGenerator(0);

@@ -64,8 +64,10 @@ class Predictor {
   // Mode distribution of every edge of the neighbourhood rule among the given
   // agents at one step: positions and offsets (displacement since the
   // previous step) in metres. Deterministic.
+  // `rule` overrides the model's own neighbourhood rule when given.
   std::vector<EdgeMode> EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
-                                  const std::vector<Eigen::Vector2d>& offset_m) const;
+                                  const std::vector<Eigen::Vector2d>& offset_m,
+                                  const NeighborhoodRule* rule = nullptr) const;
 
   // K joint futures of each window (observation part used), plus the K = 1
   // rollout; the same seed gives the same samples.

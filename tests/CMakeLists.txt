@@ -11,8 +11,8 @@ modescope_add_test(test_model
 target_precompile_headers(test_model REUSE_FROM modescope_model)
 
 modescope_add_test(test_analysis
-  TAGS audit
-  SOURCES analysis/audit_test.cpp
+  TAGS audit analysis
+  SOURCES analysis/audit_test.cpp analysis/relation_test.cpp
   LIBS modescope_analysis)
 
 modescope_add_test(test_renderer

@@ -9,6 +9,7 @@ modescope_add_library(modescope_viewer
   model_flags.cpp
   scene_view.cpp
   command_render.cpp
+  command_modes.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

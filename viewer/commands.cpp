@@ -13,6 +13,8 @@ const std::vector<Command>& Commands() {
       {"render", RunRender, "a mode overlay, edges or trajectory fan at one frame, as PNG"},
       {"video", RunVideo, "the view over a range of frames, as MP4 or AVI"},
       {"sheet", RunSheet, "a contact sheet of views at several frames, as PNG"},
+      {"modes", RunModes, "per-edge modes and relation indicators for every step, as CSV or JSON lines"},
+      {"stats", RunStats, "mode distribution per scenario, mode labels, transitions, per-frame shares"},
       {"bench", RunBench, "speed of training, sampling and rendering"},
   };
   return table;

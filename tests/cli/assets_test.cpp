@@ -14,3 +14,31 @@ TEST_CASE("Assets: the ETH/UCY copy has 82 files and every SHA256 checks", "[ass
   CHECK(std::system(cmd.c_str()) == 0);
   CHECK(std::filesystem::exists(test::EthUcyDir() + "/README.md"));
 }
+
+#include "model/evaluate.h"
+#include "model/predictor.h"
+
+TEST_CASE("Assets: every shipped checkpoint loads and predicts its own test split", "[assets]") {
+  const std::string models = std::string(MODESCOPE_ASSETS_DIR) + "/models";
+  int found = 0;
+  for (const char* set : {"eth", "hotel", "univ", "zara1", "zara2"}) {
+    const std::string path = models + "/" + set + "-v1.pt";
+    if (!std::filesystem::exists(path)) continue;
+    ++found;
+    INFO(path);
+    const Predictor model = Predictor::Load(path);
+    CHECK(model.Info().train_set == set);
+    CHECK(model.Options().variant == "v1");
+    std::vector<Window> windows;
+    for (const Scene& s : LoadScenes(test::EthUcyDir() + "/" + set + "/test")) {
+      for (Window& w : BuildWindows(s, model.Options().window)) windows.push_back(std::move(w));
+    }
+    windows.resize(std::min<size_t>(windows.size(), 16));
+    const Metrics m = Evaluate(model, windows, 20, 1);
+    // A trained model beats standing still by far: best-of-20 ADE well under 1 m on these sets.
+    CHECK(m.ade_ped > 0.0);
+    CHECK(m.ade_ped < 1.0);
+    CHECK(m.fde_ped >= m.ade_ped * 0.5);
+  }
+  CHECK(found >= 1);  // zara1-v1.pt ships with the renderer and the main job
+}

@@ -1,0 +1,64 @@
+#pragma once
+// Statistics of a modes table: the mode distribution within each scenario
+// (paper Fig. 5), mode labels derived from it, mode transitions between
+// consecutive steps and what changes with them (paper Fig. 7), and the share
+// of each mode per frame.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/mode_table.h"
+
+namespace modescope {
+
+// What changes on the edges whose mode goes a -> b between consecutive steps.
+struct ModeShift {
+  long n = 0;
+  double d_distance_m = 0, d_rel_speed_mps = 0;    // mean change
+  long direction_changed = 0, position_changed = 0;
+  std::array<std::array<long, 4>, 4> direction{};  // [before][after] counts
+  std::array<std::array<long, 4>, 4> position{};
+};
+
+struct ModeStats {
+  int modes = 0;
+  long edges = 0;
+  std::vector<std::array<long, 5>> scenario;   // [mode][A, B, C, D, none] counts
+  std::vector<std::string> labels;             // per mode: aggressive, mild, none
+  std::vector<std::vector<long>> transitions;  // [from][to] counts of consecutive steps
+  std::vector<std::vector<ModeShift>> shifts;  // [from][to], from != to
+  std::vector<std::pair<int, std::vector<long>>> timeline;  // (frame, count per mode), per scene in order
+  std::vector<std::string> timeline_scene;
+};
+
+class ModeStatsBuilder {
+ public:
+  explicit ModeStatsBuilder(int modes);
+  // Rows must come scene by scene, steps in order (as ForEachModeRow gives them).
+  void Add(const ModeRow& row);
+  ModeStats Finish();
+
+ private:
+  struct Last {
+    int step;
+    int mode;
+    Relation rel;
+  };
+  ModeStats s_;
+  std::string scene_;
+  int step_ = -1;
+  std::map<std::pair<int, int>, Last> last_;  // (agent, neighbour) -> previous step
+  std::map<std::pair<int, int>, Last> current_;
+};
+
+// Names the modes from the scenario table: the mode with the largest lift in A
+// (P(mode | A) / P(mode)) is "aggressive", of the rest the largest lift in B is
+// "mild", the others "none". Every mode gets a label.
+std::vector<std::string> LabelModes(const std::vector<std::array<long, 5>>& scenario);
+
+// Writes scenario_modes.csv, transitions.csv, shifts.csv, timeline.csv and the
+// readable stats.md (all atomically) into `dir`.
+void WriteModeStats(const ModeStats& s, const std::string& dir);
+
+}  // namespace modescope

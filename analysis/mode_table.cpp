@@ -1,0 +1,100 @@
+#include "analysis/mode_table.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/frame_modes.h"
+#include "model/user_error.h"
+
+namespace modescope {
+
+void ForEachModeRow(const Predictor& model, const Scene& scene, const NeighborhoodRule* rule,
+                    const RelationOptions& relation, const std::function<void(const ModeRow&)>& row) {
+  ModeRow r;
+  r.scene = scene.name;
+  for (int step = 0; step < scene.num_steps; ++step) {
+    if (scene.present[step].size() < 2) continue;
+    const FrameModes fm = ModesAtStep(model, scene, step, rule);
+    r.frame = fm.frame;
+    r.step = step;
+    for (const EdgeMode& e : fm.edges) {
+      r.agent = fm.ped_ids[e.agent];
+      r.neighbor = fm.ped_ids[e.neighbor];
+      r.probs = e.probs;
+      r.mode = e.mode;
+      r.rel = Relate(fm.pos_m[e.agent], fm.offset_m[e.agent], fm.pos_m[e.neighbor], fm.offset_m[e.neighbor],
+                     scene.options.step_s, relation);
+      row(r);
+    }
+  }
+}
+
+std::string ModeCsvHeader(int modes) {
+  std::string h = "scene,frame,agent,neighbor";
+  for (int g = 1; g <= modes; ++g) h += ",p" + std::to_string(g);
+  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario\n";
+}
+
+std::string ToCsv(const ModeRow& r) {
+  char buf[64];
+  std::string s = r.scene + "," + std::to_string(r.frame) + "," + std::to_string(r.agent) + "," + std::to_string(r.neighbor);
+  for (float p : r.probs) {
+    std::snprintf(buf, sizeof buf, ",%.5f", p);
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, ",%d,%.4f,%.4f,", r.mode + 1, r.rel.distance_m, r.rel.rel_speed_mps);
+  s += buf;
+  s += std::string(Name(r.rel.direction)) + "," + Name(r.rel.position) + "," +
+       (r.rel.approaching ? "approaching" : "receding") + "," + Name(r.rel.scenario) + "\n";
+  return s;
+}
+
+std::string ToJsonLine(const ModeRow& r) {
+  std::ostringstream o;
+  o << "{\"scene\":\"" << r.scene << "\",\"frame\":" << r.frame << ",\"agent\":" << r.agent
+    << ",\"neighbor\":" << r.neighbor << ",\"probs\":[";
+  for (size_t g = 0; g < r.probs.size(); ++g) o << (g ? "," : "") << r.probs[g];
+  o << "],\"mode\":" << r.mode + 1 << ",\"distance_m\":" << r.rel.distance_m << ",\"rel_speed_mps\":" << r.rel.rel_speed_mps
+    << ",\"direction\":\"" << Name(r.rel.direction) << "\",\"position\":\"" << Name(r.rel.position)
+    << "\",\"approach\":\"" << (r.rel.approaching ? "approaching" : "receding") << "\",\"scenario\":\""
+    << Name(r.rel.scenario) << "\"}\n";
+  return o.str();
+}
+
+ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
+  const size_t expected = 4 + modes + 7;
+  CheckUser(f.size() == expected, where + ": expected " + std::to_string(expected) + " columns, found " +
+                                      std::to_string(f.size()));
+  ModeRow r;
+  try {
+    r.scene = f[0];
+    r.frame = std::stoi(f[1]);
+    r.agent = std::stoi(f[2]);
+    r.neighbor = std::stoi(f[3]);
+    for (int g = 0; g < modes; ++g) r.probs.push_back(std::stof(f[4 + g]));
+    r.mode = std::stoi(f[4 + modes]) - 1;
+    r.rel.distance_m = std::stod(f[5 + modes]);
+    r.rel.rel_speed_mps = std::stod(f[6 + modes]);
+  } catch (const std::exception&) {
+    throw UserError(where + ": expected numbers in the frame, id, probability and distance columns");
+  }
+  CheckUser(r.mode >= 0 && r.mode < modes, where + ": mode out of range");
+  auto pick = [&](const std::string& v, std::initializer_list<const char*> names, const char* what) {
+    int k = 0;
+    for (const char* n : names) {
+      if (v == n) return k;
+      ++k;
+    }
+    throw UserError(where + ": unknown " + std::string(what) + " \"" + v + "\"");
+  };
+  r.rel.direction = static_cast<Direction>(pick(f[7 + modes], {"same", "opposite", "crossing", "standing"}, "direction"));
+  r.rel.position = static_cast<Position>(pick(f[8 + modes], {"front", "back", "side", "unknown"}, "position"));
+  r.rel.approaching = pick(f[9 + modes], {"receding", "approaching"}, "approach") == 1;
+  r.rel.scenario = static_cast<Scenario>(pick(f[10 + modes], {"A", "B", "C", "D", "none"}, "scenario"));
+  return r;
+}
+
+}  // namespace modescope

@@ -1,0 +1,36 @@
+#pragma once
+// The per-edge modes table: one row per (step, agent, neighbour) of a scene,
+// with the mode distribution and the relation indicators.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/relation.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+
+namespace modescope {
+
+struct ModeRow {
+  std::string scene;
+  int frame = 0;
+  int step = 0;
+  int agent = 0;     // pedestrian ids
+  int neighbor = 0;
+  std::vector<float> probs;
+  int mode = 0;      // 0-based; written 1-based
+  Relation rel;
+};
+
+// Calls `row` for every edge of every step of `scene`, steps in order.
+void ForEachModeRow(const Predictor& model, const Scene& scene, const NeighborhoodRule* rule,
+                    const RelationOptions& relation, const std::function<void(const ModeRow&)>& row);
+
+std::string ModeCsvHeader(int modes);
+std::string ToCsv(const ModeRow& r);
+std::string ToJsonLine(const ModeRow& r);
+
+// Parses a line of our own CSV (after the header); throws UserError naming file and line.
+ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where);
+
+}  // namespace modescope

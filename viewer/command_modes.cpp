@@ -1,0 +1,159 @@
+// `modes` (the per-edge modes table) and `stats` (what the modes mean and when they shift).
+#include <unistd.h>
+
+#include <cstdio>
+#include <cxxopts.hpp>
+#include <fstream>
+#include <iostream>
+
+#include "analysis/mode_stats.h"
+#include "analysis/mode_table.h"
+#include "model/atomic_file.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+
+namespace modescope {
+namespace {
+
+void AddRelationFlags(cxxopts::Options& opts, RelationOptions& r) {
+  opts.add_options("Relations")
+      ("close-m", "closer than this is close (scenarios A, B)", cxxopts::value(r.close_m)->default_value("2"))
+      ("same-deg", "headings within this are the same direction; bearings within it are in front",
+       cxxopts::value(r.same_deg)->default_value("45"))
+      ("opposite-deg", "headings beyond this are opposite; bearings beyond it are behind",
+       cxxopts::value(r.opposite_deg)->default_value("135"))
+      ("standing-mps", "slower than this is standing", cxxopts::value(r.standing_mps)->default_value("0.1"));
+}
+
+// Streams every edge of every scene under `data` to `row`, with a progress line per scene.
+void StreamModes(const std::string& data, const std::string& model_path, const std::string& neighborhood,
+                 const RelationOptions& rel, int* modes, const std::function<void(const ModeRow&)>& row) {
+  SetComputeThreads(1);
+  const Predictor model = Predictor::Load(model_path);
+  *modes = model.Options().modes;
+  NeighborhoodRule rule = model.Options().neighborhood;
+  if (!neighborhood.empty()) rule = NeighborhoodRule::Parse(neighborhood);
+  const auto files = ListSceneFiles(data);
+  for (size_t i = 0; i < files.size(); ++i) {
+    const Scene scene = LoadScene(files[i]);
+    long edges = 0;
+    ForEachModeRow(model, scene, &rule, rel, [&](const ModeRow& r) {
+      ++edges;
+      row(r);
+    });
+    std::fprintf(stderr, "modes: [%zu/%zu] %s: %ld edges\n", i + 1, files.size(), scene.name.c_str(), edges);
+  }
+}
+
+}  // namespace
+
+int RunModes(int argc, char** argv) {
+  cxxopts::Options opts("modescope modes", "Per-edge modes for every step of a file or folder: one row per (step, "
+                                           "agent, neighbour) with the mode probabilities and relation indicators.");
+  std::string data, model, out, format = "csv", neighborhood;
+  RelationOptions rel;
+  opts.add_options()
+      ("data", "trajectory file or folder", cxxopts::value(data))
+      ("model", "checkpoint", cxxopts::value(model))
+      ("neighborhood", "radius:METRES or all (default: the model's)", cxxopts::value(neighborhood))
+      ("format", "csv or jsonl", cxxopts::value(format)->default_value("csv"))
+      ("out", "output file", cxxopts::value(out))
+      ("h,help", "show this help");
+  AddRelationFlags(opts, rel);
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope modes --data assets/data/eth_ucy/zara1/test --model "
+                 "assets/models/zara1-v1.pt --out modes.csv\n";
+    return 0;
+  }
+  CheckUser(!data.empty() && !model.empty() && !out.empty(), "modes: --data, --model and --out are required");
+  CheckUser(format == "csv" || format == "jsonl", "--format: expected csv or jsonl, got \"" + format + "\"");
+  rel.Check();
+  const std::string tmp = TemporaryPathFor(out);
+  std::ofstream file(tmp, std::ios::binary);
+  CheckUser(static_cast<bool>(file), out + ": cannot write");
+  int modes = 0;
+  bool header = false;
+  try {
+    StreamModes(data, model, neighborhood, rel, &modes, [&](const ModeRow& r) {
+      if (!header && format == "csv") file << ModeCsvHeader(modes);
+      header = true;
+      file << (format == "csv" ? ToCsv(r) : ToJsonLine(r));
+    });
+    if (!header && format == "csv") file << ModeCsvHeader(modes);
+    file.close();
+    CheckUser(static_cast<bool>(file), out + ": write failed");
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  CommitTemporary(tmp, out);
+  std::cerr << "modes: -> " << out << "\n";
+  return 0;
+}
+
+int RunStats(int argc, char** argv) {
+  cxxopts::Options opts("modescope stats", "Mode distribution per scenario A-D (paper Fig. 5), mode labels, mode "
+                                           "transitions and what changes with them (Fig. 7), per-frame shares.");
+  std::string modes_csv, data, model, out, neighborhood;
+  RelationOptions rel;
+  opts.add_options()
+      ("modes", "a table written by `modescope modes` (CSV)", cxxopts::value(modes_csv))
+      ("data", "or: trajectory file or folder (with --model)", cxxopts::value(data))
+      ("model", "checkpoint", cxxopts::value(model))
+      ("neighborhood", "radius:METRES or all (default: the model's)", cxxopts::value(neighborhood))
+      ("out", "output folder", cxxopts::value(out))
+      ("h,help", "show this help");
+  AddRelationFlags(opts, rel);
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExamples:\n  modescope stats --modes modes.csv --out stats/\n"
+                 "  modescope stats --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt --out stats/\n";
+    return 0;
+  }
+  CheckUser(!out.empty(), "stats: --out DIR is required");
+  CheckUser(modes_csv.empty() != data.empty(), "stats: give --modes FILE, or --data with --model");
+  rel.Check();
+  ModeStats stats;
+  if (!modes_csv.empty()) {
+    std::ifstream in(modes_csv);
+    CheckUser(static_cast<bool>(in), modes_csv + ": cannot open for reading");
+    std::string line;
+    CheckUser(static_cast<bool>(std::getline(in, line)) && line.rfind("scene,frame,agent,neighbor,p1", 0) == 0,
+              modes_csv + ":1: expected the header of a `modescope modes` CSV");
+    int modes = 0;
+    while (line.find(",p" + std::to_string(modes + 1) + ",") != std::string::npos) ++modes;
+    ModeStatsBuilder b(modes);
+    // Rows carry the frame; the step order within a scene follows the frame order.
+    int lineno = 1;
+    std::string scene;
+    int first_frame = 0;
+    while (std::getline(in, line)) {
+      ++lineno;
+      if (line.empty()) continue;
+      ModeRow r = ParseModeCsv(line, modes, modes_csv + ":" + std::to_string(lineno));
+      if (r.scene != scene) {
+        scene = r.scene;
+        first_frame = r.frame;
+      }
+      r.step = (r.frame - first_frame) / 10;
+      b.Add(r);
+    }
+    stats = b.Finish();
+  } else {
+    CheckUser(!model.empty(), "stats: --data needs --model");
+    std::unique_ptr<ModeStatsBuilder> b;
+    int modes = 0;
+    StreamModes(data, model, neighborhood, rel, &modes, [&](const ModeRow& r) {
+      if (!b) b = std::make_unique<ModeStatsBuilder>(modes);
+      b->Add(r);
+    });
+    CheckUser(b != nullptr, data + ": no edges");
+    stats = b->Finish();
+  }
+  WriteModeStats(stats, out);
+  std::cerr << "stats: " << stats.edges << " edges -> " << out << "/stats.md\n";
+  return 0;
+}
+
+}  // namespace modescope
