@@ -4,8 +4,11 @@ modescope_add_library(modescope_analysis
   audit.cpp
   audit_format.cpp
   frame_modes.cpp
+  neighborhood.cpp
+  neighborhood_compare.cpp
   relation.cpp
   mode_table.cpp
   mode_stats.cpp
 )
-target_link_libraries(modescope_analysis PUBLIC modescope_model Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+add_subdirectory(voronoi)
+target_link_libraries(modescope_analysis PUBLIC modescope_model modescope_voronoi Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

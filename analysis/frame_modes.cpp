@@ -9,7 +9,7 @@ int FrameModes::IndexOf(int ped_id) const {
   return it != ped_ids.end() && *it == ped_id ? static_cast<int>(it - ped_ids.begin()) : -1;
 }
 
-FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const NeighborhoodRule* rule) {
+FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const Neighborhood* rule) {
   FrameModes f;
   f.step = step;
   f.frame = scene.FrameOfStep(step);
@@ -20,7 +20,16 @@ FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, con
     f.pos_m.push_back(t.pos_m[p.index]);
     f.offset_m.push_back(t.offset_m[p.index]);
   }
-  f.edges = model.EdgeModes(f.pos_m, f.offset_m, rule);
+  if (!rule) {
+    f.edges = model.EdgeModes(f.pos_m, f.offset_m);
+  } else if (rule->kind == "radius" || rule->kind == "all") {
+    NeighborhoodRule r;
+    r.kind = rule->kind;
+    r.radius_m = rule->radius_m;
+    f.edges = model.EdgeModes(f.pos_m, f.offset_m, &r);
+  } else {
+    f.edges = model.EdgeModesOnPairs(f.pos_m, f.offset_m, NeighborPairs(*rule, f.pos_m));
+  }
   return f;
 }
 

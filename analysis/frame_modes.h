@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "model/predictor.h"
+#include "analysis/neighborhood.h"
 #include "model/scene.h"
 
 namespace modescope {
@@ -21,6 +22,6 @@ struct FrameModes {
 };
 
 // `rule` overrides the model's neighbourhood rule when given.
-FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const NeighborhoodRule* rule = nullptr);
+FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const Neighborhood* rule = nullptr);
 
 }  // namespace modescope

@@ -8,7 +8,7 @@
 
 namespace modescope {
 
-void ForEachModeRow(const Predictor& model, const Scene& scene, const NeighborhoodRule* rule,
+void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborhood* rule,
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row) {
   ModeRow r;
   r.scene = scene.name;

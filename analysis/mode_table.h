@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/neighborhood.h"
 #include "analysis/relation.h"
 #include "model/predictor.h"
 #include "model/scene.h"
@@ -23,7 +24,7 @@ struct ModeRow {
 };
 
 // Calls `row` for every edge of every step of `scene`, steps in order.
-void ForEachModeRow(const Predictor& model, const Scene& scene, const NeighborhoodRule* rule,
+void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborhood* rule,
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row);
 
 std::string ModeCsvHeader(int modes);

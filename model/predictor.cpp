@@ -104,32 +104,34 @@ Predictor Predictor::Load(const std::string& path) {
   return Predictor(std::move(impl));
 }
 
-std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
-                                           const std::vector<Eigen::Vector2d>& offset_m,
-                                           const NeighborhoodRule* rule) const {
+namespace {
+
+// Mode distributions of the edges (pair_i[k], pair_j[k]) that pass `rule`.
+std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelOptions& o,
+                                        const std::vector<Eigen::Vector2d>& pos_m,
+                                        const std::vector<Eigen::Vector2d>& offset_m, const torch::Tensor& pair_i,
+                                        const torch::Tensor& pair_j, const NeighborhoodRule& rule) {
   CheckUser(pos_m.size() == offset_m.size(), "EdgeModes: positions and offsets differ in count");
   std::vector<EdgeMode> result;
-  const ModelOptions& o = impl_->options;
-  if (pos_m.size() < 2 || !o.UsesEdges() || o.variant == "v4") return result;
+  if (pos_m.size() < 2 || pair_i.size(0) == 0 || !o.UsesModes()) return result;
   torch::NoGradGuard no_grad;
   const int64_t n = static_cast<int64_t>(pos_m.size());
   auto pos = torch::empty({n, 2});
   auto off = torch::empty({n, 2});
+  auto pp = pos.accessor<float, 2>();
+  auto po = off.accessor<float, 2>();
   for (int64_t i = 0; i < n; ++i) {
     for (int xy = 0; xy < 2; ++xy) {
-      pos[i][xy] = static_cast<float>(pos_m[i][xy]);
-      off[i][xy] = static_cast<float>(offset_m[i][xy]);
+      pp[i][xy] = static_cast<float>(pos_m[i][xy]);
+      po[i][xy] = static_cast<float>(offset_m[i][xy]);
     }
   }
-  internal::Batch all;
-  all.first_agent = {0, static_cast<int>(n)};
-  internal::MakePairs(all);
-  auto edges = internal::EdgesOverSteps(pos, all.pair_i, all.pair_j, torch::Tensor(), rule ? *rule : o.neighborhood);
+  auto edges = internal::EdgesOverSteps(pos, pair_i, pair_j, torch::Tensor(), rule);
   const int64_t e = edges.agent.size(0);
   if (e == 0) return result;
   auto gen = internal::MakeGenerator(0);
-  auto s = impl_->net->Social(internal::EdgeFeatures(edges, pos, off), edges.agent, n, /*training=*/false,
-                              internal::ModePick::kArgmax, gen);
+  auto s = net->Social(internal::EdgeFeatures(edges, pos, off), edges.agent, n, /*training=*/false,
+                       internal::ModePick::kArgmax, gen);
   auto probs = s.log_p.exp().contiguous();
   auto agent = edges.agent.accessor<int64_t, 1>();
   auto neighbor = edges.neighbor.accessor<int64_t, 1>();
@@ -144,6 +146,37 @@ std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& p
     result.push_back(std::move(m));
   }
   return result;
+}
+
+}  // namespace
+
+std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
+                                           const std::vector<Eigen::Vector2d>& offset_m,
+                                           const NeighborhoodRule* rule) const {
+  internal::Batch all;
+  all.first_agent = {0, static_cast<int>(pos_m.size())};
+  internal::MakePairs(all);
+  return ModesOfCandidates(impl_->net, impl_->options, pos_m, offset_m, all.pair_i, all.pair_j,
+                           rule ? *rule : impl_->options.neighborhood);
+}
+
+std::vector<EdgeMode> Predictor::EdgeModesOnPairs(const std::vector<Eigen::Vector2d>& pos_m,
+                                                  const std::vector<Eigen::Vector2d>& offset_m,
+                                                  const std::vector<std::pair<int, int>>& pairs) const {
+  const int64_t n = static_cast<int64_t>(pairs.size());
+  auto pi = torch::empty({n}, torch::kInt64), pj = torch::empty({n}, torch::kInt64);
+  int64_t* a = pi.data_ptr<int64_t>();
+  int64_t* b = pj.data_ptr<int64_t>();
+  for (int64_t k = 0; k < n; ++k) {
+    CheckUser(pairs[k].first >= 0 && pairs[k].second >= 0 && pairs[k].first < static_cast<int>(pos_m.size()) &&
+                  pairs[k].second < static_cast<int>(pos_m.size()) && pairs[k].first != pairs[k].second,
+              "EdgeModesOnPairs: pair " + std::to_string(k) + " is out of range");
+    a[k] = pairs[k].first;
+    b[k] = pairs[k].second;
+  }
+  NeighborhoodRule all;
+  all.kind = "all";
+  return ModesOfCandidates(impl_->net, impl_->options, pos_m, offset_m, pi, pj, all);
 }
 
 std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows, int k, uint64_t seed) const {

@@ -69,6 +69,12 @@ class Predictor {
                                   const std::vector<Eigen::Vector2d>& offset_m,
                                   const NeighborhoodRule* rule = nullptr) const;
 
+  // The same for an explicit edge set (ordered pairs of indices), e.g. Voronoi
+  // neighbours computed elsewhere; no neighbourhood rule is applied.
+  std::vector<EdgeMode> EdgeModesOnPairs(const std::vector<Eigen::Vector2d>& pos_m,
+                                         const std::vector<Eigen::Vector2d>& offset_m,
+                                         const std::vector<std::pair<int, int>>& pairs) const;
+
   // K joint futures of each window (observation part used), plus the K = 1
   // rollout; the same seed gives the same samples.
   std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed) const;

@@ -27,5 +27,9 @@ $ms sheet --data "$zara1" --model "$model" --view edges --count 6 --size 640x360
 $ms video --data "$zara1" --model "$model" --view edges --from 0 --to 2000 --out "$out/edges-zara1.mp4"
 $ms sample --model "$model" --data "$zara1" --frame 800 --k 20 --out "$out/sample-zara1-f800.json"
 
+echo "main: per-edge modes and their statistics on zara1/test"
+$ms modes --data assets/data/eth_ucy/zara1/test --model "$model" --out "$out/modes-zara1.csv"
+$ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
+
 echo "main: outputs are in $out/"
 ls -1 "$out"

@@ -5,6 +5,8 @@
 #include <cxxopts.hpp>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
@@ -31,8 +33,10 @@ void StreamModes(const std::string& data, const std::string& model_path, const s
   SetComputeThreads(1);
   const Predictor model = Predictor::Load(model_path);
   *modes = model.Options().modes;
-  NeighborhoodRule rule = model.Options().neighborhood;
-  if (!neighborhood.empty()) rule = NeighborhoodRule::Parse(neighborhood);
+  Neighborhood rule;
+  rule.kind = model.Options().neighborhood.kind;
+  rule.radius_m = model.Options().neighborhood.radius_m;
+  if (!neighborhood.empty()) rule = Neighborhood::Parse(neighborhood);
   const auto files = ListSceneFiles(data);
   for (size_t i = 0; i < files.size(); ++i) {
     const Scene scene = LoadScene(files[i]);
@@ -55,7 +59,7 @@ int RunModes(int argc, char** argv) {
   opts.add_options()
       ("data", "trajectory file or folder", cxxopts::value(data))
       ("model", "checkpoint", cxxopts::value(model))
-      ("neighborhood", "radius:METRES or all (default: the model's)", cxxopts::value(neighborhood))
+      ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)", cxxopts::value(neighborhood))
       ("format", "csv or jsonl", cxxopts::value(format)->default_value("csv"))
       ("out", "output file", cxxopts::value(out))
       ("h,help", "show this help");
@@ -101,7 +105,7 @@ int RunStats(int argc, char** argv) {
       ("modes", "a table written by `modescope modes` (CSV)", cxxopts::value(modes_csv))
       ("data", "or: trajectory file or folder (with --model)", cxxopts::value(data))
       ("model", "checkpoint", cxxopts::value(model))
-      ("neighborhood", "radius:METRES or all (default: the model's)", cxxopts::value(neighborhood))
+      ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)", cxxopts::value(neighborhood))
       ("out", "output folder", cxxopts::value(out))
       ("h,help", "show this help");
   AddRelationFlags(opts, rel);
@@ -153,6 +157,61 @@ int RunStats(int argc, char** argv) {
   }
   WriteModeStats(stats, out);
   std::cerr << "stats: " << stats.edges << " edges -> " << out << "/stats.md\n";
+  return 0;
+}
+
+}  // namespace modescope
+
+#include "analysis/neighborhood_compare.h"
+
+namespace modescope {
+
+int RunNeighborhoods(int argc, char** argv) {
+  cxxopts::Options opts("modescope neighborhoods", "Compares neighbourhood rules on a file or folder: neighbours per "
+                                                   "agent, Jaccard overlap of the edge sets, modes under each rule.");
+  std::string data, model_path, rules_text = "radius:4,voronoi,voronoi+radius:4", out;
+  opts.add_options()
+      ("data", "trajectory file or folder", cxxopts::value(data))
+      ("model", "checkpoint (for the mode distribution under each rule)", cxxopts::value(model_path))
+      ("rules", "comma-separated rules; the first is the reference of the overlap", cxxopts::value(rules_text)->default_value(rules_text))
+      ("out", "write the Markdown table to FILE", cxxopts::value(out))
+      ("h,help", "show this help");
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope neighborhoods --data assets/data/eth_ucy/zara1/test "
+                 "--model assets/models/zara1-v1.pt\n";
+    return 0;
+  }
+  CheckUser(!data.empty(), "neighborhoods: --data is required");
+  std::vector<Neighborhood> rules;
+  std::stringstream ss(rules_text);
+  for (std::string item; std::getline(ss, item, ',');) rules.push_back(Neighborhood::Parse(item));
+  CheckUser(!rules.empty(), "--rules: expected at least one rule");
+  SetComputeThreads(1);
+  std::unique_ptr<Predictor> model;
+  if (!model_path.empty()) model = std::make_unique<Predictor>(Predictor::Load(model_path));
+  const auto summary = CompareNeighborhoods(LoadScenes(data), rules, model.get());
+  std::ostringstream md;
+  md << "| rule | edges | neighbours per agent | Jaccard with " << summary[0].rule << " |";
+  if (model) for (int m = 0; m < model->Options().modes; ++m) md << " mode " << m + 1 << " |";
+  md << "\n|---|---|---|---|";
+  if (model) for (int m = 0; m < model->Options().modes; ++m) md << "---|";
+  md << "\n";
+  for (const RuleSummary& r : summary) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "| %s | %ld | %.2f | %.3f |", r.rule.c_str(), r.edges, r.neighbors_per_agent,
+                  r.jaccard_with_first);
+    md << buf;
+    long total = 0;
+    for (long c : r.mode_counts) total += c;
+    for (long c : r.mode_counts) {
+      std::snprintf(buf, sizeof buf, " %.1f%% |", total ? 100.0 * c / total : 0.0);
+      md << buf;
+    }
+    md << "\n";
+  }
+  std::cout << md.str();
+  if (!out.empty()) WriteFileAtomically(out, md.str());
   return 0;
 }
 

@@ -15,6 +15,7 @@ const std::vector<Command>& Commands() {
       {"sheet", RunSheet, "a contact sheet of views at several frames, as PNG"},
       {"modes", RunModes, "per-edge modes and relation indicators for every step, as CSV or JSON lines"},
       {"stats", RunStats, "mode distribution per scenario, mode labels, transitions, per-frame shares"},
+      {"neighborhoods", RunNeighborhoods, "compare radius and Voronoi neighbourhood rules"},
       {"bench", RunBench, "speed of training, sampling and rendering"},
   };
   return table;

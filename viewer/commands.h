@@ -27,6 +27,7 @@ int RunVideo(int argc, char** argv);
 int RunSheet(int argc, char** argv);
 int RunModes(int argc, char** argv);
 int RunStats(int argc, char** argv);
+int RunNeighborhoods(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

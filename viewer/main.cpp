@@ -15,7 +15,7 @@ void PrintUsage() {
   std::cout << "modescope: learn, compute and show how pedestrians interact in crowds.\n\n"
                "usage: modescope COMMAND [options]   (modescope COMMAND --help for its options)\n\ncommands:\n";
   for (const auto& c : modescope::Commands()) {
-    std::cout << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+    std::cout << "  " << c.name << std::string(15 - std::strlen(c.name), ' ') << c.summary << "\n";
   }
 }
 
