@@ -5,6 +5,7 @@ modescope_add_library(modescope_renderer
   gl_context.cpp
   canvas.cpp
   camera.cpp
+  chart.cpp
   image_sink.cpp
   video_sink.cpp
 )

@@ -10,6 +10,7 @@ modescope_add_library(modescope_viewer
   scene_view.cpp
   command_render.cpp
   command_modes.cpp
+  stats_charts.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

@@ -13,6 +13,7 @@
 #include "model/atomic_file.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/stats_charts.h"
 
 namespace modescope {
 namespace {
@@ -156,6 +157,7 @@ int RunStats(int argc, char** argv) {
     stats = b->Finish();
   }
   WriteModeStats(stats, out);
+  WriteStatsCharts(stats, out);
   std::cerr << "stats: " << stats.edges << " edges -> " << out << "/stats.md\n";
   return 0;
 }

@@ -128,3 +128,37 @@ TEST_CASE("Sinks: PNG, MP4 and AVI read back with the right size and frame count
   for (const auto& e : std::filesystem::directory_iterator(dir.Path())) files += e.path().filename().string().find("abandoned") != std::string::npos;
   CHECK(files == 0);
 }
+
+#include "renderer/chart.h"
+
+TEST_CASE("Charts: grouped and stacked bars have their colour and height where the layout says", "[renderer]") {
+  Canvas canvas(800, 480);
+  BarChart ch;
+  ch.title = "Mode share per scenario";
+  ch.y_label = "%";
+  ch.groups = {"A", "B"};
+  ch.series = {"mode 1", "mode 2"};
+  ch.values = {{60, 40}, {20, 80}};
+  ch.colors = {Color{0, 0.6f, 0, 1}, Color{0.8f, 0, 0.8f, 1}};
+  for (bool stacked : {false, true}) {
+    ch.stacked = stacked;
+    canvas.Clear(kWhite);
+    const BarChartLayout L = DrawBarChart(canvas, ch);
+    const Image img = canvas.Finish();
+    CHECK(L.y_max == Approx(stacked ? 100 : 80));
+    for (size_t g = 0; g < 2; ++g) {
+      double base = 0;
+      for (size_t s = 0; s < 2; ++s) {
+        const double v = ch.values[g][s];
+        const int x = static_cast<int>(L.bar_center_x[g][s]);
+        const int inside = static_cast<int>(L.YOf((stacked ? base : 0) + v * 0.5));
+        const int above = static_cast<int>(L.YOf((stacked ? base : 0) + v) - 4);
+        INFO("stacked " << stacked << " group " << g << " series " << s);
+        CHECK(std::abs(At(img, x, inside)[0] - ch.colors[s].r * 255) < 3);
+        CHECK(std::abs(At(img, x, inside)[1] - ch.colors[s].g * 255) < 3);
+        if (!stacked || s == 1) CHECK(At(img, x, above)[0] > 200);  // background or grid above the bar
+        base += v;
+      }
+    }
+  }
+}

@@ -1,0 +1,100 @@
+#include "viewer/stats_charts.h"
+
+#include "renderer/chart.h"
+#include "renderer/image_sink.h"
+#include "viewer/scene_view.h"
+
+namespace modescope {
+namespace {
+
+std::vector<std::string> ModeNames(const ModeStats& s) {
+  std::vector<std::string> names;
+  for (int m = 0; m < s.modes; ++m) names.push_back("mode " + std::to_string(m + 1) + " (" + s.labels[m] + ")");
+  return names;
+}
+
+std::vector<Color> ModeColors(int modes) {
+  std::vector<Color> c;
+  for (int m = 0; m < modes; ++m) c.push_back(ModeColor(m));
+  return c;
+}
+
+}  // namespace
+
+void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
+  Canvas canvas(1280, 720);
+  const char* scen[] = {"A", "B", "C", "D", "none"};
+  BarChart fig5;
+  fig5.title = "Mode distribution within each scenario (% of the scenario's edges)";
+  fig5.y_label = "%";
+  fig5.series = ModeNames(s);
+  fig5.colors = ModeColors(s.modes);
+  for (int k = 0; k < 5; ++k) {
+    long total = 0;
+    for (int m = 0; m < s.modes; ++m) total += s.scenario[m][k];
+    fig5.groups.push_back(std::string(scen[k]) + " (" + std::to_string(total) + ")");
+    std::vector<double> row;
+    for (int m = 0; m < s.modes; ++m) row.push_back(total ? 100.0 * s.scenario[m][k] / total : 0.0);
+    fig5.values.push_back(row);
+  }
+  canvas.Clear({1, 1, 1, 1});
+  DrawBarChart(canvas, fig5);
+  WriteImage(dir + "/scenario_modes.png", canvas.Finish());
+
+  // Fig. 7: per transition type, the share of edges whose neighbour was in front / behind before and after.
+  BarChart fig7;
+  fig7.title = "Mode shifts: neighbour in front / behind, before and after (% of the shift's edges)";
+  fig7.y_label = "%";
+  fig7.series = {"front before", "front after", "back before", "back after"};
+  fig7.colors = {Color::Rgb(120, 170, 230), Color::Rgb(30, 90, 180), Color::Rgb(240, 180, 120), Color::Rgb(200, 100, 20)};
+  for (int a = 0; a < s.modes; ++a) {
+    for (int b = 0; b < s.modes; ++b) {
+      const ModeShift& m = s.shifts[a][b];
+      if (a == b || m.n == 0) continue;
+      std::array<long, 4> before{}, after{};
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          before[i] += m.position[i][j];
+          after[j] += m.position[i][j];
+        }
+      const double n = static_cast<double>(m.n);
+      fig7.groups.push_back(std::to_string(a + 1) + " -> " + std::to_string(b + 1) + " (" + std::to_string(m.n) + ")");
+      fig7.values.push_back({100 * before[0] / n, 100 * after[0] / n, 100 * before[1] / n, 100 * after[1] / n});
+    }
+  }
+  if (!fig7.groups.empty()) {
+    canvas.Clear({1, 1, 1, 1});
+    DrawBarChart(canvas, fig7);
+    WriteImage(dir + "/shifts.png", canvas.Finish());
+  }
+
+  // Timeline: the scene cut into up to 60 equal stretches of frames, stacked mode shares.
+  BarChart tl;
+  tl.title = "Share of each mode over time";
+  tl.y_label = "share";
+  tl.series = ModeNames(s);
+  tl.colors = ModeColors(s.modes);
+  tl.stacked = true;
+  tl.y_max = 1.0;
+  const size_t n = s.timeline.size(), buckets = std::min<size_t>(60, n);
+  for (size_t b = 0; b < buckets; ++b) {
+    std::vector<double> counts(s.modes, 0.0);
+    double total = 0;
+    for (size_t i = b * n / buckets; i < (b + 1) * n / buckets; ++i) {
+      for (int m = 0; m < s.modes; ++m) {
+        counts[m] += s.timeline[i].second[m];
+        total += s.timeline[i].second[m];
+      }
+    }
+    for (double& c : counts) c = total > 0 ? c / total : 0.0;
+    tl.values.push_back(counts);
+    tl.groups.push_back(b % 10 == 0 ? std::to_string(s.timeline[b * n / buckets].first) : "");
+  }
+  if (buckets > 0) {
+    canvas.Clear({1, 1, 1, 1});
+    DrawBarChart(canvas, tl);
+    WriteImage(dir + "/timeline.png", canvas.Finish());
+  }
+}
+
+}  // namespace modescope

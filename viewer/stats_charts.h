@@ -1,0 +1,14 @@
+#pragma once
+// The charts of `modescope stats`, drawn by the renderer.
+#include <string>
+
+#include "analysis/mode_stats.h"
+
+namespace modescope {
+
+// Writes scenario_modes.png (paper Fig. 5: the mode distribution within each
+// scenario), shifts.png (Fig. 7: what changes per transition type) and
+// timeline.png (each mode's share over the scene) into `dir`.
+void WriteStatsCharts(const ModeStats& stats, const std::string& dir);
+
+}  // namespace modescope
