@@ -31,5 +31,8 @@ echo "main: per-edge modes and their statistics on zara1/test"
 $ms modes --data assets/data/eth_ucy/zara1/test --model "$model" --out "$out/modes-zara1.csv"
 $ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
 
+echo "main: the HTML report"
+$ms report --model "$model" --set zara1 --out "$out/report"
+
 echo "main: outputs are in $out/"
 ls -1 "$out"

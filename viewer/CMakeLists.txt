@@ -11,6 +11,7 @@ modescope_add_library(modescope_viewer
   command_render.cpp
   command_modes.cpp
   stats_charts.cpp
+  command_report.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

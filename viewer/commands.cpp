@@ -16,6 +16,7 @@ const std::vector<Command>& Commands() {
       {"modes", RunModes, "per-edge modes and relation indicators for every step, as CSV or JSON lines"},
       {"stats", RunStats, "mode distribution per scenario, mode labels, transitions, per-frame shares"},
       {"neighborhoods", RunNeighborhoods, "compare radius and Voronoi neighbourhood rules"},
+      {"report", RunReport, "a self-contained HTML report of a model on a set"},
       {"bench", RunBench, "speed of training, sampling and rendering"},
   };
   return table;
