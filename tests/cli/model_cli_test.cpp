@@ -58,6 +58,36 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   CHECK(img.width == 640);
   CHECK(img.height == 360);
 
+  // Per-edge modes, their statistics and charts, the neighbourhood comparison, the report.
+  const std::string csv = dir.Path("modes.csv");
+  REQUIRE(Modescope("modes --data " + ZaraTest() + " --model " + model + " --out " + csv, dir).code == 0);
+  std::ifstream modes_in(csv);
+  std::string header;
+  std::getline(modes_in, header);
+  CHECK(header == "scene,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,approach,scenario");
+  REQUIRE(Modescope("stats --modes " + csv + " --out " + dir.Path("stats"), dir).code == 0);
+  for (const char* f : {"stats.md", "scenario_modes.csv", "transitions.csv", "shifts.csv", "timeline.csv",
+                        "scenario_modes.png", "timeline.png"}) {
+    CHECK(std::filesystem::exists(dir.Path("stats/") + f));
+  }
+  r = Modescope("neighborhoods --data " + ZaraTest() + " --rules radius:4,voronoi", dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("| voronoi |") != std::string::npos);
+  r = Modescope("report --model " + model + " --set zara1 --k 2 --views 2 --out " + dir.Path("report"), dir);
+  REQUIRE(r.code == 0);
+  std::ifstream html_in(dir.Path("report/index.html"));
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  // Every image the page names exists beside it.
+  int images = 0;
+  for (size_t p = html.find("<img src=\""); p != std::string::npos; p = html.find("<img src=\"", p + 1)) {
+    const size_t q = html.find('"', p + 10);
+    const std::string src = html.substr(p + 10, q - p - 10);
+    INFO(src);
+    CHECK(std::filesystem::exists(dir.Path("report/") + src));
+    ++images;
+  }
+  CHECK(images >= 4);
+
   const std::string mp4 = dir.Path("clip.mp4");
   r = Modescope("video --data " + ZaraTest() + " --model " + model + " --from 800 --to 1000 --size 320x240 --out " + mp4, dir);
   REQUIRE(r.code == 0);
