@@ -63,13 +63,24 @@ Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vecto
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch) {
   std::vector<const Window*> all;
   std::vector<Futures> futures;
-  for (size_t i = 0; i < windows.size(); i += batch) {
+  // Chunks of at most `batch` windows and about kPairBudget candidate edges over the K
+  // copies: crowded windows (univ: up to 75 agents) would otherwise need gigabytes per step.
+  constexpr long kPairBudget = 400000;
+  for (size_t i = 0; i < windows.size();) {
     std::vector<const Window*> chunk;
-    for (size_t j = i; j < std::min(windows.size(), i + batch); ++j) chunk.push_back(&windows[j]);
+    long pairs = 0;
+    size_t j = i;
+    for (; j < windows.size() && static_cast<int>(chunk.size()) < batch; ++j) {
+      const long a = windows[j].NumAgents();
+      if (!chunk.empty() && pairs + a * (a - 1) * k > kPairBudget) break;
+      pairs += a * (a - 1) * k;
+      chunk.push_back(&windows[j]);
+    }
     // Each chunk its own seed stream, so results do not depend on what ran before.
     auto f = model.Sample(chunk, k, seed + i);
     all.insert(all.end(), chunk.begin(), chunk.end());
     futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+    i = j;
   }
   return ScoreFutures(all, futures, model.Options().window.obs_steps);
 }
