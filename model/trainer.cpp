@@ -19,13 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<Window> LoadWindows(const std::string& folder, const WindowOptions& w, long max_windows,
-                                std::vector<std::string>* files) {
-  std::vector<Window> windows;
-  for (const std::string& f : ListSceneFiles(folder)) {
-    if (files) files->push_back(f);
-    for (Window& win : BuildWindows(LoadScene(f), w)) windows.push_back(std::move(win));
-  }
+std::vector<Window> LoadWindows(const std::string& folder, const WindowOptions& w, long max_windows) {
+  std::vector<Window> windows = BuildFolderWindows(folder, w);
   if (max_windows > 0 && static_cast<long>(windows.size()) > max_windows) windows.resize(max_windows);
   return windows;
 }
@@ -56,9 +51,9 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   o.Check();
   const std::string set_dir = o.data_root + "/" + o.set;
   CheckUser(fs::is_directory(set_dir + "/train"), "--set: no folder " + set_dir + "/train");
-  std::vector<std::string> train_files;
-  const std::vector<Window> train = LoadWindows(set_dir + "/train", o.model.window, o.max_windows, &train_files);
-  const std::vector<Window> val = LoadWindows(set_dir + "/val", o.model.window, o.max_windows, nullptr);
+  const std::vector<std::string> train_files = ListSceneFiles(set_dir + "/train");
+  const std::vector<Window> train = LoadWindows(set_dir + "/train", o.model.window, o.max_windows);
+  const std::vector<Window> val = LoadWindows(set_dir + "/val", o.model.window, o.max_windows);
   CheckUser(!train.empty(), set_dir + "/train: no training windows");
   fs::create_directories(o.out_dir);
   const std::string last_path = o.out_dir + "/last.pt", best_path = o.out_dir + "/best.pt";

@@ -90,6 +90,14 @@ std::vector<Window> BuildWindows(const Scene& scene, const WindowOptions& option
   return windows;
 }
 
+std::vector<Window> BuildFolderWindows(const std::string& path, const WindowOptions& options) {
+  std::vector<Window> windows;
+  for (const std::string& f : ListSceneFiles(path)) {
+    for (Window& w : BuildWindows(LoadScene(f), options)) windows.push_back(std::move(w));
+  }
+  return windows;
+}
+
 Window WindowEndingObservationAt(const Scene& scene, int frame, const WindowOptions& options) {
   options.Check();
   const int step_frames = scene.options.frame_step;

@@ -54,6 +54,10 @@ WindowCounts CountWindows(const Scene& scene, const WindowOptions& options = {})
 // All windows of the scene with at least options.min_agents agents.
 std::vector<Window> BuildWindows(const Scene& scene, const WindowOptions& options = {});
 
+// All windows of every trajectory file under `path` (a file or a folder), files
+// in sorted order; a window never spans two files.
+std::vector<Window> BuildFolderWindows(const std::string& path, const WindowOptions& options = {});
+
 // The window of `scene` whose observation ends at `frame` (its step
 // obs_steps - 1 is that frame), keeping every fully present agent; throws
 // UserError if the frame is not on the grid or no agent is present throughout.

@@ -12,14 +12,17 @@ namespace modescope {
 
 namespace fs = std::filesystem;
 
+std::string TemporaryPathBeside(const std::string& path) {
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
+}
+
 void WriteImage(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path + ": cannot write an empty image");
   cv::Mat rgba(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
   cv::Mat bgra;
   cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
-  const fs::path p(path);
-  const std::string tmp =
-      (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + p.extension().string())).string();
+  const std::string tmp = TemporaryPathBeside(path);
   bool ok = false;
   try {
     ok = cv::imwrite(tmp, bgra);

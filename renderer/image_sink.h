@@ -10,6 +10,10 @@ namespace modescope {
 // Throws std::runtime_error naming the path when it cannot be written.
 void WriteImage(const std::string& path, const Image& image);
 
+// The temporary name a sink writes before renaming onto `path`: same folder and
+// extension (OpenCV picks the codec by extension), a ".tmp-<pid>" infix.
+std::string TemporaryPathBeside(const std::string& path);
+
 // Reads an image back as RGBA (used by tests and contact sheets).
 Image ReadImage(const std::string& path);
 

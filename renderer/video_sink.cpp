@@ -1,11 +1,11 @@
 #include "renderer/video_sink.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
+
+#include "renderer/image_sink.h"
 
 namespace modescope {
 
@@ -25,9 +25,8 @@ VideoSink::VideoSink(const std::string& path, double fps, int width, int height)
   else if (ext == ".avi") fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   else throw std::runtime_error(path + ": expected a .mp4 or .avi video file name");
   if (fps <= 0) throw std::runtime_error("--fps: expected a positive frame rate");
-  const fs::path p(path);
   impl_->path = path;
-  impl_->tmp = (p.parent_path() / (p.stem().string() + ".tmp-" + std::to_string(::getpid()) + ext)).string();
+  impl_->tmp = TemporaryPathBeside(path);
   impl_->width = width;
   impl_->height = height;
   if (!impl_->writer.open(impl_->tmp, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height))) {

@@ -27,10 +27,7 @@ double Median(std::vector<double> v) {
 }
 
 std::vector<Window> FolderWindows(const std::string& folder, const WindowOptions& w, size_t limit) {
-  std::vector<Window> out;
-  for (const Scene& s : LoadScenes(folder)) {
-    for (Window& win : BuildWindows(s, w)) out.push_back(std::move(win));
-  }
+  std::vector<Window> out = BuildFolderWindows(folder, w);
   if (limit > 0 && out.size() > limit) {
     // An even spread over the files, not just the first one.
     std::vector<Window> spread;

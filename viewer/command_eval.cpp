@@ -16,14 +16,6 @@ namespace {
 
 const std::vector<std::string> kSets = {"eth", "hotel", "univ", "zara1", "zara2"};
 
-std::vector<Window> SplitWindows(const std::string& folder, const WindowOptions& w) {
-  std::vector<Window> windows;
-  for (const Scene& s : LoadScenes(folder)) {
-    for (Window& win : BuildWindows(s, w)) windows.push_back(std::move(win));
-  }
-  return windows;
-}
-
 std::string Replace(std::string text, const std::string& key, const std::string& value) {
   for (size_t p; (p = text.find(key)) != std::string::npos;) text.replace(p, key.size(), value);
   return text;
@@ -75,11 +67,11 @@ int RunEval(int argc, char** argv) {
     Metrics m;
     if (baseline.empty()) {
       const Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
-      const auto windows = SplitWindows(data_root + "/" + s + "/" + split, model.Options().window);
+      const auto windows = BuildFolderWindows(data_root + "/" + s + "/" + split, model.Options().window);
       m = Evaluate(model, windows, k, seed);
     } else {
       const WindowOptions w;
-      const auto windows = SplitWindows(data_root + "/" + s + "/" + split, w);
+      const auto windows = BuildFolderWindows(data_root + "/" + s + "/" + split, w);
       std::vector<const Window*> ptrs;
       std::vector<Futures> futures;
       for (const Window& win : windows) {

@@ -114,11 +114,9 @@ int RunReport(int argc, char** argv) {
 
   // 2. Accuracy with baselines.
   std::cerr << "report: accuracy\n";
-  std::vector<Window> windows;
+  const std::vector<Window> windows = BuildFolderWindows(test_dir, model.Options().window);
   std::vector<const Window*> ptrs;
-  std::vector<Scene> scenes = LoadScenes(test_dir);
-  for (const Scene& s : scenes)
-    for (Window& w : BuildWindows(s, model.Options().window)) windows.push_back(std::move(w));
+  const std::vector<Scene> scenes = LoadScenes(test_dir);
   for (const Window& w : windows) ptrs.push_back(&w);
   const Metrics m = Evaluate(model, windows, k, seed);
   std::vector<Futures> cv, kf;

@@ -29,10 +29,7 @@ TEST_CASE("Assets: every shipped checkpoint loads and predicts its own test spli
     const Predictor model = Predictor::Load(path);
     CHECK(model.Info().train_set == set);
     CHECK(model.Options().variant == "v1");
-    std::vector<Window> windows;
-    for (const Scene& s : LoadScenes(test::EthUcyDir() + "/" + set + "/test")) {
-      for (Window& w : BuildWindows(s, model.Options().window)) windows.push_back(std::move(w));
-    }
+    std::vector<Window> windows = BuildFolderWindows(test::EthUcyDir() + "/" + set + "/test", model.Options().window);
     windows.resize(std::min<size_t>(windows.size(), 16));
     const Metrics m = Evaluate(model, windows, 20, 1);
     // A trained model beats standing still by far: best-of-20 ADE well under 1 m on these sets.
