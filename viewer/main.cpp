@@ -1,4 +1,6 @@
 // modescope: learn, compute and show pedestrian interaction modes.
+#include <malloc.h>
+
 #include <cctype>
 #include <cstring>
 #include <string>
@@ -32,9 +34,19 @@ std::vector<std::string> NormalizeArgs(int argc, char** argv) {
   return args;
 }
 
+// Every step of a rollout or training pass allocates and frees tensors of up to
+// hundreds of MB. glibc would hand each back to the kernel (mmap/trim) and fault
+// it in again next step; keeping them in the heap made univ sampling 4.5x and
+// training about 1.3x faster here (docs/BENCHMARKS.md).
+void KeepFreedMemoryForReuse() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  KeepFreedMemoryForReuse();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     PrintUsage();
     return argc < 2 ? 2 : 0;

@@ -68,6 +68,31 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
   return out;
 }
 
+torch::Tensor ModeNetworkImpl::Eta(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows,
+                                   ModePick pick, at::Generator& gen) {
+  if (o_.variant == "v4" || o_.SoftModes()) return Social(features, row_of_edge, rows, false, pick, gen).eta;
+  torch::NoGradGuard no_grad;
+  const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
+  auto eta = torch::zeros({rows, r}, features.options());
+  // FC(G -> R) of a one-hot mode is its weight column plus the bias: one row per mode.
+  auto pattern = (pattern_embed_->weight.t() + pattern_embed_->bias).contiguous();  // [G, R]
+  // The score's bias is shared by all modes, so softmax and argmax ignore it.
+  auto w_score = mode_score_->weight.reshape({r});
+  // About 6 MB of [block, G*R] features: a crowded univ step has hundreds of thousands of edges.
+  constexpr int64_t kBlock = 4096;
+  for (int64_t s = 0; s < e; s += kBlock) {
+    const int64_t n = std::min(kBlock, e - s);
+    auto emb = edge_embed_(features.narrow(0, s, n));
+    emb = emb.relu_().view({n * g, r});
+    auto score = emb.mv(w_score).view({n, g});
+    auto idx = pick == ModePick::kSample ? torch::multinomial(torch::softmax(score, -1), 1, true, gen).squeeze(-1)
+                                          : score.argmax(-1);
+    auto slice = emb.index_select(0, torch::arange(n, idx.options()) * g + idx);  // [n, R]
+    eta.index_add_(0, row_of_edge.narrow(0, s, n), slice * pattern.index_select(0, idx));
+  }
+  return eta;
+}
+
 TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run) {
   const int64_t n = b.NumAgents(), obs = o_.window.obs_steps, steps = o_.window.Steps();
   TeacherOutput out;
@@ -151,7 +176,7 @@ torch::Tensor ModeNetworkImpl::Step(const torch::Tensor& pos, const torch::Tenso
     Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
     if (edges.agent.size(0) > 0) {
       auto features = EdgeFeatures(edges, pos, offset);
-      f = f + Social(features, edges.agent, pos.size(0), /*training=*/false, pick, gen).eta;
+      f = f + Eta(features, edges.agent, pos.size(0), pick, gen);
     }
   }
   auto hc = lstm_(f, std::make_tuple(h, c));

@@ -35,6 +35,12 @@ class ModeNetworkImpl : public torch::nn::Module {
   SocialOutput Social(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows, bool training,
                       ModePick pick, at::Generator& gen);
 
+  // Inference only: eta of Social with argmax (or drawn) modes, computed in blocks of
+  // edges that stay in cache and gathering only the chosen mode's slice. Equals
+  // Social(...).eta; v4 and v5 fall back to Social.
+  torch::Tensor Eta(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows, ModePick pick,
+                    at::Generator& gen);
+
   // Training pass over whole windows with the losses. Teacher-forced, or with
   // free_run the prediction steps feed back the model's own most likely offsets
   // (scheduled sampling against the K = 1 drift; SPEC.md pitfalls).

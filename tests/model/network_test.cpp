@@ -148,6 +148,23 @@ TEST_CASE("Network: the loss of a few windows falls far in a few seconds of trai
   CHECK(last < first - 3.0);  // nats per predicted offset
 }
 
+TEST_CASE("Network: the blocked inference path gives the same eta as the social layer", "[model]") {
+  Predictor model(ModelOptions{}, 4);
+  auto& net = model.impl().net;
+  torch::NoGradGuard no_grad;
+  auto gen = MakeGenerator(3);
+  // More edges than one block (4096), rows hit many times and some never.
+  const int64_t edges = 9001, rows = 60;
+  auto features = torch::randn({edges, 4}, gen) * 2.0;
+  auto rows_of = torch::randint(0, rows - 5, {edges}, gen, torch::kInt64);
+  auto reference = net->Social(features, rows_of, rows, /*training=*/false, ModePick::kArgmax, gen).eta;
+  auto fast = net->Eta(features, rows_of, rows, ModePick::kArgmax, gen);
+  REQUIRE(fast.sizes() == reference.sizes());
+  CHECK(torch::allclose(fast, reference, 1e-4, 1e-5));
+  CHECK(reference.abs().sum().item<double>() > 0);
+  CHECK(fast.narrow(0, rows - 5, 5).abs().sum().item<double>() == 0);
+}
+
 TEST_CASE("Network: the same seed gives the same samples, another seed others", "[model]") {
   Predictor model(ModelOptions{}, 8);
   const Window w = ThreeWalkers();
