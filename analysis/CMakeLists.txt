@@ -6,6 +6,7 @@ modescope_add_library(modescope_analysis
   frame_modes.cpp
   neighborhood.cpp
   neighborhood_compare.cpp
+  rule_accuracy.cpp
   relation.cpp
   mode_table.cpp
   mode_stats.cpp

@@ -60,7 +60,8 @@ Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vecto
   return m;
 }
 
-Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch) {
+Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch,
+                 const EdgeRule& edge_rule) {
   std::vector<const Window*> all;
   std::vector<Futures> futures;
   // Chunks of at most `batch` windows and about kPairBudget candidate edges over the K
@@ -77,7 +78,7 @@ Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int
       chunk.push_back(&windows[j]);
     }
     // Each chunk its own seed stream, so results do not depend on what ran before.
-    auto f = model.Sample(chunk, k, seed + i);
+    auto f = model.Sample(chunk, k, seed + i, edge_rule);
     all.insert(all.end(), chunk.begin(), chunk.end());
     futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
     i = j;

@@ -23,6 +23,8 @@ struct Metrics {
 Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps);
 
 // Samples K futures of every window (in batches) and scores them.
-Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch = 64);
+// With `edge_rule`, the rollouts take their edges from it instead of the model's rule.
+Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch = 64,
+                 const EdgeRule& edge_rule = {});
 
 }  // namespace modescope

@@ -179,7 +179,35 @@ std::vector<EdgeMode> Predictor::EdgeModesOnPairs(const std::vector<Eigen::Vecto
   return ModesOfCandidates(impl_->net, impl_->options, pos_m, offset_m, pi, pj, all);
 }
 
-std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows, int k, uint64_t seed) const {
+namespace {
+
+// The per-step edges of a batch from a rule on each window's agents.
+internal::Edges EdgesFromRule(const EdgeRule& rule, const torch::Tensor& pos, const std::vector<int>& first_agent) {
+  auto p = pos.contiguous();
+  const float* xy = p.data_ptr<float>();
+  std::vector<int64_t> agent, neighbor;
+  for (size_t w = 0; w + 1 < first_agent.size(); ++w) {
+    const int a0 = first_agent[w], n = first_agent[w + 1] - a0;
+    std::vector<Eigen::Vector2d> here(n);
+    for (int a = 0; a < n; ++a) here[a] = {xy[(a0 + a) * 2], xy[(a0 + a) * 2 + 1]};
+    for (const auto& [i, j] : rule(here)) {
+      CheckUser(i >= 0 && j >= 0 && i < n && j < n && i != j, "edge rule: pair out of range");
+      agent.push_back(a0 + i);
+      neighbor.push_back(a0 + j);
+    }
+  }
+  const auto e = static_cast<int64_t>(agent.size());
+  internal::Edges edges;
+  edges.agent = torch::from_blob(agent.data(), {e}, torch::kInt64).clone();
+  edges.neighbor = torch::from_blob(neighbor.data(), {e}, torch::kInt64).clone();
+  edges.step = torch::zeros({e}, torch::kInt64);
+  return edges;
+}
+
+}  // namespace
+
+std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
+                                       const EdgeRule& edge_rule) const {
   CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
   const ModelOptions& o = impl_->options;
   for (const Window* w : windows) {
@@ -188,6 +216,11 @@ std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows
   torch::NoGradGuard no_grad;
   auto gen = internal::MakeGenerator(seed);
   internal::Batch b = internal::MakeBatch(windows);
+  if (edge_rule) {
+    b.edges_at = [&edge_rule](const torch::Tensor& pos, const std::vector<int>& first_agent) {
+      return EdgesFromRule(edge_rule, pos, first_agent);
+    };
+  }
   auto& net = impl_->net;
   auto [h, c] = net->Encode(b, internal::ModePick::kArgmax, gen);
   auto most_likely = net->Rollout(b, h, c, /*sampled=*/false, internal::ModePick::kArgmax, gen).contiguous();

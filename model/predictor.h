@@ -4,6 +4,7 @@
 // futures. LibTorch stays behind the pointer.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct Futures {
   }
 };
 
+// A neighbourhood the model cannot compute itself (Voronoi, in analysis/): the
+// ordered edges (agent, neighbour) among one window's agents at one step, from
+// their positions in metres. Replaces the model's own rule in Sample.
+using EdgeRule = std::function<std::vector<std::pair<int, int>>(const std::vector<Eigen::Vector2d>& pos_m)>;
+
 class Predictor {
  public:
   // A freshly initialised network (weights drawn from `seed`).
@@ -76,8 +82,10 @@ class Predictor {
                                          const std::vector<std::pair<int, int>>& pairs) const;
 
   // K joint futures of each window (observation part used), plus the K = 1
-  // rollout; the same seed gives the same samples.
-  std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed) const;
+  // rollout; the same seed gives the same samples. With `edge_rule`, every
+  // observed and predicted step takes its edges from it.
+  std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
+                              const EdgeRule& edge_rule = {}) const;
 
   struct Impl;
   Impl& impl() { return *impl_; }

@@ -13,6 +13,7 @@ target_precompile_headers(test_model REUSE_FROM modescope_model)
 modescope_add_test(test_analysis
   TAGS audit analysis
   SOURCES analysis/audit_test.cpp analysis/relation_test.cpp analysis/voronoi_test.cpp
+          analysis/rule_accuracy_test.cpp
   LIBS modescope_analysis)
 
 modescope_add_test(test_renderer

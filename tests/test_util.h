@@ -1,9 +1,14 @@
 #pragma once
 // Helpers shared by the tests: a fresh temporary folder per test, small files.
+#include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
+
+#include "model/window.h"
 
 namespace modescope::test {
 
@@ -29,6 +34,32 @@ inline std::string WriteText(const std::string& path, const std::string& text) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::ofstream(path, std::ios::binary) << text;
   return path;
+}
+
+// A window built in code: agent a starts at start[a] and walks with velocity vel[a] (m/step).
+inline Window MakeWalkWindow(const std::vector<Eigen::Vector2f>& start, const std::vector<Eigen::Vector2f>& vel, int steps = 20) {
+  Window w;
+  w.scene = "synthetic";
+  w.num_steps = steps;
+  for (size_t a = 0; a < start.size(); ++a) {
+    w.ped_ids.push_back(static_cast<int>(a) + 1);
+    for (int t = 0; t < steps; ++t) {
+      const Eigen::Vector2f p = start[a] + vel[a] * t;
+      // A little curvature so the network sees non-trivial offsets.
+      w.pos_m.push_back(p.x());
+      w.pos_m.push_back(p.y() + 0.02f * std::sin(0.7f * t + a));
+    }
+  }
+  w.offset_m.resize(w.pos_m.size());
+  for (size_t a = 0; a < start.size(); ++a) {
+    for (int t = 0; t < steps; ++t) {
+      for (int xy = 0; xy < 2; ++xy) {
+        const size_t i = (a * steps + t) * 2 + xy;
+        w.offset_m[i] = t == 0 ? 0.0f : w.pos_m[i] - w.pos_m[i - 2];
+      }
+    }
+  }
+  return w;
 }
 
 inline std::string EthUcyDir() { return std::string(MODESCOPE_ASSETS_DIR) + "/data/eth_ucy"; }

@@ -165,18 +165,24 @@ int RunStats(int argc, char** argv) {
 }  // namespace modescope
 
 #include "analysis/neighborhood_compare.h"
+#include "analysis/rule_accuracy.h"
 
 namespace modescope {
 
 int RunNeighborhoods(int argc, char** argv) {
   cxxopts::Options opts("modescope neighborhoods", "Compares neighbourhood rules on a file or folder: neighbours per "
-                                                   "agent, Jaccard overlap of the edge sets, modes under each rule.");
+                                                   "agent, Jaccard overlap of the edge sets, modes under each rule and, with a "
+                                                   "model, its ADE/FDE when its rollouts use each rule.");
   std::string data, model_path, rules_text = "radius:4,voronoi,voronoi+radius:4", out;
+  int k = 20;
+  uint64_t seed = 1;
   opts.add_options()
       ("data", "trajectory file or folder", cxxopts::value(data))
       ("model", "checkpoint (for the mode distribution under each rule)", cxxopts::value(model_path))
       ("rules", "comma-separated rules; the first is the reference of the overlap", cxxopts::value(rules_text)->default_value(rules_text))
       ("out", "write the Markdown table to FILE", cxxopts::value(out))
+      ("k", "samples per window for the ADE/FDE (0: skip them)", cxxopts::value(k)->default_value("20"))
+      ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
@@ -189,17 +195,26 @@ int RunNeighborhoods(int argc, char** argv) {
   std::stringstream ss(rules_text);
   for (std::string item; std::getline(ss, item, ',');) rules.push_back(Neighborhood::Parse(item));
   CheckUser(!rules.empty(), "--rules: expected at least one rule");
+  CheckUser(k >= 0, "--k: expected 0 or more samples, got " + std::to_string(k));
   SetComputeThreads(1);
   std::unique_ptr<Predictor> model;
   if (!model_path.empty()) model = std::make_unique<Predictor>(Predictor::Load(model_path));
   const auto summary = CompareNeighborhoods(LoadScenes(data), rules, model.get());
+  std::vector<RuleAccuracy> accuracy;
+  if (model && k > 0) {
+    std::cerr << "neighborhoods: ADE/FDE with K = " << k << " under " << rules.size() << " rules\n";
+    accuracy = AccuracyUnderRules(*model, BuildFolderWindows(data, model->Options().window), rules, k, seed);
+  }
   std::ostringstream md;
   md << "| rule | edges | neighbours per agent | Jaccard with " << summary[0].rule << " |";
   if (model) for (int m = 0; m < model->Options().modes; ++m) md << " mode " << m + 1 << " |";
+  if (!accuracy.empty()) md << " ADE/FDE per ped. | ADE/FDE joint | ADE/FDE K=1 |";
   md << "\n|---|---|---|---|";
   if (model) for (int m = 0; m < model->Options().modes; ++m) md << "---|";
+  if (!accuracy.empty()) md << "---|---|---|";
   md << "\n";
-  for (const RuleSummary& r : summary) {
+  for (size_t i = 0; i < summary.size(); ++i) {
+    const RuleSummary& r = summary[i];
     char buf[128];
     std::snprintf(buf, sizeof buf, "| %s | %ld | %.2f | %.3f |", r.rule.c_str(), r.edges, r.neighbors_per_agent,
                   r.jaccard_with_first);
@@ -208,6 +223,12 @@ int RunNeighborhoods(int argc, char** argv) {
     for (long c : r.mode_counts) total += c;
     for (long c : r.mode_counts) {
       std::snprintf(buf, sizeof buf, " %.1f%% |", total ? 100.0 * c / total : 0.0);
+      md << buf;
+    }
+    if (!accuracy.empty()) {
+      const Metrics& m = accuracy[i].metrics;
+      std::snprintf(buf, sizeof buf, " %.3f/%.3f | %.3f/%.3f | %.3f/%.3f |", m.ade_ped, m.fde_ped, m.ade_joint,
+                    m.fde_joint, m.ade_k1, m.fde_k1);
       md << buf;
     }
     md << "\n";

@@ -14,6 +14,7 @@
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
 #include "analysis/neighborhood_compare.h"
+#include "analysis/rule_accuracy.h"
 #include "model/atomic_file.h"
 #include "model/baselines.h"
 #include "model/evaluate.h"
@@ -198,17 +199,21 @@ int RunReport(int argc, char** argv) {
   std::vector<Neighborhood> rules = {Neighborhood::Parse("radius:4"), Neighborhood::Parse("voronoi"),
                                      Neighborhood::Parse("voronoi+radius:4")};
   const auto cmp = CompareNeighborhoods(scenes, rules, &model);
+  const auto acc = AccuracyUnderRules(model, windows, rules, k, seed);
   html << "<h2>Neighbourhood rules</h2>\n<table><tr><th>rule</th><th>edges</th><th>neighbours per agent</th><th>Jaccard "
           "with radius:4</th>";
   for (int g = 0; g < model.Options().modes; ++g) html << "<th>mode " << g + 1 << "</th>";
-  html << "</tr>\n";
-  for (const RuleSummary& r : cmp) {
+  html << "<th>ADE/FDE per ped.</th><th>ADE/FDE joint</th></tr>\n";
+  for (size_t i = 0; i < cmp.size(); ++i) {
+    const RuleSummary& r = cmp[i];
     long total = 0;
     for (long c : r.mode_counts) total += c;
     html << "<tr><td>" << r.rule << "</td><td>" << r.edges << "</td><td>" << F3(r.neighbors_per_agent) << "</td><td>"
          << F3(r.jaccard_with_first) << "</td>";
     for (long c : r.mode_counts) html << "<td>" << F3(total ? 100.0 * c / total : 0) << "%</td>";
-    html << "</tr>\n";
+    const Metrics& am = acc[i].metrics;
+    html << "<td>" << F3(am.ade_ped) << " / " << F3(am.fde_ped) << "</td><td>" << F3(am.ade_joint) << " / "
+         << F3(am.fde_joint) << "</td></tr>\n";
   }
   html << "</table>\n";
 

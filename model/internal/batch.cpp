@@ -9,18 +9,15 @@ Batch MakeBatch(const std::vector<const Window*>& windows) {
   Batch b;
   b.pos = torch::empty({n, t, 2});
   b.offset = torch::empty({n, t, 2});
-  b.window_of = torch::empty({n}, torch::kInt64);
   b.num_windows = static_cast<int>(windows.size());
   float* pp = b.pos.data_ptr<float>();
   float* po = b.offset.data_ptr<float>();
-  int64_t* pw = b.window_of.data_ptr<int64_t>();
   int64_t a = 0;
   for (size_t wi = 0; wi < windows.size(); ++wi) {
     const Window& w = *windows[wi];
     b.first_agent.push_back(static_cast<int>(a));
     std::copy(w.pos_m.begin(), w.pos_m.end(), pp + a * t * 2);
     std::copy(w.offset_m.begin(), w.offset_m.end(), po + a * t * 2);
-    for (int k = 0; k < w.NumAgents(); ++k) pw[a + k] = static_cast<int64_t>(wi);
     a += w.NumAgents();
   }
   b.first_agent.push_back(static_cast<int>(n));
@@ -53,8 +50,6 @@ Batch Repeat(const Batch& b, int k) {
   Batch r;
   r.pos = b.pos.repeat({k, 1, 1});
   r.offset = b.offset.repeat({k, 1, 1});
-  auto copy = torch::arange(k, torch::kInt64).repeat_interleave(b.NumAgents());
-  r.window_of = b.window_of.repeat({k}) + copy * b.num_windows;
   r.num_windows = b.num_windows * k;
   for (int c = 0; c < k; ++c) {
     for (int w = 0; w < b.num_windows; ++w) r.first_agent.push_back(b.first_agent[w] + c * static_cast<int>(b.NumAgents()));
@@ -64,6 +59,7 @@ Batch Repeat(const Batch& b, int k) {
   auto shift = torch::arange(k, torch::kInt64).repeat_interleave(b.pair_i.size(0)) * n;
   r.pair_i = b.pair_i.repeat({k}) + shift;
   r.pair_j = b.pair_j.repeat({k}) + shift;
+  r.edges_at = b.edges_at;
   return r;
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 // Internal to model/: a batch of windows as dense tensors. Windows are stacked
-// along the agent axis; an agent's window id keeps edges inside its window.
+// along the agent axis; first_agent keeps edges inside their window.
 #include <torch/torch.h>
 
+#include <functional>
 #include <vector>
 
+#include "model/internal/edges.h"
 #include "model/window.h"
 
 namespace modescope::internal {
@@ -12,12 +14,14 @@ namespace modescope::internal {
 struct Batch {
   torch::Tensor pos;        // [N, T, 2] metres
   torch::Tensor offset;     // [N, T, 2] metres per step
-  torch::Tensor window_of;  // [N] int64, which window each agent belongs to
   int num_windows = 0;
   std::vector<int> first_agent;  // per window, index of its first agent; plus N at the end
   // Every ordered pair (i, j), i != j, of agents in the same window: the
   // candidates of the neighbourhood rule, so edges never cost N x N.
   torch::Tensor pair_i, pair_j;  // [P] int64
+  // When set, replaces the model's rule at each inference step: positions [N, 2]
+  // and the window layout give the edges (e.g. Voronoi neighbours from analysis/).
+  std::function<Edges(const torch::Tensor& pos, const std::vector<int>& first_agent)> edges_at;
   int64_t NumAgents() const { return pos.size(0); }
 };
 

@@ -173,7 +173,8 @@ torch::Tensor ModeNetworkImpl::Step(const torch::Tensor& pos, const torch::Tenso
                                     torch::Tensor& h, torch::Tensor& c, ModePick pick, at::Generator& gen) {
   auto f = torch::relu(offset_embed_(offset));
   if (o_.UsesEdges()) {
-    Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
+    Edges edges = b.edges_at ? b.edges_at(pos, b.first_agent)
+                             : EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
     if (edges.agent.size(0) > 0) {
       auto features = EdgeFeatures(edges, pos, offset);
       f = f + Eta(features, edges.agent, pos.size(0), pick, gen);

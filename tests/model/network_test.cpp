@@ -11,34 +11,9 @@
 
 using namespace modescope;
 using namespace modescope::internal;
+using modescope::test::MakeWalkWindow;
 
 namespace {
-
-// A window built in code: agent a starts at start[a] and walks with velocity vel[a] (m/step).
-Window MakeWalkWindow(const std::vector<Eigen::Vector2f>& start, const std::vector<Eigen::Vector2f>& vel, int steps = 20) {
-  Window w;
-  w.scene = "synthetic";
-  w.num_steps = steps;
-  for (size_t a = 0; a < start.size(); ++a) {
-    w.ped_ids.push_back(static_cast<int>(a) + 1);
-    for (int t = 0; t < steps; ++t) {
-      const Eigen::Vector2f p = start[a] + vel[a] * t;
-      // A little curvature so the network sees non-trivial offsets.
-      w.pos_m.push_back(p.x());
-      w.pos_m.push_back(p.y() + 0.02f * std::sin(0.7f * t + a));
-    }
-  }
-  w.offset_m.resize(w.pos_m.size());
-  for (size_t a = 0; a < start.size(); ++a) {
-    for (int t = 0; t < steps; ++t) {
-      for (int xy = 0; xy < 2; ++xy) {
-        const size_t i = (a * steps + t) * 2 + xy;
-        w.offset_m[i] = t == 0 ? 0.0f : w.pos_m[i] - w.pos_m[i - 2];
-      }
-    }
-  }
-  return w;
-}
 
 Window ThreeWalkers() {
   return MakeWalkWindow({{0, 0}, {1.5f, 0.5f}, {3, -1}}, {{0.4f, 0}, {-0.3f, 0.1f}, {0.1f, 0.35f}});
@@ -163,6 +138,38 @@ TEST_CASE("Network: the blocked inference path gives the same eta as the social 
   CHECK(torch::allclose(fast, reference, 1e-4, 1e-5));
   CHECK(reference.abs().sum().item<double>() > 0);
   CHECK(fast.narrow(0, rows - 5, 5).abs().sum().item<double>() == 0);
+}
+
+TEST_CASE("Network: an edge rule replaces the model's neighbourhood in the rollout", "[model]") {
+  Predictor model(ModelOptions{}, 12);
+  const Window w = ThreeWalkers();
+  // The model's own radius rule written as an edge rule gives the same futures.
+  EdgeRule radius = [](const std::vector<Eigen::Vector2d>& pos) {
+    std::vector<std::pair<int, int>> pairs;
+    for (int i = 0; i < static_cast<int>(pos.size()); ++i)
+      for (int j = 0; j < static_cast<int>(pos.size()); ++j)
+        if (i != j && (pos[i] - pos[j]).squaredNorm() < 16.0) pairs.emplace_back(i, j);
+    return pairs;
+  };
+  const Futures own = model.Sample({&w}, 3, 5)[0];
+  const Futures ruled = model.Sample({&w}, 3, 5, radius)[0];
+  REQUIRE(own.pos_m.size() == ruled.pos_m.size());
+  for (size_t i = 0; i < own.pos_m.size(); ++i) CHECK(ruled.pos_m[i] == Approx(own.pos_m[i]).margin(1e-5));
+  // A rule with no edges makes each agent walk as if alone in its window.
+  EdgeRule none = [](const std::vector<Eigen::Vector2d>&) { return std::vector<std::pair<int, int>>{}; };
+  const Futures lonely = model.Sample({&w}, 1, 5, none)[0];
+  for (int a = 0; a < 3; ++a) {
+    Window alone = w;
+    alone.ped_ids = {w.ped_ids[a]};
+    alone.pos_m.assign(w.pos_m.begin() + a * 40, w.pos_m.begin() + (a + 1) * 40);
+    alone.offset_m.assign(w.offset_m.begin() + a * 40, w.offset_m.begin() + (a + 1) * 40);
+    const Futures solo = model.Sample({&alone}, 1, 5)[0];
+    for (int t = 0; t < solo.pred_steps; ++t) {
+      for (int xy = 0; xy < 2; ++xy) CHECK(lonely.MostLikely(a, t, xy) == Approx(solo.MostLikely(0, t, xy)).margin(1e-5));
+    }
+    CHECK(std::abs(lonely.MostLikely(a, 11, 0) - own.MostLikely(a, 11, 0)) +
+              std::abs(lonely.MostLikely(a, 11, 1) - own.MostLikely(a, 11, 1)) > 1e-4);
+  }
 }
 
 TEST_CASE("Network: the same seed gives the same samples, another seed others", "[model]") {
