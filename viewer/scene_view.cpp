@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "analysis/frame_modes.h"
+#include "analysis/voronoi/voronoi.h"
 #include "model/user_error.h"
 
 namespace modescope {
@@ -15,6 +16,7 @@ const Color kText = Color::Rgb(30, 30, 30);
 const Color kAgent = Color::Rgb(220, 30, 30);
 const Color kOther = Color::Rgb(150, 150, 150);
 const Color kFan = Color::Rgb(40, 90, 200);
+const Color kCell = Color::Rgb(90, 110, 150);
 
 Vec2 V(const Eigen::Vector2d& p) { return p.cast<float>(); }
 
@@ -47,6 +49,7 @@ void ViewOptions::Check() const {
 SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options)
     : scene_(scene), model_(model), o_(options) {
   o_.Check();
+  if (!o_.neighborhood.empty()) rule_ = std::make_unique<Neighborhood>(Neighborhood::Parse(o_.neighborhood));
   Eigen::Vector2f lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
   for (const Track& t : scene.tracks) {
     for (const auto& p : t.pos_m) {
@@ -70,6 +73,21 @@ std::vector<int> SceneViewer::BusyFrames() const {
     if (!scene_.present[s].empty()) frames.push_back(scene_.FrameOfStep(s));
   }
   return frames;
+}
+
+void SceneViewer::DrawCells(const std::vector<Eigen::Vector2d>& pos_m) {
+  // The visible world, so cells of pedestrians near the border end at the image edge.
+  const Eigen::Vector2f a = camera_.ToWorld({0, static_cast<float>(o_.height)});
+  const Eigen::Vector2f b = camera_.ToWorld({static_cast<float>(o_.width), 0});
+  const float unit = o_.height / 40.0f;
+  for (const auto& cell : VoronoiCells(pos_m, a.cast<double>(), b.cast<double>())) {
+    if (cell.empty()) continue;
+    std::vector<Vec2> ring;
+    for (const auto& v : cell) ring.push_back(camera_.ToPixel(V(v)));
+    canvas_->FillPolygon(ring, kCell.WithAlpha(0.06f));
+    ring.push_back(ring.front());
+    canvas_->DrawPolyline(ring, unit * 0.06f, kCell.WithAlpha(0.6f));
+  }
 }
 
 void SceneViewer::DrawBackground(int frame) {
@@ -137,7 +155,7 @@ Image SceneViewer::Render(int frame, bool strict) {
   const int step = (frame - scene_.first_frame) / scene_.options.frame_step;
   CheckUser(!strict || (step < scene_.num_steps && !scene_.present[step].empty()),
             "--frame: nobody is present in " + scene_.name + " at frame " + std::to_string(frame));
-  const FrameModes fm = ModesAtStep(model_, scene_, step);
+  const FrameModes fm = ModesAtStep(model_, scene_, step, rule_.get());
   const int agent = o_.agent >= 0 ? fm.IndexOf(o_.agent) : -1;
   CheckUser(!strict || o_.agent < 0 || agent >= 0,
             "--agent: pedestrian " + std::to_string(o_.agent) + " is not present in " + scene_.name + " at frame " +
@@ -146,6 +164,7 @@ Image SceneViewer::Render(int frame, bool strict) {
   const bool fan = o_.view == "fan" || o_.view == "both";
   const float unit = o_.height / 40.0f, dot = std::max(3.0f, unit * 0.35f);
   DrawBackground(frame);
+  if (o_.cells) DrawCells(fm.pos_m);
 
   // Past tracks of everyone present.
   for (size_t i = 0; i < fm.ped_ids.size(); ++i) {

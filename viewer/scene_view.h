@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/neighborhood.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 #include "renderer/camera.h"
@@ -19,6 +20,8 @@ struct ViewOptions {
   int width = 1280, height = 720;
   uint64_t seed = 1;
   int trail_steps = 8;         // past steps drawn behind each pedestrian
+  bool cells = false;          // Voronoi cells of the pedestrians under the overlay
+  std::string neighborhood;    // edges drawn: radius:R, all, voronoi, voronoi+radius:R; empty: the model's rule
   std::vector<std::string> mode_names = {"mode 1", "mode 2", "mode 3"};
   // Parses "1280x720" into width and height; throws UserError naming --size.
   void ParseSize(const std::string& text);
@@ -46,9 +49,11 @@ class SceneViewer {
  private:
   void DrawBackground(int frame);
   void DrawLegend(bool modes, bool fan);
+  void DrawCells(const std::vector<Eigen::Vector2d>& pos_m);
   const Scene& scene_;
   const Predictor& model_;
   ViewOptions o_;
+  std::unique_ptr<Neighborhood> rule_;  // null: the model's own rule
   Camera camera_;
   std::unique_ptr<Canvas> canvas_;
 };

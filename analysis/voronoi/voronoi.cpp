@@ -55,4 +55,41 @@ std::vector<std::pair<int, int>> VoronoiNeighbors(const std::vector<Eigen::Vecto
   return pairs;
 }
 
+namespace {
+
+// Keeps the part of the convex polygon nearer to p than to q (Sutherland-Hodgman
+// against the bisector). Written by hand: CGAL's polygon Boolean operations
+// would need exact constructions for what is one half-plane cut.
+std::vector<Eigen::Vector2d> CutByBisector(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p,
+                                           const Eigen::Vector2d& q) {
+  const Eigen::Vector2d n = q - p, mid = 0.5 * (p + q);
+  auto side = [&](const Eigen::Vector2d& x) { return n.dot(x - mid); };  // <= 0: p's side
+  std::vector<Eigen::Vector2d> out;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+    const double sa = side(a), sb = side(b);
+    if (sa <= 0) out.push_back(a);
+    if ((sa < 0 && sb > 0) || (sa > 0 && sb < 0)) out.push_back(a + (b - a) * (sa / (sa - sb)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<Eigen::Vector2d>> VoronoiCells(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& lo,
+                                                       const Eigen::Vector2d& hi) {
+  const std::vector<Eigen::Vector2d> box = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+  std::vector<std::vector<Eigen::Vector2d>> cells(pts.size(), box);
+  // A cell is cut only by the bisectors of its Delaunay neighbours: the others cannot reach it.
+  for (const auto& [i, j] : VoronoiNeighbors(pts)) {
+    if ((pts[i] - pts[j]).squaredNorm() > 0) cells[i] = CutByBisector(cells[i], pts[i], pts[j]);
+  }
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const bool inside = (pts[i].array() >= lo.array()).all() && (pts[i].array() <= hi.array()).all();
+    if (!inside || cells[i].size() < 3) cells[i].clear();
+  }
+  return cells;
+}
+
 }  // namespace modescope

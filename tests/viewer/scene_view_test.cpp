@@ -65,6 +65,42 @@ TEST_CASE("Mode overlay: agent red, neighbours in their edge's mode colour, othe
   CHECK(dark > 30);
 }
 
+TEST_CASE("Voronoi cells: boundaries drawn on the bisectors under the overlay, only when asked", "[viewer]") {
+  const Scene scene = SyntheticScene();
+  const Predictor model(ModelOptions{}, 3);
+  ViewOptions o;
+  o.view = "modes";
+  o.width = 640;
+  o.height = 480;
+  o.neighborhood = "voronoi";
+  SceneViewer plain(scene, model, o);
+  o.cells = true;
+  SceneViewer cells(scene, model, o);
+  const Image a = plain.Render(100), b = cells.Render(100);
+  // Step 10: 3 at (4, 6.2), 4 at (4, 14). (4.5, 10.1) is on their bisector and nearer to
+  // them than to 1 (4, 5) or 2 (10, 5.5): a cell boundary, off the grid lines and edges.
+  const Eigen::Vector2f on = cells.camera().ToPixel({4.5f, 10.1f});
+  auto darkest = [&](const Image& img, Eigen::Vector2f p) {
+    int v = 255;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) v = std::min<int>(v, img.Pixel(int(p.x()) + dx, int(p.y()) + dy)[1]);
+    return v;
+  };
+  CHECK(darkest(a, on) >= 245);
+  CHECK(darkest(b, on) < darkest(a, on) - 20);
+  // Inside 2's cell, away from boundaries, edges and trails: only the faint fill.
+  const Eigen::Vector2f inside = cells.camera().ToPixel({12.5f, 7.5f});
+  const int ga = a.Pixel(int(inside.x()), int(inside.y()))[1], gb = b.Pixel(int(inside.x()), int(inside.y()))[1];
+  CHECK(ga - gb >= 3);
+  CHECK(ga - gb <= 20);
+  // The voronoi rule joins 1 and 2 (Delaunay neighbours 6 m apart) in the drawn edges.
+  const Neighborhood voronoi = Neighborhood::Parse("voronoi");
+  const FrameModes fm = ModesAtStep(model, scene, 10, &voronoi);
+  bool joined = false;
+  for (const EdgeMode& e : fm.edges) joined |= fm.ped_ids[e.agent] == 1 && fm.ped_ids[e.neighbor] == 2;
+  CHECK(joined);
+}
+
 TEST_CASE("Fan: the same seed renders the same image, another seed another", "[viewer]") {
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
