@@ -30,14 +30,14 @@ void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborho
 }
 
 std::string ModeCsvHeader(int modes) {
-  std::string h = "scene,frame,agent,neighbor";
+  std::string h = "scene,step,frame,agent,neighbor";
   for (int g = 1; g <= modes; ++g) h += ",p" + std::to_string(g);
   return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario\n";
 }
 
 std::string ToCsv(const ModeRow& r) {
   char buf[64];
-  std::string s = r.scene + "," + std::to_string(r.frame) + "," + std::to_string(r.agent) + "," + std::to_string(r.neighbor);
+  std::string s = r.scene + "," + std::to_string(r.step) + "," + std::to_string(r.frame) + "," + std::to_string(r.agent) + "," + std::to_string(r.neighbor);
   for (float p : r.probs) {
     std::snprintf(buf, sizeof buf, ",%.5f", p);
     s += buf;
@@ -51,7 +51,7 @@ std::string ToCsv(const ModeRow& r) {
 
 std::string ToJsonLine(const ModeRow& r) {
   std::ostringstream o;
-  o << "{\"scene\":\"" << r.scene << "\",\"frame\":" << r.frame << ",\"agent\":" << r.agent
+  o << "{\"scene\":\"" << r.scene << "\",\"step\":" << r.step << ",\"frame\":" << r.frame << ",\"agent\":" << r.agent
     << ",\"neighbor\":" << r.neighbor << ",\"probs\":[";
   for (size_t g = 0; g < r.probs.size(); ++g) o << (g ? "," : "") << r.probs[g];
   o << "],\"mode\":" << r.mode + 1 << ",\"distance_m\":" << r.rel.distance_m << ",\"rel_speed_mps\":" << r.rel.rel_speed_mps
@@ -65,19 +65,20 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
   std::vector<std::string> f;
   std::stringstream ss(line);
   for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
-  const size_t expected = 4 + modes + 7;
+  const size_t expected = 5 + modes + 7;
   CheckUser(f.size() == expected, where + ": expected " + std::to_string(expected) + " columns, found " +
                                       std::to_string(f.size()));
   ModeRow r;
   try {
     r.scene = f[0];
-    r.frame = std::stoi(f[1]);
-    r.agent = std::stoi(f[2]);
-    r.neighbor = std::stoi(f[3]);
-    for (int g = 0; g < modes; ++g) r.probs.push_back(std::stof(f[4 + g]));
-    r.mode = std::stoi(f[4 + modes]) - 1;
-    r.rel.distance_m = std::stod(f[5 + modes]);
-    r.rel.rel_speed_mps = std::stod(f[6 + modes]);
+    r.step = std::stoi(f[1]);
+    r.frame = std::stoi(f[2]);
+    r.agent = std::stoi(f[3]);
+    r.neighbor = std::stoi(f[4]);
+    for (int g = 0; g < modes; ++g) r.probs.push_back(std::stof(f[5 + g]));
+    r.mode = std::stoi(f[5 + modes]) - 1;
+    r.rel.distance_m = std::stod(f[6 + modes]);
+    r.rel.rel_speed_mps = std::stod(f[7 + modes]);
   } catch (const std::exception&) {
     throw UserError(where + ": expected numbers in the frame, id, probability and distance columns");
   }
@@ -90,10 +91,10 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
     }
     throw UserError(where + ": unknown " + std::string(what) + " \"" + v + "\"");
   };
-  r.rel.direction = static_cast<Direction>(pick(f[7 + modes], {"same", "opposite", "crossing", "standing"}, "direction"));
-  r.rel.position = static_cast<Position>(pick(f[8 + modes], {"front", "back", "side", "unknown"}, "position"));
-  r.rel.approaching = pick(f[9 + modes], {"receding", "approaching"}, "approach") == 1;
-  r.rel.scenario = static_cast<Scenario>(pick(f[10 + modes], {"A", "B", "C", "D", "none"}, "scenario"));
+  r.rel.direction = static_cast<Direction>(pick(f[8 + modes], {"same", "opposite", "crossing", "standing"}, "direction"));
+  r.rel.position = static_cast<Position>(pick(f[9 + modes], {"front", "back", "side", "unknown"}, "position"));
+  r.rel.approaching = pick(f[10 + modes], {"receding", "approaching"}, "approach") == 1;
+  r.rel.scenario = static_cast<Scenario>(pick(f[11 + modes], {"A", "B", "C", "D", "none"}, "scenario"));
   return r;
 }
 

@@ -124,25 +124,17 @@ int RunStats(int argc, char** argv) {
     std::ifstream in(modes_csv);
     CheckUser(static_cast<bool>(in), modes_csv + ": cannot open for reading");
     std::string line;
-    CheckUser(static_cast<bool>(std::getline(in, line)) && line.rfind("scene,frame,agent,neighbor,p1", 0) == 0,
+    CheckUser(static_cast<bool>(std::getline(in, line)) && line.rfind("scene,step,frame,agent,neighbor,p1", 0) == 0,
               modes_csv + ":1: expected the header of a `modescope modes` CSV");
     int modes = 0;
     while (line.find(",p" + std::to_string(modes + 1) + ",") != std::string::npos) ++modes;
     ModeStatsBuilder b(modes);
-    // Rows carry the frame; the step order within a scene follows the frame order.
+    // Rows carry their step: transitions join an edge's rows at consecutive steps.
     int lineno = 1;
-    std::string scene;
-    int first_frame = 0;
     while (std::getline(in, line)) {
       ++lineno;
       if (line.empty()) continue;
-      ModeRow r = ParseModeCsv(line, modes, modes_csv + ":" + std::to_string(lineno));
-      if (r.scene != scene) {
-        scene = r.scene;
-        first_frame = r.frame;
-      }
-      r.step = (r.frame - first_frame) / 10;
-      b.Add(r);
+      b.Add(ParseModeCsv(line, modes, modes_csv + ":" + std::to_string(lineno)));
     }
     stats = b.Finish();
   } else {

@@ -99,7 +99,11 @@ TEST_CASE("Modes table: one row per edge of the rule, probabilities sum to 1", "
       for (float p : r.probs) sum += p;
       CHECK(sum == Approx(1.0).epsilon(1e-5));
       CHECK(seen.insert({r.frame, r.agent, r.neighbor}).second);
-      CHECK(ParseModeCsv(ToCsv(r).substr(0, ToCsv(r).size() - 1), 3, "x").neighbor == r.neighbor);
+      const ModeRow back = ParseModeCsv(ToCsv(r).substr(0, ToCsv(r).size() - 1), 3, "x");
+      CHECK(back.neighbor == r.neighbor);
+      CHECK(back.step == r.step);
+      CHECK(back.frame == r.frame);
+      CHECK(back.rel.scenario == r.rel.scenario);
     });
     CHECK(rows == expected);
     CHECK(rows > 0);

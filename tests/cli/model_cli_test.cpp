@@ -64,12 +64,20 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   std::ifstream modes_in(csv);
   std::string header;
   std::getline(modes_in, header);
-  CHECK(header == "scene,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,approach,scenario");
+  CHECK(header == "scene,step,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,approach,scenario");
   REQUIRE(Modescope("stats --modes " + csv + " --out " + dir.Path("stats"), dir).code == 0);
   for (const char* f : {"stats.md", "scenario_modes.csv", "transitions.csv", "shifts.csv", "timeline.csv",
                         "scenario_modes.png", "timeline.png"}) {
     CHECK(std::filesystem::exists(dir.Path("stats/") + f));
   }
+  // The same statistics straight from the data: the table carries everything they need.
+  REQUIRE(Modescope("stats --data " + ZaraTest() + " --model " + model + " --out " + dir.Path("direct"), dir).code == 0);
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  CHECK(slurp(dir.Path("direct/transitions.csv")) == slurp(dir.Path("stats/transitions.csv")));
+  CHECK(slurp(dir.Path("direct/transitions.csv")).size() > 20);
   r = Modescope("neighborhoods --data " + ZaraTest() + " --rules radius:4,voronoi", dir);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("| voronoi |") != std::string::npos);
