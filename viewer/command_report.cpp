@@ -173,6 +173,7 @@ int RunReport(int argc, char** argv) {
   html << "<h2>High-interaction frames</h2>\n";
   int shown = 0;
   std::vector<int> used_frames;
+  size_t busy_scene_of_first = 0;
   for (const auto& [edges, where] : busy) {
     if (shown >= views) break;
     const Scene& scene = scenes[where.first];
@@ -190,6 +191,7 @@ int RunReport(int argc, char** argv) {
     const std::string name = "view-" + scene.name.substr(0, scene.name.find('.')) + "-" + std::to_string(frame) + ".png";
     WriteImage(out + "/" + name, img);
     html << "<p>" << Escape(scene.name) << ", frame " << frame << ": " << edges << " edges</p><img src=\"" << name << "\">\n";
+    if (used_frames.empty()) busy_scene_of_first = where.first;
     used_frames.push_back(frame);
     ++shown;
   }
@@ -216,6 +218,18 @@ int RunReport(int argc, char** argv) {
          << F3(am.fde_joint) << "</td></tr>\n";
   }
   html << "</table>\n";
+  if (!used_frames.empty()) {
+    // The busiest view again, with the Voronoi cells and the Voronoi rule's edges.
+    ViewOptions vc = vo;
+    vc.view = "edges";
+    vc.cells = true;
+    vc.neighborhood = "voronoi";
+    const Scene& scene = scenes[busy_scene_of_first];
+    SceneViewer viewer(scene, model, vc);
+    WriteImage(out + "/voronoi-cells.png", viewer.Render(used_frames.front()));
+    html << "<p>Voronoi cells of " << Escape(scene.name) << " at frame " << used_frames.front()
+         << ", with every agent's Voronoi edges in the mode of its owner:</p><img src=\"voronoi-cells.png\">\n";
+  }
 
   // 6. A short video of the first test scene.
   std::cerr << "report: video\n";
