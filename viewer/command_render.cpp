@@ -30,6 +30,7 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("k", "sampled futures in fans", cxxopts::value(a.view.k)->default_value("20"))
       ("size", "WIDTHxHEIGHT in pixels", cxxopts::value(a.size)->default_value("1280x720"))
       ("seed", "sampling seed", cxxopts::value(a.view.seed)->default_value("1"))
+      ("follow", "the camera follows --agent, METRES across the smaller image side", cxxopts::value(a.view.follow_m))
       ("cells", "draw the Voronoi cells of the pedestrians under the overlay", cxxopts::value(a.view.cells))
       ("neighborhood", "edges drawn: radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)",
        cxxopts::value(a.view.neighborhood))

@@ -44,6 +44,8 @@ void ViewOptions::Check() const {
   CheckUser(width >= 16 && height >= 16 && width <= 3840 && height <= 2160,
             "--size: expected 16x16 .. 3840x2160, got " + std::to_string(width) + "x" + std::to_string(height));
   CheckUser(k >= 1, "--k: expected at least 1 sample");
+  CheckUser(follow_m >= 0, "--follow: expected a span in metres >= 0");
+  CheckUser(follow_m == 0 || agent >= 0, "--follow: needs --agent ID (whom to follow)");
 }
 
 SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options)
@@ -160,6 +162,10 @@ Image SceneViewer::Render(int frame, bool strict) {
   CheckUser(!strict || o_.agent < 0 || agent >= 0,
             "--agent: pedestrian " + std::to_string(o_.agent) + " is not present in " + scene_.name + " at frame " +
                 std::to_string(frame));
+  // Following: centred on the agent where present, else where it was last seen.
+  if (o_.follow_m > 0 && agent >= 0) {
+    camera_ = Camera::Follow(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m), o_.width, o_.height);
+  }
   const bool modes = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
   const bool fan = o_.view == "fan" || o_.view == "both";
   const float unit = o_.height / 40.0f, dot = std::max(3.0f, unit * 0.35f);

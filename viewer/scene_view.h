@@ -20,6 +20,7 @@ struct ViewOptions {
   int width = 1280, height = 720;
   uint64_t seed = 1;
   int trail_steps = 8;         // past steps drawn behind each pedestrian
+  double follow_m = 0;         // > 0: the camera follows `agent`, this many metres across the smaller side
   bool cells = false;          // Voronoi cells of the pedestrians under the overlay
   std::string neighborhood;    // edges drawn: radius:R, all, voronoi, voronoi+radius:R; empty: the model's rule
   std::vector<std::string> mode_names = {"mode 1", "mode 2", "mode 3"};

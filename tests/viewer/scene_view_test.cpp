@@ -101,6 +101,27 @@ TEST_CASE("Voronoi cells: boundaries drawn on the bisectors under the overlay, o
   CHECK(joined);
 }
 
+TEST_CASE("Follow: the camera keeps the agent at the image centre, frame after frame", "[viewer]") {
+  const Scene scene = SyntheticScene();
+  const Predictor model(ModelOptions{}, 3);
+  ViewOptions o;
+  o.view = "modes";
+  o.agent = 2;
+  o.width = 320;
+  o.height = 240;
+  o.follow_m = 6;
+  SceneViewer viewer(scene, model, o);
+  for (int frame : {50, 150}) {
+    const Image img = viewer.Render(frame);
+    CHECK(Near(img.Pixel(160, 120), Color::Rgb(220, 30, 30)));
+    // 6 m across 240 px: 40 px per metre.
+    CHECK(viewer.camera().px_per_m == Approx(40.0f));
+    CHECK(viewer.camera().center_m.x() == Approx(14 - 0.4 * frame / 10));
+  }
+  o.agent = -1;
+  CHECK_THROWS_WITH(SceneViewer(scene, model, o), Catch::Contains("--follow: needs --agent"));
+}
+
 TEST_CASE("Fan: the same seed renders the same image, another seed another", "[viewer]") {
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
