@@ -32,3 +32,19 @@ TEST_CASE("Rule accuracy: each neighbourhood rule drives the rollouts it scores"
   CHECK(std::abs(acc[2].metrics.ade_k1 - acc[0].metrics.ade_k1) > 1e-6);
   CHECK(std::abs(acc[3].metrics.ade_k1 - acc[0].metrics.ade_k1) > 1e-6);
 }
+
+TEST_CASE("Rule accuracy: analysis's radius rule through the edge rule equals the model's own", "[analysis]") {
+  // Same seed, same shapes: the same weights; only the model's own radius differs.
+  ModelOptions own4, own3;
+  own3.neighborhood = NeighborhoodRule::Parse("radius:3");
+  Predictor a(own4, 33), b(own3, 33);
+  std::vector<Window> windows = {
+      test::MakeWalkWindow({{0, 0}, {3.5f, 0.5f}, {1, 2.5f}, {6, 6}}, {{0.4f, 0}, {-0.3f, 0.1f}, {0.1f, -0.3f}, {-0.3f, -0.3f}})};
+  const Metrics native = Evaluate(a, windows, 3, 2);
+  const auto through_rule = AccuracyUnderRules(b, windows, {Neighborhood::Parse("radius:4")}, 3, 2);
+  CHECK(through_rule[0].metrics.ade_ped == Approx(native.ade_ped).epsilon(1e-6));
+  CHECK(through_rule[0].metrics.fde_joint == Approx(native.fde_joint).epsilon(1e-6));
+  CHECK(through_rule[0].metrics.ade_k1 == Approx(native.ade_k1).epsilon(1e-6));
+  // And the model's own 3 m rule gives something else on this window (3.5 m and 2.7 m pairs).
+  CHECK(std::abs(Evaluate(b, windows, 3, 2).ade_k1 - native.ade_k1) > 1e-6);
+}
