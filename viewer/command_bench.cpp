@@ -83,7 +83,7 @@ int BenchRender(const std::string& model_path, const ModelOptions& options, int 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
                                            "`bench sample` (K-sample rollouts of windows per second) or `bench render` (frames per second).");
-  std::string what, folder, model_path;
+  std::string what, folder, model_path, trace;
   int repeats = 5, windows = 400, k = 20;
   ModelOptions model;
   opts.add_options()
@@ -92,6 +92,7 @@ int RunBench(int argc, char** argv) {
       ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(model_path))
       ("windows", "windows per pass", cxxopts::value(windows)->default_value("400"))
       ("repeats", "passes; the median is reported", cxxopts::value(repeats)->default_value("5"))
+      ("trace", "bench train: one more pass under the autograd profiler, as a Chrome trace JSON", cxxopts::value(trace))
       ("k", "samples per window for bench sample", cxxopts::value(k)->default_value("20"))
       ("h,help", "show this help");
   AddModelFlags(opts, model);
@@ -112,7 +113,7 @@ int RunBench(int argc, char** argv) {
   long agents = 0;
   for (const Window& w : ws) agents += w.NumAgents();
   if (what == "train") {
-    const auto rates = TimeTrainingPasses(model, ws, 8, repeats, 1);
+    const auto rates = TimeTrainingPasses(model, ws, 8, repeats, 1, trace);
     std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch 8, %d passes\n", ws.size(), agents,
                 folder.c_str(), model.variant.c_str(), repeats);
     std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
