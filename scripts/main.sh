@@ -17,6 +17,8 @@ $ms audit assets/data/eth_ucy --format json --out "$out/audit.json"
 
 echo "main: accuracy of $model on zara1/test, and the baselines"
 $ms eval --model "$model" --set zara1 --k 20 --out "$out/eval-zara1.json"
+echo "main: every shipped model on its own test split (Table 1)"
+$ms eval --model 'assets/models/{set}-v1.pt' --all --k 20 --out "$out/eval-all.json"
 $ms eval --baseline cv --all --out "$out/eval-cv.json" >/dev/null
 $ms eval --baseline kalman --all --out "$out/eval-kalman.json" >/dev/null
 
@@ -24,6 +26,8 @@ echo "main: figures and a video of zara1"
 $ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view modes --out "$out/modes-zara1-f800.png"
 $ms render --data "$zara1" --model "$model" --frame 800 --view both --out "$out/fan-zara1-f800.png"
 $ms sheet --data "$zara1" --model "$model" --view edges --count 6 --size 640x360 --out "$out/sheet-zara1.png"
+$ms render --data "$zara1" --model "$model" --frame 5460 --view edges --cells --neighborhood voronoi --out "$out/cells-zara1-f5460.png"
+$ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view both --follow 12 --out "$out/follow-zara1-f800.png"
 $ms video --data "$zara1" --model "$model" --view edges --from 0 --to 2000 --out "$out/edges-zara1.mp4"
 $ms sample --model "$model" --data "$zara1" --frame 800 --k 20 --out "$out/sample-zara1-f800.json"
 
