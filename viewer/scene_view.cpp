@@ -129,7 +129,11 @@ void SceneViewer::DrawBackground(int frame) {
 void SceneViewer::DrawLegend(bool modes, bool fan) {
   Canvas& c = *canvas_;
   const float unit = o_.height / 40.0f, size = unit * 0.9f;
-  std::vector<std::pair<std::string, Color>> items = {{"agent", kAgent}, {"other pedestrians", kOther}};
+  // With every agent shown, all pedestrians are drawn alike (dark), none red.
+  std::vector<std::pair<std::string, Color>> items;
+  if (o_.agent >= 0) items = {{"agent", kAgent}, {"other pedestrians", kOther}};
+  else items = {{"pedestrians", kText}};
+  if (o_.cells) items.push_back({"Voronoi cells", kCell});
   if (modes) {
     for (int m = 0; m < model_.Options().modes; ++m) {
       const std::string name = m < static_cast<int>(o_.mode_names.size()) ? o_.mode_names[m] : "mode " + std::to_string(m + 1);
