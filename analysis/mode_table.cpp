@@ -80,7 +80,7 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
     r.rel.distance_m = std::stod(f[6 + modes]);
     r.rel.rel_speed_mps = std::stod(f[7 + modes]);
   } catch (const std::exception&) {
-    throw UserError(where + ": expected numbers in the frame, id, probability and distance columns");
+    throw UserError(where + ": expected numbers in the step, frame, id, probability and distance columns");
   }
   CheckUser(r.mode >= 0 && r.mode < modes, where + ": mode out of range");
   auto pick = [&](const std::string& v, std::initializer_list<const char*> names, const char* what) {

@@ -18,8 +18,11 @@ struct RuleAccuracy {
 };
 
 // One entry per rule, every rule on the same windows, K and seed. The model's
-// own rule runs natively; any other goes through Predictor's EdgeRule.
+// own rule runs natively; any other goes through Predictor's EdgeRule. A caller
+// that already has Evaluate(model, windows, k, seed) passes it as `own_rule`, so
+// the model's rule is not sampled twice.
 std::vector<RuleAccuracy> AccuracyUnderRules(const Predictor& model, const std::vector<Window>& windows,
-                                             const std::vector<Neighborhood>& rules, int k, uint64_t seed);
+                                             const std::vector<Neighborhood>& rules, int k, uint64_t seed,
+                                             const Metrics* own_rule = nullptr);
 
 }  // namespace modescope

@@ -201,7 +201,7 @@ int RunReport(int argc, char** argv) {
   std::vector<Neighborhood> rules = {Neighborhood::Parse("radius:4"), Neighborhood::Parse("voronoi"),
                                      Neighborhood::Parse("voronoi+radius:4")};
   const auto cmp = CompareNeighborhoods(scenes, rules, &model);
-  const auto acc = AccuracyUnderRules(model, windows, rules, k, seed);
+  const auto acc = AccuracyUnderRules(model, windows, rules, k, seed, &m);
   html << "<h2>Neighbourhood rules</h2>\n<table><tr><th>rule</th><th>edges</th><th>neighbours per agent</th><th>Jaccard "
           "with radius:4</th>";
   for (int g = 0; g < model.Options().modes; ++g) html << "<th>mode " << g + 1 << "</th>";

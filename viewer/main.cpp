@@ -36,8 +36,8 @@ std::vector<std::string> NormalizeArgs(int argc, char** argv) {
 
 // Every step of a rollout or training pass allocates and frees tensors of up to
 // hundreds of MB. glibc would hand each back to the kernel (mmap/trim) and fault
-// it in again next step; keeping them in the heap made univ sampling 4.5x and
-// training about 1.3x faster here (docs/BENCHMARKS.md).
+// it in again next step; keeping them in the heap made univ sampling about 4.5x
+// faster here when GLIBC_TUNABLES is not set (docs/BENCHMARKS.md).
 void KeepFreedMemoryForReuse() {
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

@@ -25,6 +25,12 @@ TEST_CASE("Rule accuracy: each neighbourhood rule drives the rollouts it scores"
   CHECK(acc[0].metrics.ade_ped == own.ade_ped);
   CHECK(acc[0].metrics.fde_joint == own.fde_joint);
   CHECK(acc[0].metrics.agents == 8);
+  // Given the caller's own-rule metrics, it reuses them for the model's rule only.
+  Metrics marked = own;
+  marked.ade_ped = -1;
+  const auto reused = AccuracyUnderRules(model, windows, {rules[0], rules[1]}, 4, 7, &marked);
+  CHECK(reused[0].metrics.ade_ped == -1);
+  CHECK(reused[1].metrics.ade_ped == acc[1].metrics.ade_ped);
   // Two or three non-collinear agents: Voronoi neighbours are everyone.
   CHECK(acc[1].metrics.ade_ped == Approx(acc[2].metrics.ade_ped).epsilon(1e-6));
   CHECK(acc[1].metrics.fde_k1 == Approx(acc[2].metrics.fde_k1).epsilon(1e-6));
