@@ -26,8 +26,9 @@ torch::Tensor CodingRateOfModes(const torch::Tensor& z, const torch::Tensor& pi,
 namespace modescope::internal {
 
 // R(Z) - R_c(Z | Pi), the quantity L_social maximises at one step. Equal to
-// CodingRate - CodingRateOfModes, but when d <= M all G + 1 log dets come from
-// one batched Gram product and one batched Cholesky (the training hot path).
+// CodingRate - CodingRateOfModes, but when d <= M (the training hot path) the
+// Grams come from each mode's own rows, all G + 1 log dets from one batched
+// Cholesky, and the backward is written out (coding_rate.cpp).
 torch::Tensor RateReduction(const torch::Tensor& z, const torch::Tensor& pi, double eps2);
 
 }  // namespace modescope::internal

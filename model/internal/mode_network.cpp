@@ -1,6 +1,7 @@
 #include "model/internal/mode_network.h"
 
 #include "model/internal/coding_rate.h"
+#include "model/internal/edge_head.h"
 
 namespace modescope::internal {
 
@@ -35,20 +36,22 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
                                      bool training, ModePick pick, at::Generator& gen) {
   const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
   SocialOutput out;
-  // Step 2: E_hat_ij = ReLU(FC(4 -> G*R)), reshaped (G, R).
-  auto emb = torch::relu(edge_embed_(features)).view({e, g, r});
   torch::Tensor contribution;
   if (o_.variant == "v4") {
+    // Step 2: E_hat_ij = ReLU(FC(4 -> G*R)).
     // Ablation V4: attention over neighbours instead of modes (softmax per agent row).
-    auto flat = emb.view({e, g * r});
+    auto flat = torch::relu(edge_embed_(features));
     auto score = attn_score_(flat).squeeze(-1);
     auto ex = torch::exp(score - (e > 0 ? score.max().detach() : torch::zeros({})));
     auto denom = torch::zeros({rows}, ex.options()).index_add(0, row_of_edge, ex);
     auto weight = ex / denom.index_select(0, row_of_edge).clamp_min(1e-12);
     contribution = weight.unsqueeze(1) * attn_value_(flat);
   } else {
-    // Step 3: p(G | E_ij) = softmax over modes of a shared FC(R -> 1) score of each slice.
-    out.log_p = torch::log_softmax(mode_score_(emb).squeeze(-1), -1);
+    // Steps 2-3: E_hat_ij = ReLU(FC(4 -> G*R)) as (G, R); p(G | E_ij) = softmax over modes of a
+    // shared FC(R -> 1) score of each slice. Fused (edge_head.h): E_hat is recomputed, never stored.
+    const EdgeEmbedWeights embed{edge_embed_->weight, edge_embed_->bias};
+    auto scores = ModeScores(features, embed, mode_score_->weight.view({r}), g) + mode_score_->bias;
+    out.log_p = torch::log_softmax(scores, -1);
     // Step 4: the mode: Gumbel straight-through in training, argmax (or a draw) otherwise; V5 keeps it soft.
     if (o_.SoftModes()) {
       out.chosen = out.log_p.exp();
@@ -58,13 +61,13 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
       torch::NoGradGuard no_grad;
       auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
                                             : out.log_p.argmax(-1);
-      out.chosen = F::one_hot(idx, g).to(emb.dtype());
+      out.chosen = F::one_hot(idx, g).to(features.dtype());
     }
     // Step 6: G_hat = FC(G -> R)(mode); eta_i = sum_j G_hat_ij * E_hat_ij,g(ij).
-    out.slice = (out.chosen.unsqueeze(-1) * emb).sum(1);
+    out.slice = ChosenSlice(features, embed, out.chosen);
     contribution = pattern_embed_(out.chosen) * out.slice;
   }
-  out.eta = torch::zeros({rows, r}, emb.options()).index_add(0, row_of_edge, contribution);
+  out.eta = torch::zeros({rows, r}, features.options()).index_add(0, row_of_edge, contribution);
   return out;
 }
 

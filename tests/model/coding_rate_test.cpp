@@ -97,3 +97,31 @@ TEST_CASE("CodingRate: gradient of L_social matches finite differences", "[model
     }
   }
 }
+
+TEST_CASE("CodingRate: RateReduction's written-out backward equals autograd of the coding rates", "[model]") {
+  torch::manual_seed(8);
+  for (int trial = 0; trial < 3; ++trial) {  // trial 2: mode 2 empty
+    INFO("trial " << trial);
+    const int64_t m = 40, d = 6;
+    auto z0 = torch::randn({m, d}, torch::kDouble);
+    auto logits0 = torch::randn({m, 3}, torch::kDouble);
+    if (trial == 2) logits0.select(1, 2).fill_(-1e3);
+    auto gradients = [&](bool fused) {
+      auto z = z0.clone().requires_grad_(true), logits = logits0.clone().requires_grad_(true);
+      // Straight-through memberships, as in training: one-hot values, soft gradients.
+      auto soft = torch::softmax(logits / 0.5, -1);
+      auto pi = torch::one_hot(soft.argmax(-1), 3).to(torch::kDouble) - soft.detach() + soft;
+      auto zn = z * torch::rsqrt((z * z).sum(1, true));
+      auto value = fused ? RateReduction(zn, pi, 0.5)
+                         : CodingRate(zn, 0.5, LogDetForm::kFeature) - CodingRateOfModes(zn, pi, 0.5, LogDetForm::kFeature);
+      value.backward();
+      return std::vector<torch::Tensor>{value.detach(), z.grad(), logits.grad()};
+    };
+    const auto fused = gradients(true), plain = gradients(false);
+    for (size_t i = 0; i < fused.size(); ++i) {
+      INFO("output " << i);
+      CHECK(torch::allclose(fused[i], plain[i], 1e-9, 1e-12));
+    }
+    CHECK(plain[2].abs().sum().item<double>() > 0);
+  }
+}

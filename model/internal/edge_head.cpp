@@ -1,0 +1,250 @@
+#include "model/internal/edge_head.h"
+
+#include <algorithm>
+
+namespace modescope::internal {
+
+namespace {
+
+using torch::autograd::AutogradContext;
+using torch::autograd::tensor_list;
+
+// FC(4 -> K) with its weight transposed to [4, K], so that every loop below runs
+// over contiguous K-long rows and vectorises (this file is built with -fopenmp-simd).
+template <typename T>
+struct Embed {
+  const T* w[4];
+  const T* bias;
+};
+
+template <typename T>
+Embed<T> EmbedOf(const torch::Tensor& wt, const torch::Tensor& bias, int64_t k) {
+  const T* p = wt.data_ptr<T>();
+  return {{p, p + k, p + 2 * k, p + 3 * k}, bias.data_ptr<T>()};
+}
+
+// Pre-activations a[begin, end) of one edge with features x[4].
+template <typename T>
+[[gnu::always_inline]] inline void PreActivation(const Embed<T>& m, const T* x, int64_t begin, int64_t end, T* a) {
+  const T x0 = x[0], x1 = x[1], x2 = x[2], x3 = x[3];
+  const T *w0 = m.w[0], *w1 = m.w[1], *w2 = m.w[2], *w3 = m.w[3], *b = m.bias;
+#pragma omp simd
+  for (int64_t i = begin; i < end; ++i) a[i] = b[i] + x0 * w0[i] + x1 * w1[i] + x2 * w2[i] + x3 * w3[i];
+}
+
+// The weight gradient of FC(4 -> K) for one edge's pre-activation gradient da over [begin, end).
+template <typename T>
+[[gnu::always_inline]] inline void AccumulateEmbedGrad(const T* x, const T* da, int64_t begin, int64_t end, int64_t k, T* dwt, T* db) {
+  const T x0 = x[0], x1 = x[1], x2 = x[2], x3 = x[3];
+  T *d0 = dwt, *d1 = dwt + k, *d2 = dwt + 2 * k, *d3 = dwt + 3 * k;
+#pragma omp simd
+  for (int64_t i = begin; i < end; ++i) {
+    d0[i] += da[i] * x0;
+    d1[i] += da[i] * x1;
+    d2[i] += da[i] * x2;
+    d3[i] += da[i] * x3;
+    db[i] += da[i];
+  }
+}
+
+// The four loops over edges. x [E, 4], wt [4, K], b [K]; K = G * R.
+
+template <typename T>
+[[gnu::always_inline]] inline void ScoresForward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& ws,
+                   int64_t modes, torch::Tensor& scores) {
+  const int64_t e = x.size(0), k = wt.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(wt, b, k);
+  const T *px = x.data_ptr<T>(), *pw = ws.data_ptr<T>();
+  T* out = scores.data_ptr<T>();
+  std::vector<T> a(k);
+  for (int64_t i = 0; i < e; ++i) {
+    PreActivation(m, px + 4 * i, 0, k, a.data());
+    for (int64_t g = 0; g < modes; ++g) {
+      const T* ag = a.data() + g * r;
+      T acc = 0;
+#pragma omp simd reduction(+ : acc)
+      for (int64_t j = 0; j < r; ++j) acc += std::max(ag[j], T(0)) * pw[j];
+      out[i * modes + g] = acc;
+    }
+  }
+}
+
+template <typename T>
+[[gnu::always_inline]] inline void ScoresBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& ws,
+                    int64_t modes, const torch::Tensor& ds, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dws) {
+  const int64_t e = x.size(0), k = wt.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(wt, b, k);
+  const T *px = x.data_ptr<T>(), *pw = ws.data_ptr<T>(), *pds = ds.data_ptr<T>();
+  T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdws = dws.data_ptr<T>();
+  std::vector<T> a(k), da(k);
+  for (int64_t i = 0; i < e; ++i) {
+    PreActivation(m, px + 4 * i, 0, k, a.data());
+    for (int64_t g = 0; g < modes; ++g) {
+      const T d = pds[i * modes + g];
+      const T* ag = a.data() + g * r;
+      T* dag = da.data() + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) {
+        const bool on = ag[j] > 0;
+        pdws[j] += on ? d * ag[j] : T(0);
+        dag[j] = on ? d * pw[j] : T(0);
+      }
+    }
+    AccumulateEmbedGrad(px + 4 * i, da.data(), 0, k, k, pdwt, pdb);
+  }
+}
+
+template <typename T>
+[[gnu::always_inline]] inline void SliceForward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
+                  torch::Tensor& slice) {
+  const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(wt, b, k);
+  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>();
+  T* out = slice.data_ptr<T>();
+  std::vector<T> a(k);
+  for (int64_t i = 0; i < e; ++i) {
+    T* s = out + i * r;
+    for (int64_t g = 0; g < modes; ++g) {
+      const T w = pc[i * modes + g];
+      if (w == 0) continue;  // one-hot modes: only the chosen slice is computed
+      PreActivation(m, px + 4 * i, g * r, (g + 1) * r, a.data());
+      const T* ag = a.data() + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) s[j] += w * std::max(ag[j], T(0));
+    }
+  }
+}
+
+template <typename T>
+[[gnu::always_inline]] inline void SliceBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
+                   const torch::Tensor& dslice, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dchosen) {
+  const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(wt, b, k);
+  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *pd = dslice.data_ptr<T>();
+  T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdc = dchosen.data_ptr<T>();
+  std::vector<T> a(k), da(k);
+  for (int64_t i = 0; i < e; ++i) {
+    // Every mode's slice is needed: the straight-through gradient reaches all of chosen's entries.
+    PreActivation(m, px + 4 * i, 0, k, a.data());
+    const T* gs = pd + i * r;
+    for (int64_t g = 0; g < modes; ++g) {
+      const T* ag = a.data() + g * r;
+      T acc = 0;
+#pragma omp simd reduction(+ : acc)
+      for (int64_t j = 0; j < r; ++j) acc += gs[j] * std::max(ag[j], T(0));
+      pdc[i * modes + g] = acc;
+      const T w = pc[i * modes + g];
+      if (w == 0) continue;
+      T* dag = da.data() + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) dag[j] = ag[j] > 0 ? w * gs[j] : T(0);
+      AccumulateEmbedGrad(px + 4 * i, da.data(), g * r, (g + 1) * r, k, pdwt, pdb);
+    }
+  }
+}
+
+// The float kernels (training's dtype) are built once per instruction set and
+// picked at load time: AVX-512 runs them about 3x faster than the x86-64 baseline,
+// which is all the binary may assume of the machine it runs on.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MODESCOPE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define MODESCOPE_CLONES
+#endif
+
+MODESCOPE_CLONES void ScoresForwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
+                                     const torch::Tensor& ws, int64_t modes, torch::Tensor& scores) {
+  ScoresForward<float>(x, wt, b, ws, modes, scores);
+}
+MODESCOPE_CLONES void ScoresBackwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
+                                      const torch::Tensor& ws, int64_t modes, const torch::Tensor& ds,
+                                      torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dws) {
+  ScoresBackward<float>(x, wt, b, ws, modes, ds, dwt, db, dws);
+}
+MODESCOPE_CLONES void SliceForwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
+                                    const torch::Tensor& c, torch::Tensor& slice) {
+  SliceForward<float>(x, wt, b, c, slice);
+}
+MODESCOPE_CLONES void SliceBackwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
+                                     const torch::Tensor& c, const torch::Tensor& dslice, torch::Tensor& dwt,
+                                     torch::Tensor& db, torch::Tensor& dchosen) {
+  SliceBackward<float>(x, wt, b, c, dslice, dwt, db, dchosen);
+}
+
+void CheckEmbed(const torch::Tensor& features, const torch::Tensor& weight, const torch::Tensor& bias) {
+  TORCH_CHECK(features.dim() == 2 && features.size(1) == 4, "edge features must be [E, 4]");
+  TORCH_CHECK(weight.dim() == 2 && weight.size(1) == 4 && bias.dim() == 1 && bias.size(0) == weight.size(0),
+              "edge embedding must be FC(4 -> K)");
+}
+
+struct ModeScoresFn : torch::autograd::Function<ModeScoresFn> {
+  static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& features, const torch::Tensor& weight,
+                               const torch::Tensor& bias, const torch::Tensor& score_weight, int64_t modes) {
+    CheckEmbed(features, weight, bias);
+    const int64_t e = features.size(0), k = weight.size(0), r = k / modes;
+    TORCH_CHECK(r * modes == k && score_weight.dim() == 1 && score_weight.size(0) == r,
+                "score weight must be [R] with G * R = K");
+    auto x = features.contiguous(), wt = weight.t().contiguous(), b = bias.contiguous(), ws = score_weight.contiguous();
+    ctx->save_for_backward({x, wt, b, ws});
+    ctx->saved_data["modes"] = modes;
+    auto scores = torch::empty({e, modes}, x.options());
+    if (x.scalar_type() == torch::kFloat) ScoresForwardF(x, wt, b, ws, modes, scores);
+    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ModeScores", [&] { ScoresForward<scalar_t>(x, wt, b, ws, modes, scores); });
+    return scores;
+  }
+
+  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const auto &x = saved[0], &wt = saved[1], &b = saved[2], &ws = saved[3];
+    const int64_t modes = ctx->saved_data["modes"].toInt();
+    const int64_t k = wt.size(1), r = k / modes;
+    auto ds = grads[0].contiguous();
+    auto dwt = torch::zeros({4, k}, x.options()), db = torch::zeros({k}, x.options());
+    auto dws = torch::zeros({r}, x.options());
+    if (x.scalar_type() == torch::kFloat) ScoresBackwardF(x, wt, b, ws, modes, ds, dwt, db, dws);
+    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ModeScoresBackward",
+                                    [&] { ScoresBackward<scalar_t>(x, wt, b, ws, modes, ds, dwt, db, dws); });
+    return {torch::Tensor(), dwt.t().contiguous(), db, dws, torch::Tensor()};
+  }
+};
+
+struct ChosenSliceFn : torch::autograd::Function<ChosenSliceFn> {
+  static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& features, const torch::Tensor& weight,
+                               const torch::Tensor& bias, const torch::Tensor& chosen) {
+    CheckEmbed(features, weight, bias);
+    const int64_t e = features.size(0), k = weight.size(0), modes = chosen.size(1), r = k / modes;
+    TORCH_CHECK(chosen.dim() == 2 && chosen.size(0) == e && r * modes == k, "chosen must be [E, G] with G * R = K");
+    auto x = features.contiguous(), wt = weight.t().contiguous(), b = bias.contiguous(), c = chosen.contiguous();
+    ctx->save_for_backward({x, wt, b, c});
+    auto slice = torch::zeros({e, r}, x.options());
+    if (x.scalar_type() == torch::kFloat) SliceForwardF(x, wt, b, c, slice);
+    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSlice", [&] { SliceForward<scalar_t>(x, wt, b, c, slice); });
+    return slice;
+  }
+
+  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const auto &x = saved[0], &wt = saved[1], &b = saved[2], &c = saved[3];
+    const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1);
+    auto dslice = grads[0].contiguous();
+    auto dwt = torch::zeros({4, k}, x.options()), db = torch::zeros({k}, x.options());
+    auto dchosen = torch::empty({e, modes}, x.options());
+    if (x.scalar_type() == torch::kFloat) SliceBackwardF(x, wt, b, c, dslice, dwt, db, dchosen);
+    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSliceBackward",
+                                    [&] { SliceBackward<scalar_t>(x, wt, b, c, dslice, dwt, db, dchosen); });
+    return {torch::Tensor(), dwt.t().contiguous(), db, dchosen};
+  }
+};
+
+}  // namespace
+
+torch::Tensor ModeScores(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                         const torch::Tensor& score_weight, int64_t modes) {
+  return ModeScoresFn::apply(features, embed.weight, embed.bias, score_weight, modes);
+}
+
+torch::Tensor ChosenSlice(const torch::Tensor& features, const EdgeEmbedWeights& embed, const torch::Tensor& chosen) {
+  return ChosenSliceFn::apply(features, embed.weight, embed.bias, chosen);
+}
+
+}  // namespace modescope::internal
