@@ -1,5 +1,7 @@
 #include "model/internal/coding_rate.h"
 
+#include <algorithm>
+
 namespace modescope::internal {
 
 torch::Tensor LogDetGram(const torch::Tensor& z, const torch::Tensor& w, const torch::Tensor& a, LogDetForm form) {
@@ -45,6 +47,33 @@ namespace {
 using torch::autograd::AutogradContext;
 using torch::autograd::tensor_list;
 
+// One pass over y = [Z S_0 ... Z S_G] ([M, (G + 1) d]): the quadratic forms
+// q_ik = z_i^T S_k z_i and the row gradients dz_i = sum_k coef_ik S_k z_i, without
+// the [G + 1, M, d] temporaries that elementwise ATen operations would write.
+template <typename T>
+void FormsAndRowGradients(const torch::Tensor& y, const torch::Tensor& z, const torch::Tensor& coef, torch::Tensor& q,
+                          torch::Tensor& dz) {
+  const int64_t m = z.size(0), d = z.size(1), k1 = coef.size(1);
+  const T *py = y.data_ptr<T>(), *pz = z.data_ptr<T>(), *pc = coef.data_ptr<T>();
+  T *pq = q.data_ptr<T>(), *pd = dz.data_ptr<T>();
+  for (int64_t i = 0; i < m; ++i) {
+    const T* zi = pz + i * d;
+    T* di = pd + i * d;
+    std::fill(di, di + d, T(0));
+    for (int64_t k = 0; k < k1; ++k) {
+      const T* yk = py + (i * k1 + k) * d;
+      T acc = 0;
+#pragma omp simd reduction(+ : acc)
+      for (int64_t r = 0; r < d; ++r) acc += yk[r] * zi[r];
+      pq[i * k1 + k] = acc;
+      const T c = pc[i * k1 + k];
+      if (c == 0) continue;  // one-hot memberships: only the whole Gram's and the edge's own mode's terms
+#pragma omp simd
+      for (int64_t r = 0; r < d; ++r) di[r] += c * yk[r];
+    }
+  }
+}
+
 // R - R_c for d <= M with a hand-written backward. Forward: each mode's Gram
 // Z^T Pi^m Z from the rows in that mode only (one-hot memberships make that a
 // third of the dense product), the whole Gram as their sum, one batched Cholesky.
@@ -83,22 +112,22 @@ struct RateReductionFn : torch::autograd::Function<RateReductionFn> {
     const auto saved = ctx->get_saved_variables();
     const auto &z = saved[0], &pi = saved[1], &chol = saved[2], &logdets = saved[3], &counts = saved[4], &a = saved[5];
     const int64_t m = z.size(0), d = z.size(1), g = pi.size(1);
-    // cholesky_inverse returns column-major matrices; S is symmetric, so the transpose is the
-    // same matrix laid out row-major. Everything below stays in the [.., d, M] layout of
-    // S_k Z^T, one mm over all k: strided operands made this backward several times slower.
-    auto s = torch::cholesky_inverse(chol).transpose(1, 2);                   // [G + 1, d, d], contiguous
-    auto zt = z.t().contiguous();                                              // [d, M]
-    auto y = torch::mm(s.reshape({(g + 1) * d, d}), zt).view({g + 1, d, m});   // S_k Z^T
-    auto q = (y * zt.unsqueeze(0)).sum(1).t();                                 // z_i^T S_k z_i [M, G + 1]
+    // S is symmetric, so Z S_k for all k is one mm with [S_0 ... S_G] side by side.
+    auto s = torch::cholesky_inverse(chol);                                    // [G + 1, d, d]
+    auto y = torch::mm(z, s.permute({1, 0, 2}).reshape({d, (g + 1) * d}));      // [M, (G + 1) d]
     auto a0 = a[0], am = a.narrow(0, 1, g);
     auto w = counts * am / (2.0 * m);                                          // [G]
+    auto q = torch::empty({m, g + 1}, z.options());
+    auto d_z = torch::empty({m, d}, z.options());
+    auto coef = torch::cat({a0 * pi.sum(1, /*keepdim=*/true), -2.0 * w * pi}, 1).contiguous();  // [M, G + 1]
+    AT_DISPATCH_FLOATING_TYPES(z.scalar_type(), "RateReductionBackward",
+                               [&] { FormsAndRowGradients<scalar_t>(y, z.contiguous(), coef, q, d_z); });
     auto trace_s = torch::diagonal(s, 0, -2, -1).sum(-1).narrow(0, 1, g);
     auto d_count = (logdets.narrow(0, 1, g) - (counts >= 1.0).to(z.dtype()) * (static_cast<double>(d) - trace_s)) /
                    (2.0 * m);
     auto grad = grads[0];
     auto d_pi = grad * (0.5 * a0 * q.narrow(1, 0, 1) - w * q.narrow(1, 1, g) - d_count);
-    auto d_zt = a0 * pi.sum(1).unsqueeze(0) * y[0] - 2.0 * ((w * pi).t().unsqueeze(1) * y.narrow(0, 1, g)).sum(0);
-    auto d_z = (grad * d_zt).t().contiguous();
+    d_z.mul_(grad);
     return {d_z, d_pi, torch::Tensor()};
   }
 };
