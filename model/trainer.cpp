@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -97,6 +98,12 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
       std::vector<const Window*> chunk;
       for (size_t j = i; j < std::min(order.size(), i + o.batch); ++j) chunk.push_back(&train[order[j]]);
       internal::Batch b = internal::MakeBatch(chunk);
+      if (o.rotate) {
+        std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+        std::vector<double> radians(b.num_windows);
+        for (double& r : radians) r = angle(rng);
+        internal::RotateWindows(b, radians);
+      }
       auto out = net->ForwardTeacher(b, gen, /*free_run=*/coin(rng) < free_share);
       // Step 9: L_all = L_mdn + beta * L_social.
       auto loss = out.mdn + o.model.beta * out.social;

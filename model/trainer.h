@@ -22,6 +22,9 @@ struct TrainOptions {
   // predictions) ramps linearly from 0 to free_run_max over free_run_warmup epochs.
   double free_run_max = 0.0;  // off by default: measured to hurt best-of-20 (docs/MODEL.md)
   int free_run_warmup = 10;
+  // Augmentation: each training window turned by its own uniform random angle about the
+  // origin (edges, radius and losses are invariant; the absolute heading is not).
+  bool rotate = false;
   long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
   bool resume = false;
   std::string command;          // stored in checkpoints

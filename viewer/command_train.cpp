@@ -29,6 +29,7 @@ int RunTrain(int argc, char** argv) {
       ("free-run", "largest share of batches trained on their own rollouts (scheduled sampling)",
        cxxopts::value(o.free_run_max)->default_value("0"))
       ("free-run-warmup", "epochs over which that share ramps up from 0", cxxopts::value(o.free_run_warmup)->default_value("10"))
+      ("rotate", "augment: turn each training window by a random angle about the origin")
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
   AddModelFlags(opts, o.model);
@@ -38,6 +39,7 @@ int RunTrain(int argc, char** argv) {
     return 0;
   }
   ApplyModelFlags(args, o.model);
+  o.rotate = args.count("rotate") > 0;
   o.resume = args.count("resume") > 0;
   std::string command = "modescope";
   for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];

@@ -1,5 +1,7 @@
 #include "model/internal/batch.h"
 
+#include <cmath>
+
 namespace modescope::internal {
 
 Batch MakeBatch(const std::vector<const Window*>& windows) {
@@ -23,6 +25,21 @@ Batch MakeBatch(const std::vector<const Window*>& windows) {
   b.first_agent.push_back(static_cast<int>(n));
   MakePairs(b);
   return b;
+}
+
+void RotateWindows(Batch& b, const std::vector<double>& radians) {
+  TORCH_CHECK(static_cast<int>(radians.size()) == b.num_windows, "one angle per window");
+  auto cos_a = torch::empty({b.NumAgents(), 1, 1}), sin_a = torch::empty({b.NumAgents(), 1, 1});
+  for (int w = 0; w < b.num_windows; ++w) {
+    cos_a.narrow(0, b.first_agent[w], b.first_agent[w + 1] - b.first_agent[w]).fill_(std::cos(radians[w]));
+    sin_a.narrow(0, b.first_agent[w], b.first_agent[w + 1] - b.first_agent[w]).fill_(std::sin(radians[w]));
+  }
+  auto turn = [&](const torch::Tensor& v) {  // (x, y) -> (c x - s y, s x + c y)
+    auto x = v.select(2, 0).unsqueeze(2), y = v.select(2, 1).unsqueeze(2);
+    return torch::cat({cos_a * x - sin_a * y, sin_a * x + cos_a * y}, 2);
+  };
+  b.pos = turn(b.pos);
+  b.offset = turn(b.offset);
 }
 
 void MakePairs(Batch& b) {

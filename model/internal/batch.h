@@ -27,6 +27,9 @@ struct Batch {
 
 Batch MakeBatch(const std::vector<const Window*>& windows);
 
+// Turns window w of b (positions and offsets) by radians[w] about the origin.
+void RotateWindows(Batch& b, const std::vector<double>& radians);
+
 // The ordered intra-window pairs of windows laid out by first_agent.
 void MakePairs(Batch& b);
 

@@ -224,3 +224,21 @@ TEST_CASE("Checkpoint: save and load give identical outputs; bad files give clea
   future.save_to(dir.Path("v99.pt"));
   CHECK_THROWS_WITH(Predictor::Load(dir.Path("v99.pt")), Catch::Contains("format version 99"));
 }
+
+TEST_CASE("Batch: RotateWindows turns each window's positions and offsets by its own angle", "[model]") {
+  const Window a = MakeWalkWindow({{1, 0}, {0, 2}}, {{0.5f, 0}, {0, -0.25f}});
+  const Window b = MakeWalkWindow({{3, 1}, {-1, 1}}, {{0.1f, 0.2f}, {0.3f, 0}});
+  Batch batch = MakeBatch({&a, &b});
+  const auto pos = batch.pos.clone(), off = batch.offset.clone();
+  RotateWindows(batch, {M_PI / 2, 0.0});
+  // A quarter turn sends (x, y) to (-y, x); the second window keeps its coordinates.
+  const int64_t na = a.NumAgents();
+  auto expect_pos = torch::stack({-pos.narrow(0, 0, na).select(2, 1), pos.narrow(0, 0, na).select(2, 0)}, 2);
+  auto expect_off = torch::stack({-off.narrow(0, 0, na).select(2, 1), off.narrow(0, 0, na).select(2, 0)}, 2);
+  CHECK(torch::allclose(batch.pos.narrow(0, 0, na), expect_pos, 1e-5, 1e-5));
+  CHECK(torch::allclose(batch.offset.narrow(0, 0, na), expect_off, 1e-5, 1e-5));
+  CHECK(torch::equal(batch.pos.narrow(0, na, b.NumAgents()), pos.narrow(0, na, b.NumAgents())));
+  // Distances between agents, hence the radius rule's edges, do not change.
+  auto gap = [](const torch::Tensor& p) { return (p[0] - p[1]).norm(2, -1); };
+  CHECK(torch::allclose(gap(batch.pos), gap(pos), 1e-5, 1e-5));
+}
