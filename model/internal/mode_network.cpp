@@ -96,6 +96,11 @@ torch::Tensor ModeNetworkImpl::Eta(const torch::Tensor& features, const torch::T
   return eta;
 }
 
+torch::Tensor ModeNetworkImpl::MdnLoss(const Mixture& mixture, const torch::Tensor& target) const {
+  // Step 8: L_mdn (or MSE for V5) per agent and step; averaged over both by the caller (docs/MODEL.md).
+  return o_.MseLoss() ? (MixtureMean(mixture) - target).pow(2).sum(-1) : MixtureNll(mixture, target);
+}
+
 TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run) {
   const int64_t n = b.NumAgents(), obs = o_.window.obs_steps, steps = o_.window.Steps();
   TeacherOutput out;
@@ -132,7 +137,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   // positions fed in, which in a free-running pass are the model's own predictions.
   auto pos = b.pos.select(1, early);
   auto offset = b.offset.select(1, early);
-  std::vector<torch::Tensor> losses;
+  std::vector<torch::Tensor> losses, states;  // states: teacher-forced, the head runs once after the loop
   auto social_sum = torch::zeros({});
   int counted = 0;
   for (int64_t t = early; t < steps - 1; ++t) {
@@ -152,22 +157,30 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       }
     }
     lstm_step(offset, eta);
-    auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
-    // The target is the offset that reaches the true next position from where the agent is now;
-    // under teacher forcing that is the true offset, when free-running it corrects the drift.
-    auto target = b.pos.select(1, t + 1) - pos;
-    // Step 8: L_mdn (or MSE for V5), averaged over agents and predicted steps (docs/MODEL.md).
-    losses.push_back(o_.MseLoss() ? (MixtureMean(mixture) - target).pow(2).sum(-1) : MixtureNll(mixture, target));
-    if (free_run) {
-      torch::NoGradGuard no_grad;
-      offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
-      pos = pos + offset;
-    } else {
+    if (!free_run) {
+      states.push_back(h);
       offset = b.offset.select(1, t + 1);
       pos = b.pos.select(1, t + 1);
+      continue;
     }
+    auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
+    // The target is the offset that reaches the true next position from where the agent is now,
+    // which corrects the drift of a free-running pass.
+    auto target = b.pos.select(1, t + 1) - pos;
+    losses.push_back(MdnLoss(mixture, target));
+    torch::NoGradGuard no_grad;
+    offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
+    pos = pos + offset;
   }
-  out.mdn = torch::stack(losses, 1).mean();
+  if (!states.empty()) {
+    // Teacher forcing: targets are the true offsets and the head is one call over all
+    // predicted steps ([N, steps, ...]) instead of one per step.
+    auto mixture = SplitMixture(head_(torch::stack(states, 1)), o_.components, o_.log_sigma_min);
+    const int64_t pred = static_cast<int64_t>(states.size());
+    auto target = b.pos.narrow(1, early + 1, pred) - b.pos.narrow(1, early, pred);
+    losses = {MdnLoss(mixture, target)};
+  }
+  out.mdn = losses.size() == 1 ? losses[0].mean() : torch::stack(losses, 1).mean();
   if (counted > 0) out.social = -o_.lambda * social_sum / counted;
   return out;
 }

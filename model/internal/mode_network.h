@@ -62,6 +62,9 @@ class ModeNetworkImpl : public torch::nn::Module {
   torch::Tensor Step(const torch::Tensor& pos, const torch::Tensor& offset, const Batch& b, torch::Tensor& h,
                      torch::Tensor& c, ModePick pick, at::Generator& gen);
 
+  // Step 8's loss of predicted offsets against targets, per agent (and step).
+  torch::Tensor MdnLoss(const Mixture& mixture, const torch::Tensor& target) const;
+
   ModelOptions o_;
   torch::nn::Linear edge_embed_{nullptr}, mode_score_{nullptr}, pattern_embed_{nullptr};
   torch::nn::Linear attn_score_{nullptr}, attn_value_{nullptr};
