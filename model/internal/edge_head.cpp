@@ -144,8 +144,8 @@ template <typename T>
 }
 
 // The float kernels (training's dtype) are built once per instruction set and
-// picked at load time: AVX-512 runs them about 3x faster than the x86-64 baseline,
-// which is all the binary may assume of the machine it runs on.
+// picked at load time. The x86-64 baseline, all the binary may assume of its
+// machine, ran them slower than the ATen layer; the AVX-512 clone about 3x faster.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define MODESCOPE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
@@ -186,7 +186,6 @@ struct ModeScoresFn : torch::autograd::Function<ModeScoresFn> {
                 "score weight must be [R] with G * R = K");
     auto x = features.contiguous(), wt = weight.t().contiguous(), b = bias.contiguous(), ws = score_weight.contiguous();
     ctx->save_for_backward({x, wt, b, ws});
-    ctx->saved_data["modes"] = modes;
     auto scores = torch::empty({e, modes}, x.options());
     if (x.scalar_type() == torch::kFloat) ScoresForwardF(x, wt, b, ws, modes, scores);
     else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ModeScores", [&] { ScoresForward<scalar_t>(x, wt, b, ws, modes, scores); });
@@ -196,8 +195,7 @@ struct ModeScoresFn : torch::autograd::Function<ModeScoresFn> {
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
     const auto saved = ctx->get_saved_variables();
     const auto &x = saved[0], &wt = saved[1], &b = saved[2], &ws = saved[3];
-    const int64_t modes = ctx->saved_data["modes"].toInt();
-    const int64_t k = wt.size(1), r = k / modes;
+    const int64_t k = wt.size(1), r = ws.size(0), modes = k / r;
     auto ds = grads[0].contiguous();
     auto dwt = torch::zeros({4, k}, x.options()), db = torch::zeros({k}, x.options());
     auto dws = torch::zeros({r}, x.options());

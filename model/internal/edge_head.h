@@ -5,7 +5,7 @@
 // E_hat_ij = ReLU(FC(4 -> G*R)(E_ij)) is never stored: each function recomputes
 // an edge's G*R values from its 4 features, in cache, in its forward and its
 // backward. As ATen operations the [E, G, R] tensor was written and read about
-// a dozen times per training step, a third of an epoch (docs/BENCHMARKS.md).
+// a dozen times per training step (measured gain in docs/BENCHMARKS.md).
 #include <torch/torch.h>
 
 namespace modescope::internal {

@@ -180,7 +180,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     auto target = b.pos.narrow(1, early + 1, pred) - b.pos.narrow(1, early, pred);
     losses = {MdnLoss(mixture, target)};
   }
-  out.mdn = losses.size() == 1 ? losses[0].mean() : torch::stack(losses, 1).mean();
+  out.mdn = torch::stack(losses, 1).mean();
   if (counted > 0) out.social = -o_.lambda * social_sum / counted;
   return out;
 }
