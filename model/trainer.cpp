@@ -48,6 +48,11 @@ void TrainOptions::Check() const {
   model.Check();
 }
 
+double LearningRateAt(const TrainOptions& o, int epoch) {
+  if (o.lr_schedule == TrainOptions::LrSchedule::kConstant) return o.lr;
+  return o.lr * 0.5 * (1.0 + std::cos(M_PI * (epoch - 1.0) / o.epochs));
+}
+
 EpochReport Train(const TrainOptions& o, const std::function<void(const EpochReport&)>& on_epoch) {
   o.Check();
   const std::string set_dir = o.data_root + "/" + o.set;
@@ -85,6 +90,8 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   std::vector<size_t> order(train.size());
   for (int epoch = start_epoch; epoch <= o.epochs; ++epoch) {
     const auto t0 = std::chrono::steady_clock::now();
+    for (auto& group : optimizer.param_groups())
+      static_cast<torch::optim::RMSpropOptions&>(group.options()).lr(LearningRateAt(o, epoch));
     net->train();
     std::iota(order.begin(), order.end(), 0);
     std::mt19937_64 rng(o.seed * 1000003ull + epoch);  // per-epoch stream: resume replays it exactly

@@ -15,6 +15,9 @@ struct TrainOptions {
   uint64_t seed = 1;
   int batch = 8;                // windows per step
   double lr = 1e-3;             // RMSprop
+  // kCosine anneals the rate from lr at epoch 1 towards 0 at the end of epoch `epochs`,
+  // so the last epochs settle instead of jumping between val minima.
+  enum class LrSchedule { kConstant, kCosine } lr_schedule = LrSchedule::kConstant;
   double clip = 10.0;           // gradient-norm clip
   int val_k = 20;               // samples for the model-selection ADE
   uint64_t val_seed = 12345;    // fixed, so epochs are compared on the same draws
@@ -37,6 +40,9 @@ struct EpochReport {
   double mdn = 0, social = 0, grad_norm = 0, val_ade = 0, val_fde = 0, seconds = 0, eta_s = 0;
   bool best = false;
 };
+
+// The learning rate used throughout `epoch` (1-based) under o.lr_schedule.
+double LearningRateAt(const TrainOptions& o, int epoch);
 
 // Trains, writing a checkpoint every epoch (atomically) and keeping the best
 // on val ADE apart; `on_epoch` sees each epoch's report. Returns the last report.

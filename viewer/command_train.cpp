@@ -23,6 +23,8 @@ int RunTrain(int argc, char** argv) {
       ("seed", "seed of every random draw", cxxopts::value(o.seed)->default_value("1"))
       ("batch", "windows per step", cxxopts::value(o.batch)->default_value("8"))
       ("lr", "RMSprop learning rate", cxxopts::value(o.lr)->default_value("0.001"))
+      ("lr-schedule", "constant, or cosine: anneal from --lr towards 0 over --epochs",
+       cxxopts::value<std::string>()->default_value("constant"))
       ("clip", "gradient-norm clip", cxxopts::value(o.clip)->default_value("10"))
       ("val-k", "samples for the validation ADE", cxxopts::value(o.val_k)->default_value("20"))
       ("max-windows", "use only the first N train and val windows (0: all)", cxxopts::value(o.max_windows)->default_value("0"))
@@ -40,6 +42,10 @@ int RunTrain(int argc, char** argv) {
   }
   ApplyModelFlags(args, o.model);
   o.rotate = args.count("rotate") > 0;
+  const std::string schedule = args["lr-schedule"].as<std::string>();
+  CheckUser(schedule == "constant" || schedule == "cosine",
+            "--lr-schedule: expected constant or cosine, got '" + schedule + "'");
+  o.lr_schedule = schedule == "cosine" ? TrainOptions::LrSchedule::kCosine : TrainOptions::LrSchedule::kConstant;
   o.resume = args.count("resume") > 0;
   std::string command = "modescope";
   for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];

@@ -115,6 +115,7 @@ TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]
       "eval --baseline magic --set zara1",
       "train --set zara1 --variant v9 --out " + dir.Path("run"),
       "train --set atlantis --out " + dir.Path("run"),
+      "train --set zara1 --lr-schedule step --out " + dir.Path("run"),
       "render --data " + ZaraTest() + " --model " + dir.Path("bogus.pt") + " --frame 800 --out " + out,
       "sample --model " + dir.Path("missing.pt") + " --data " + ZaraTest() + " --frame 800",
   };

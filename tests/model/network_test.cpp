@@ -6,6 +6,7 @@
 #include "model/internal/mdn.h"
 #include "model/internal/predictor_impl.h"
 #include "model/predictor.h"
+#include "model/trainer.h"
 #include "model/user_error.h"
 #include "tests/test_util.h"
 
@@ -241,4 +242,18 @@ TEST_CASE("Batch: RotateWindows turns each window's positions and offsets by its
   // Distances between agents, hence the radius rule's edges, do not change.
   auto gap = [](const torch::Tensor& p) { return (p[0] - p[1]).norm(2, -1); };
   CHECK(torch::allclose(gap(batch.pos), gap(pos), 1e-5, 1e-5));
+}
+
+TEST_CASE("Trainer: the cosine schedule starts at lr, halves at mid-run and falls towards 0", "[model]") {
+  TrainOptions o;
+  o.lr = 2e-3;
+  o.epochs = 20;
+  CHECK(LearningRateAt(o, 1) == o.lr);
+  CHECK(LearningRateAt(o, 17) == o.lr);  // constant by default
+  o.lr_schedule = TrainOptions::LrSchedule::kCosine;
+  CHECK(LearningRateAt(o, 1) == Approx(2e-3));
+  CHECK(LearningRateAt(o, 11) == Approx(1e-3));  // (11 - 1) / 20 of the way: cos(pi / 2) = 0
+  // Last epoch: 1e-3 * (1 + cos(19 pi / 20)), small but still training.
+  CHECK(LearningRateAt(o, 20) == Approx(1e-3 * (1.0 - 0.98768834)));
+  for (int e = 2; e <= 20; ++e) CHECK(LearningRateAt(o, e) < LearningRateAt(o, e - 1));
 }
