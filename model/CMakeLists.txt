@@ -8,6 +8,7 @@ modescope_add_library(modescope_model
   model_options.cpp
   predictor.cpp
   evaluate.cpp
+  calibrate.cpp
   baselines.cpp
   trainer.cpp
   bench.cpp

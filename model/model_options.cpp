@@ -39,6 +39,7 @@ void ModelOptions::Check() const {
   CheckUser(embed == mode_dim, "--embed: must equal --mode-dim (f_i + eta_i adds them)");
   CheckUser(tau > 0, "--tau: expected a positive temperature");
   CheckUser(eps2 > 0, "--eps2: expected a positive distortion");
+  CheckUser(sample_sigma_scale > 0, "--sample-sigma-scale: expected a positive factor");
   CheckUser(beta >= 0 && lambda >= 0, "--beta/--lambda: expected non-negative weights");
   window.Check();
 }
@@ -49,7 +50,8 @@ std::string ModelOptions::ToJson() const {
                       {"embed", embed},               {"components", components},
                       {"tau", tau},                   {"eps2", eps2},
                       {"lambda", lambda},             {"beta", beta},
-                      {"log_sigma_min", log_sigma_min}, {"neighborhood", neighborhood.ToString()},
+                      {"log_sigma_min", log_sigma_min}, {"sample_sigma_scale", sample_sigma_scale},
+                      {"neighborhood", neighborhood.ToString()},
                       {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
                       {"min_agents", window.min_agents}};
   return j.dump();
@@ -70,6 +72,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.lambda = j.at("lambda");
     o.beta = j.at("beta");
     o.log_sigma_min = j.at("log_sigma_min");
+    o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
     o.neighborhood = NeighborhoodRule::Parse(j.at("neighborhood").get<std::string>(), source);
     o.window.obs_steps = j.at("obs_steps");
     o.window.pred_steps = j.at("pred_steps");

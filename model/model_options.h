@@ -30,6 +30,9 @@ struct ModelOptions {
   double lambda = 1.0;           // weight inside L_social
   double beta = 0.1;             // weight of L_social in L_all
   double log_sigma_min = -2.5;   // floor of log sigma, 0.08 m (SPEC pitfall: sigma keeps shrinking)
+  // Inference only: each drawn offset's sigma is multiplied by this (1: the mixture as
+  // learned). Best-of-K rewards a spread matched to the error; choose it on val.
+  double sample_sigma_scale = 1.0;
   NeighborhoodRule neighborhood;
   WindowOptions window;
 

@@ -36,6 +36,12 @@ void Predictor::SetInfo(const CheckpointInfo& info) {
   impl_->info.format_version = kFormatVersion;
 }
 
+void Predictor::SetSampleSigmaScale(double scale) {
+  impl_->options.sample_sigma_scale = scale;
+  impl_->options.Check();
+  impl_->net->set_sample_sigma_scale(scale);
+}
+
 void Predictor::Save(const std::string& path) const {
   torch::serialize::OutputArchive archive;
   archive.write(kMagicKey, c10::IValue(static_cast<int64_t>(kFormatVersion)));

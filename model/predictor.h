@@ -63,6 +63,8 @@ class Predictor {
   const ModelOptions& Options() const;
   const CheckpointInfo& Info() const;
   void SetInfo(const CheckpointInfo& info);
+  // Inference only (ModelOptions::sample_sigma_scale); throws UserError unless positive.
+  void SetSampleSigmaScale(double scale);
 
   // Writes the checkpoint atomically (one file: weights, options, info, format version).
   void Save(const std::string& path) const;

@@ -4,6 +4,7 @@ modescope_add_library(modescope_viewer
   command_audit.cpp
   command_train.cpp
   command_eval.cpp
+  command_calibrate.cpp
   command_sample.cpp
   command_bench.cpp
   model_flags.cpp

@@ -37,6 +37,8 @@ int RunEval(int argc, char** argv) {
       ("all", "the five sets and their average")
       ("k", "samples per window", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
+      ("sample-sigma-scale", "multiply each drawn offset's sigma by this (default: the checkpoint's, 1 as trained)",
+       cxxopts::value<double>())
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
       ("json", "print JSON")
       ("out", "also write the JSON to FILE", cxxopts::value(out))
@@ -66,7 +68,8 @@ int RunEval(int argc, char** argv) {
               "--set: expected eth, hotel, univ, zara1 or zara2, got \"" + s + "\"");
     Metrics m;
     if (baseline.empty()) {
-      const Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
+      Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
+      if (args.count("sample-sigma-scale")) model.SetSampleSigmaScale(args["sample-sigma-scale"].as<double>());
       const auto windows = BuildFolderWindows(data_root + "/" + s + "/" + split, model.Options().window);
       m = Evaluate(model, windows, k, seed);
     } else {

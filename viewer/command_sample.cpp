@@ -22,6 +22,8 @@ int RunSample(int argc, char** argv) {
       ("frame", "frame id of the last observed step", cxxopts::value(frame))
       ("k", "samples", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
+      ("sample-sigma-scale", "multiply each drawn offset's sigma by this (default: the checkpoint's, 1 as trained)",
+       cxxopts::value<double>())
       ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
@@ -34,7 +36,8 @@ int RunSample(int argc, char** argv) {
   CheckUser(!data.empty(), "sample: --data FILE is required");
   CheckUser(args.count("frame") > 0, "sample: --frame F is required");
   SetComputeThreads(1);
-  const Predictor model = Predictor::Load(model_path);
+  Predictor model = Predictor::Load(model_path);
+  if (args.count("sample-sigma-scale")) model.SetSampleSigmaScale(args["sample-sigma-scale"].as<double>());
   const Scene scene = LoadScene(data);
   WindowOptions w = model.Options().window;
   w.min_agents = 1;

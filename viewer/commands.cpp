@@ -9,6 +9,7 @@ const std::vector<Command>& Commands() {
       {"audit", RunAudit, "statistics and anomalies of trajectory files, splits or trees"},
       {"train", RunTrain, "train the interaction-mode model on an ETH/UCY set"},
       {"eval", RunEval, "ADE/FDE of a model or baseline, best-of-K in both conventions"},
+      {"calibrate", RunCalibrate, "choose the spread of sampled futures (sigma scale) on a set's val split"},
       {"sample", RunSample, "sampled futures of the agents of one window, as JSON"},
       {"render", RunRender, "a mode overlay, edges or trajectory fan at one frame, as PNG"},
       {"video", RunVideo, "the view over a range of frames, as MP4 or AVI"},

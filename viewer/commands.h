@@ -20,6 +20,7 @@ const std::vector<Command>& Commands();
 int RunAudit(int argc, char** argv);
 int RunTrain(int argc, char** argv);
 int RunEval(int argc, char** argv);
+int RunCalibrate(int argc, char** argv);
 int RunSample(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunRender(int argc, char** argv);

@@ -23,7 +23,7 @@ torch::Tensor MixtureNll(const Mixture& m, const torch::Tensor& y) {
   return -torch::logsumexp(m.log_alpha + log_n, -1);
 }
 
-torch::Tensor SampleMixture(const Mixture& m, at::Generator& gen) {
+torch::Tensor SampleMixture(const Mixture& m, at::Generator& gen, double sigma_scale) {
   const int64_t b = m.log_alpha.size(-1);
   auto probs = m.log_alpha.exp().reshape({-1, b});
   auto pick = torch::multinomial(probs, 1, /*replacement=*/true, gen);  // [R, 1]
@@ -35,7 +35,7 @@ torch::Tensor SampleMixture(const Mixture& m, at::Generator& gen) {
   auto noise = at::normal(0.0, 1.0, mu_k.sizes(), gen);
   std::vector<int64_t> shape(m.mu.sizes().begin(), m.mu.sizes().end() - 2);
   shape.push_back(2);
-  return (mu_k + sigma_k * noise).reshape(shape);
+  return (mu_k + (sigma_scale * sigma_k) * noise).reshape(shape);
 }
 
 torch::Tensor MostLikelyMean(const Mixture& m) {

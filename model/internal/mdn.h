@@ -18,7 +18,7 @@ Mixture SplitMixture(const torch::Tensor& raw, int components, double log_sigma_
 torch::Tensor MixtureNll(const Mixture& m, const torch::Tensor& y);
 
 // One draw per row: a component by alpha, then an offset from it. [..., 2]
-torch::Tensor SampleMixture(const Mixture& m, at::Generator& gen);
+torch::Tensor SampleMixture(const Mixture& m, at::Generator& gen, double sigma_scale = 1.0);
 
 // The mean of the most probable component. [..., 2]
 torch::Tensor MostLikelyMean(const Mixture& m);

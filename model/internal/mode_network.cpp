@@ -223,7 +223,7 @@ torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::T
     auto mixture = SplitMixture(raw, o_.components, o_.log_sigma_min);
     torch::Tensor offset;
     if (o_.MseLoss()) offset = MixtureMean(mixture);
-    else offset = sampled ? SampleMixture(mixture, gen) : MostLikelyMean(mixture);
+    else offset = sampled ? SampleMixture(mixture, gen, o_.sample_sigma_scale) : MostLikelyMean(mixture);
     pos = pos + offset;
     out.push_back(pos);
     if (t + 1 < pred) raw = Step(pos, offset, b, h, c, pick, gen);

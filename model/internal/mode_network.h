@@ -56,6 +56,7 @@ class ModeNetworkImpl : public torch::nn::Module {
                         at::Generator& gen);
 
   const ModelOptions& options() const { return o_; }
+  void set_sample_sigma_scale(double scale) { o_.sample_sigma_scale = scale; }
 
  private:
   // One LSTM step of all agents from (pos, offset) [N, 2], edges from b's pairs; returns the head output.

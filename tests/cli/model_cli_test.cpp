@@ -116,6 +116,8 @@ TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]
       "train --set zara1 --variant v9 --out " + dir.Path("run"),
       "train --set atlantis --out " + dir.Path("run"),
       "train --set zara1 --lr-schedule step --out " + dir.Path("run"),
+      "calibrate --model " + dir.Path("bogus.pt") + " --set zara1 --scales 1,abc",
+      "calibrate --model " + dir.Path("bogus.pt") + " --set zara1 --scales 1,-0.5",
       "render --data " + ZaraTest() + " --model " + dir.Path("bogus.pt") + " --frame 800 --out " + out,
       "sample --model " + dir.Path("missing.pt") + " --data " + ZaraTest() + " --frame 800",
   };
@@ -127,4 +129,31 @@ TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]
     CHECK(!std::filesystem::exists(out));
   }
   CHECK(!std::filesystem::exists(dir.Path("run/last.pt")));
+}
+
+TEST_CASE("CLI: calibrate keeps the sigma scale with the best val ADE, and the checkpoint carries it", "[cli]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", out = dir.Path("cal.pt");
+  Run r = Modescope("calibrate --model " + model + " --set zara1 --max-windows 12 --k 4 --scales 1,0.5,0.3 --json --out " + out, dir);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["split"] == "val");
+  CHECK(j["windows"] == 12);
+  REQUIRE(j["trials"].size() == 3);
+  double best_ade = 1e9, best_scale = 0;
+  for (const auto& t : j["trials"]) {
+    if (t["ade_per_pedestrian"].get<double>() < best_ade) {
+      best_ade = t["ade_per_pedestrian"];
+      best_scale = t["sigma_scale"];
+    }
+  }
+  CHECK(j["chosen_sigma_scale"].get<double>() == best_scale);
+  // The written checkpoint samples as the original does with that scale given by hand.
+  const std::string common = " --data " + ZaraTest() + " --frame 800 --k 4";
+  const Run a = Modescope("sample --model " + out + common, dir);
+  const Run b = Modescope("sample --model " + model + common + " --sample-sigma-scale " + std::to_string(best_scale), dir);
+  REQUIRE(a.code == 0);
+  CHECK(nlohmann::json::parse(a.out)["agents"] == nlohmann::json::parse(b.out)["agents"]);
+  if (best_scale != 1.0) CHECK(nlohmann::json::parse(Modescope("sample --model " + model + common, dir).out)["agents"] !=
+                               nlohmann::json::parse(a.out)["agents"]);
 }

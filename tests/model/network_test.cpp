@@ -257,3 +257,33 @@ TEST_CASE("Trainer: the cosine schedule starts at lr, halves at mid-run and fall
   CHECK(LearningRateAt(o, 20) == Approx(1e-3 * (1.0 - 0.98768834)));
   for (int e = 2; e <= 20; ++e) CHECK(LearningRateAt(o, e) < LearningRateAt(o, e - 1));
 }
+
+TEST_CASE("Sampling: the sigma scale stretches each drawn offset's noise about its component mean", "[model]") {
+  Predictor model(ModelOptions{}, 3);
+  const Window w = ThreeWalkers();
+  auto first_step = [&](double scale) {
+    model.SetSampleSigmaScale(scale);
+    return model.Sample({&w}, 6, 11)[0];
+  };
+  // Step 1 is mu_k + scale * sigma_k * noise with the same component and noise at every
+  // scale (the draws do not depend on it), so the differences between scales are linear.
+  const Futures a = first_step(1.0), b = first_step(0.5), c = first_step(0.25);
+  double largest = 0;
+  for (int s = 0; s < a.k; ++s)
+    for (int i = 0; i < a.agents; ++i)
+      for (int xy = 0; xy < 2; ++xy) {
+        const double d1 = a.At(s, i, 0, xy) - b.At(s, i, 0, xy), d2 = b.At(s, i, 0, xy) - c.At(s, i, 0, xy);
+        CHECK(d1 == Approx(2 * d2).margin(1e-5));
+        largest = std::max(largest, std::abs(d1));
+      }
+  CHECK(largest > 1e-3);  // the noise is really there
+  // The K = 1 rollout draws nothing and does not move.
+  for (size_t j = 0; j < a.most_likely_m.size(); ++j) CHECK(a.most_likely_m[j] == c.most_likely_m[j]);
+  CHECK_THROWS_AS(model.SetSampleSigmaScale(0.0), UserError);
+
+  // The scale travels in the checkpoint.
+  test::TempDir dir;
+  model.SetSampleSigmaScale(0.35);
+  model.Save(dir.Path("m.pt"));
+  CHECK(Predictor::Load(dir.Path("m.pt")).Options().sample_sigma_scale == 0.35);
+}

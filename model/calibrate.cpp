@@ -1,0 +1,27 @@
+#include "model/calibrate.h"
+
+#include "model/user_error.h"
+
+namespace modescope {
+
+std::vector<SpreadTrial> TrySigmaScales(Predictor& model, const std::vector<Window>& windows,
+                                        const std::vector<double>& scales, int k, uint64_t seed) {
+  CheckUser(!scales.empty(), "--scales: expected at least one scale");
+  CheckUser(!windows.empty(), "calibrate: no validation windows");
+  std::vector<SpreadTrial> trials;
+  for (double s : scales) {
+    model.SetSampleSigmaScale(s);
+    trials.push_back({s, Evaluate(model, windows, k, seed)});
+  }
+  return trials;
+}
+
+const SpreadTrial& BestTrial(const std::vector<SpreadTrial>& trials) {
+  CheckUser(!trials.empty(), "calibrate: no trials");
+  const SpreadTrial* best = &trials.front();
+  for (const SpreadTrial& t : trials)
+    if (t.metrics.ade_ped < best->metrics.ade_ped) best = &t;
+  return *best;
+}
+
+}  // namespace modescope
