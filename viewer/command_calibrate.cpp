@@ -57,7 +57,7 @@ int RunCalibrate(int argc, char** argv) {
               << "\nExample: modescope calibrate --model runs/zara1-v1/best.pt --set zara1 --out zara1-v1.pt\n";
     return 0;
   }
-  CheckUser(!model_path.empty(), "calibrate: --model FILE is required");
+  CheckUser(!model_path.empty(), "--model: a checkpoint FILE is required");
   CheckUser(k >= 1, "--k: expected at least 1");
   const std::vector<double> scales = ParseScales(scales_text);
   SetComputeThreads(1);
