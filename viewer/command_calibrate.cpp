@@ -43,7 +43,7 @@ int RunCalibrate(int argc, char** argv) {
   opts.add_options()
       ("model", "checkpoint to calibrate", cxxopts::value(model_path))
       ("set", "eth, hotel, univ, zara1 or zara2: its val split is used, never test", cxxopts::value(set)->default_value("zara1"))
-      ("scales", "sigma scales to try, comma-separated", cxxopts::value(scales_text)->default_value("1,0.7,0.5,0.35,0.25"))
+      ("scales", "sigma scales to try, comma-separated", cxxopts::value(scales_text)->default_value("1,0.7,0.5,0.35,0.25,0.18"))
       ("k", "samples per window", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("max-windows", "use only the first N val windows (0: all)", cxxopts::value(max_windows)->default_value("0"))

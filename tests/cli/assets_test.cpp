@@ -29,6 +29,9 @@ TEST_CASE("Assets: every shipped checkpoint loads and predicts its own test spli
     const Predictor model = Predictor::Load(path);
     CHECK(model.Info().train_set == set);
     CHECK(model.Options().variant == "v1");
+    // Shipped with the spread `calibrate` chose on val from its grid (docs/RESULTS.md).
+    CHECK(model.Options().sample_sigma_scale > 0.1);
+    CHECK(model.Options().sample_sigma_scale <= 1.0);
     std::vector<Window> windows = BuildFolderWindows(test::EthUcyDir() + "/" + set + "/test", model.Options().window);
     windows.resize(std::min<size_t>(windows.size(), 16));
     const Metrics m = Evaluate(model, windows, 20, 1);
@@ -37,5 +40,5 @@ TEST_CASE("Assets: every shipped checkpoint loads and predicts its own test spli
     CHECK(m.ade_ped < 1.0);
     CHECK(m.fde_ped >= m.ade_ped * 0.5);
   }
-  CHECK(found >= 1);  // zara1-v1.pt ships with the renderer and the main job
+  CHECK(found == 5);  // one model per leave-one-out set
 }
