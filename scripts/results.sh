@@ -25,6 +25,15 @@ done
 $ms eval --baseline cv --all --out "$out/cv.json"
 $ms eval --baseline kalman --all --out "$out/kalman.json"
 
+echo "results: modes per scenario for each shipped model (paper Fig. 5 and 7)"
+for set in eth hotel univ zara1 zara2; do
+  $ms stats --data "assets/data/eth_ucy/$set/test" --model "assets/models/$set-v1.pt" --out "docs/figures/$set-stats"
+done
+
+echo "results: neighbourhood rules on zara1 (edges, modes, ADE/FDE under each rule)"
+$ms neighborhoods --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt \
+  --rules radius:4,voronoi,voronoi+radius:4,all --out docs/figures/zara1-neighborhoods.md
+
 echo "results: Table 2, ablation runs present under runs/abl/"
 for ckpt in runs/abl/*/best.pt; do
   [ -e "$ckpt" ] || continue
@@ -35,12 +44,4 @@ for ckpt in runs/abl/*/best.pt; do
   $ms eval --model "runs/abl/$run/calibrated.pt" --set "${run%%-*}" --k 20 --out "$out/abl-$run-cal.json"
 done
 
-echo "results: modes per scenario for each shipped model (paper Fig. 5 and 7)"
-for set in eth hotel univ zara1 zara2; do
-  $ms stats --data "assets/data/eth_ucy/$set/test" --model "assets/models/$set-v1.pt" --out "docs/figures/$set-stats"
-done
-
-echo "results: neighbourhood rules on zara1 (edges, modes, ADE/FDE under each rule)"
-$ms neighborhoods --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt \
-  --rules radius:4,voronoi,voronoi+radius:4,all --out docs/figures/zara1-neighborhoods.md
 echo "results: -> $out/ and docs/figures/"
