@@ -104,8 +104,9 @@ int RunReport(int argc, char** argv) {
           "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
           "img{max-width:100%;border:1px solid #ddd;margin:4px 0}</style></head><body>\n"
        << "<h1>modescope report: " << Escape(set) << "</h1>\n<p>Model <code>" << Escape(model_path) << "</code>, trained on "
-       << Escape(model.Info().train_set) << " for " << model.Info().epoch << " epochs (variant "
-       << Escape(model.Options().variant) << ", neighbourhood " << model.Options().neighborhood.ToString() << ").</p>\n";
+       << Escape(model.Info().train_set) << ", checkpoint of epoch " << model.Info().epoch << " (variant "
+       << Escape(model.Options().variant) << ", neighbourhood " << model.Options().neighborhood.ToString()
+       << ", sampled offsets' sigma scaled by " << model.Options().sample_sigma_scale << ").</p>\n";
 
   // 1. Audit summary of the test split.
   std::cerr << "report: audit\n";
