@@ -19,6 +19,7 @@ calibrate_json() {  # calibrate_json JSON_FILE ARGS...
 echo "results: Table 1, shipped v1 models (their calibrated spread, and sigma as learned) and baselines"
 $ms eval --model 'assets/models/{set}-v1.pt' --all --k 20 --out "$out/v1.json"
 $ms eval --model 'assets/models/{set}-v1.pt' --all --k 20 --sample-sigma-scale 1 --out "$out/v1-sigma1.json"
+$ms eval --model 'assets/models/{set}-v1.pt' --all --k 20 --seed 2 --out "$out/v1-seed2.json"
 for set in eth hotel univ zara1 zara2; do
   calibrate_json "$out/calibrate-$set.json" --model "assets/models/$set-v1.pt" --set "$set"
 done
