@@ -5,13 +5,15 @@
 namespace modescope {
 
 std::vector<SpreadTrial> TrySigmaScales(Predictor& model, const std::vector<Window>& windows,
-                                        const std::vector<double>& scales, int k, uint64_t seed) {
+                                        const std::vector<double>& scales, int k, uint64_t seed,
+                                        const std::function<void(const SpreadTrial&)>& on_trial) {
   CheckUser(!scales.empty(), "--scales: expected at least one scale");
   CheckUser(!windows.empty(), "calibrate: no validation windows");
   std::vector<SpreadTrial> trials;
   for (double s : scales) {
     model.SetSampleSigmaScale(s);
     trials.push_back({s, Evaluate(model, windows, k, seed)});
+    if (on_trial) on_trial(trials.back());
   }
   return trials;
 }

@@ -2,6 +2,7 @@
 // Calibrating the spread of sampled futures: the sigma scale of each drawn
 // offset (ModelOptions::sample_sigma_scale) chosen by best-of-K ADE on
 // validation windows, never on test.
+#include <functional>
 #include <vector>
 
 #include "model/evaluate.h"
@@ -18,8 +19,10 @@ struct SpreadTrial {
 // Evaluates `model` on `windows` at each scale (same K and seed for all, so the
 // trials differ only by the scale) and returns them in the order given.
 // `model` keeps the scale of the last trial; the caller sets the one it keeps.
+// `on_trial` sees each trial as it is done (progress).
 std::vector<SpreadTrial> TrySigmaScales(Predictor& model, const std::vector<Window>& windows,
-                                        const std::vector<double>& scales, int k, uint64_t seed);
+                                        const std::vector<double>& scales, int k, uint64_t seed,
+                                        const std::function<void(const SpreadTrial&)>& on_trial = {});
 
 // The trial with the smallest per-pedestrian ADE (the first on ties).
 const SpreadTrial& BestTrial(const std::vector<SpreadTrial>& trials);

@@ -64,7 +64,11 @@ int RunCalibrate(int argc, char** argv) {
   Predictor model = Predictor::Load(model_path);
   std::vector<Window> windows = BuildFolderWindows(data_root + "/" + set + "/val", model.Options().window);
   if (max_windows > 0 && static_cast<long>(windows.size()) > max_windows) windows.resize(max_windows);
-  const std::vector<SpreadTrial> trials = TrySigmaScales(model, windows, scales, k, seed);
+  size_t done = 0;
+  const std::vector<SpreadTrial> trials = TrySigmaScales(model, windows, scales, k, seed, [&](const SpreadTrial& t) {
+    std::fprintf(stderr, "calibrate: scale %g (%zu of %zu): val ADE %.3f FDE %.3f\n", t.sigma_scale, ++done,
+                 scales.size(), t.metrics.ade_ped, t.metrics.fde_ped);
+  });
   const SpreadTrial& best = BestTrial(trials);
   model.SetSampleSigmaScale(best.sigma_scale);
   if (!out.empty()) model.Save(out);
