@@ -37,8 +37,10 @@ void Predictor::SetInfo(const CheckpointInfo& info) {
 }
 
 void Predictor::SetSampleSigmaScale(double scale) {
-  impl_->options.sample_sigma_scale = scale;
-  impl_->options.Check();
+  ModelOptions checked = impl_->options;  // a bad scale leaves the model as it was
+  checked.sample_sigma_scale = scale;
+  checked.Check();
+  impl_->options = checked;
   impl_->net->set_sample_sigma_scale(scale);
 }
 

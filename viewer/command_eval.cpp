@@ -10,6 +10,7 @@
 #include "model/scene.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/model_flags.h"
 
 namespace modescope {
 namespace {
@@ -37,12 +38,11 @@ int RunEval(int argc, char** argv) {
       ("all", "the five sets and their average")
       ("k", "samples per window", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
-      ("sample-sigma-scale", "multiply each drawn offset's sigma by this (default: the checkpoint's, 1 as trained)",
-       cxxopts::value<double>())
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
       ("json", "print JSON")
       ("out", "also write the JSON to FILE", cxxopts::value(out))
       ("h,help", "show this help");
+  AddSampleSpreadFlag(opts);
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << "\nExamples:\n  modescope eval --model assets/models/zara1-v1.pt --set zara1\n"
@@ -69,7 +69,7 @@ int RunEval(int argc, char** argv) {
     Metrics m;
     if (baseline.empty()) {
       Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
-      if (args.count("sample-sigma-scale")) model.SetSampleSigmaScale(args["sample-sigma-scale"].as<double>());
+      ApplySampleSpreadFlag(args, model);
       const auto windows = BuildFolderWindows(data_root + "/" + s + "/" + split, model.Options().window);
       m = Evaluate(model, windows, k, seed);
     } else {

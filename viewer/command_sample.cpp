@@ -7,6 +7,7 @@
 #include "model/scene.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/model_flags.h"
 
 namespace modescope {
 
@@ -22,10 +23,9 @@ int RunSample(int argc, char** argv) {
       ("frame", "frame id of the last observed step", cxxopts::value(frame))
       ("k", "samples", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
-      ("sample-sigma-scale", "multiply each drawn offset's sigma by this (default: the checkpoint's, 1 as trained)",
-       cxxopts::value<double>())
       ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
       ("h,help", "show this help");
+  AddSampleSpreadFlag(opts);
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << "\nExample: modescope sample --model assets/models/zara1-v1.pt "
@@ -37,7 +37,7 @@ int RunSample(int argc, char** argv) {
   CheckUser(args.count("frame") > 0, "sample: --frame F is required");
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
-  if (args.count("sample-sigma-scale")) model.SetSampleSigmaScale(args["sample-sigma-scale"].as<double>());
+  ApplySampleSpreadFlag(args, model);
   const Scene scene = LoadScene(data);
   WindowOptions w = model.Options().window;
   w.min_agents = 1;

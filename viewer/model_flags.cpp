@@ -42,6 +42,16 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.Check();
 }
 
+void AddSampleSpreadFlag(cxxopts::Options& opts) {
+  opts.add_options()("sample-sigma-scale",
+                     "multiply each drawn offset's sigma by this (default: the checkpoint's, 1 as trained)",
+                     cxxopts::value<double>());
+}
+
+void ApplySampleSpreadFlag(const cxxopts::ParseResult& args, Predictor& model) {
+  if (args.count("sample-sigma-scale")) model.SetSampleSigmaScale(args["sample-sigma-scale"].as<double>());
+}
+
 std::string FormatDuration(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   char buf[32];

@@ -280,6 +280,7 @@ TEST_CASE("Sampling: the sigma scale stretches each drawn offset's noise about i
   // The K = 1 rollout draws nothing and does not move.
   for (size_t j = 0; j < a.most_likely_m.size(); ++j) CHECK(a.most_likely_m[j] == c.most_likely_m[j]);
   CHECK_THROWS_AS(model.SetSampleSigmaScale(0.0), UserError);
+  CHECK(model.Options().sample_sigma_scale == 0.25);  // a rejected scale changes nothing
 
   // The scale travels in the checkpoint.
   test::TempDir dir;
