@@ -23,6 +23,13 @@ Embed<T> EmbedOf(const torch::Tensor& wt, const torch::Tensor& bias, int64_t k) 
   return {{p, p + k, p + 2 * k, p + 3 * k}, bias.data_ptr<T>()};
 }
 
+// By value, not std::max: in an `omp simd` loop GCC 12 privatises the temporary that
+// std::max's reference binds to and then vectorises nothing (-fopt-info-vec).
+template <typename T>
+[[gnu::always_inline]] inline T Relu(T v) {
+  return v > T(0) ? v : T(0);
+}
+
 // Pre-activations a[begin, end) of one edge with features x[4].
 template <typename T>
 [[gnu::always_inline]] inline void PreActivation(const Embed<T>& m, const T* x, int64_t begin, int64_t end, T* a) {
@@ -63,7 +70,7 @@ template <typename T>
       const T* ag = a.data() + g * r;
       T acc = 0;
 #pragma omp simd reduction(+ : acc)
-      for (int64_t j = 0; j < r; ++j) acc += std::max(ag[j], T(0)) * pw[j];
+      for (int64_t j = 0; j < r; ++j) acc += Relu(ag[j]) * pw[j];
       out[i * modes + g] = acc;
     }
   }
@@ -110,7 +117,7 @@ template <typename T>
       PreActivation(m, px + 4 * i, g * r, (g + 1) * r, a.data());
       const T* ag = a.data() + g * r;
 #pragma omp simd
-      for (int64_t j = 0; j < r; ++j) s[j] += w * std::max(ag[j], T(0));
+      for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
     }
   }
 }
@@ -131,7 +138,7 @@ template <typename T>
       const T* ag = a.data() + g * r;
       T acc = 0;
 #pragma omp simd reduction(+ : acc)
-      for (int64_t j = 0; j < r; ++j) acc += gs[j] * std::max(ag[j], T(0));
+      for (int64_t j = 0; j < r; ++j) acc += gs[j] * Relu(ag[j]);
       pdc[i * modes + g] = acc;
       const T w = pc[i * modes + g];
       if (w == 0) continue;
