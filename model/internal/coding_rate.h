@@ -4,6 +4,8 @@
 // d x d and M x M forms (Sylvester: det(I_d + a Z^T W Z) = det(I_M + a W Z Z^T)).
 #include <torch/torch.h>
 
+#include <vector>
+
 namespace modescope::internal {
 
 enum class LogDetForm { kAuto, kFeature /*d x d*/, kSample /*M x M*/ };
@@ -25,10 +27,16 @@ torch::Tensor CodingRateOfModes(const torch::Tensor& z, const torch::Tensor& pi,
 
 namespace modescope::internal {
 
-// R(Z) - R_c(Z | Pi), the quantity L_social maximises at one step. Equal to
-// CodingRate - CodingRateOfModes, but when d <= M (the training hot path) the
-// Grams come from each mode's own rows, all G + 1 log dets from one batched
-// Cholesky, and the backward is written out (coding_rate.cpp).
+// R(Z) - R_c(Z | Pi), the quantity L_social maximises at one step; equal to
+// CodingRate - CodingRateOfModes, with the backward written out (rate_reduction.cpp).
 torch::Tensor RateReduction(const torch::Tensor& z, const torch::Tensor& pi, double eps2);
+
+// RateReduction of several steps in one call: the rows of step t follow those of
+// step t - 1 in z [M, d] and pi [M, G], rows_per_step[t] (>= 1) of them. Returns
+// [T], entry t equal to RateReduction of step t's rows. Training's hot path: one
+// autograd node for all steps, each step in the d x d or the M x M form,
+// whichever is smaller.
+torch::Tensor RateReductionOverSteps(const torch::Tensor& z, const torch::Tensor& pi,
+                                     const std::vector<int64_t>& rows_per_step, double eps2);
 
 }  // namespace modescope::internal

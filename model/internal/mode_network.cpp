@@ -138,8 +138,9 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   auto pos = b.pos.select(1, early);
   auto offset = b.offset.select(1, early);
   std::vector<torch::Tensor> losses, states;  // states: teacher-forced, the head runs once after the loop
-  auto social_sum = torch::zeros({});
-  int counted = 0;
+  // Step 5's inputs per step; the coding rates of all steps are one call after the loop.
+  std::vector<torch::Tensor> social_slices, social_modes;
+  std::vector<int64_t> social_rows;
   for (int64_t t = early; t < steps - 1; ++t) {
     torch::Tensor eta;
     if (o_.UsesEdges()) {
@@ -148,11 +149,10 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
         SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true,
                                 ModePick::kArgmax, gen);
         eta = s.eta;
-        // Step 5: the coding-rate reduction of this step's edge features (L2-normalised).
         if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
-          auto z = s.slice * torch::rsqrt((s.slice * s.slice).sum(1, /*keepdim=*/true) + 1e-12);
-          social_sum = social_sum + RateReduction(z, s.chosen, o_.eps2);
-          ++counted;
+          social_slices.push_back(s.slice);
+          social_modes.push_back(s.chosen);
+          social_rows.push_back(edges.agent.size(0));
         }
       }
     }
@@ -181,7 +181,13 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     losses = {MdnLoss(mixture, target)};
   }
   out.mdn = torch::stack(losses, 1).mean();
-  if (counted > 0) out.social = -o_.lambda * social_sum / counted;
+  if (!social_rows.empty()) {
+    // Step 5: the coding-rate reduction of each step's edge features (L2-normalised), averaged over steps.
+    auto slice = torch::cat(social_slices, 0);
+    auto z = slice * torch::rsqrt((slice * slice).sum(1, /*keepdim=*/true) + 1e-12);
+    auto per_step = RateReductionOverSteps(z, torch::cat(social_modes, 0), social_rows, o_.eps2);
+    out.social = -o_.lambda * per_step.mean();
+  }
   return out;
 }
 

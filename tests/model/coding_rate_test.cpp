@@ -125,3 +125,42 @@ TEST_CASE("CodingRate: RateReduction's written-out backward equals autograd of t
     CHECK(plain[2].abs().sum().item<double>() > 0);
   }
 }
+
+TEST_CASE("CodingRate: RateReductionOverSteps equals the coding rates step by step, value and gradients", "[model]") {
+  torch::manual_seed(11);
+  // Steps 1 and 3 have fewer rows than d (the M x M form), steps 1 and 2 an empty mode, step 3 one row.
+  const std::vector<int64_t> rows = {30, 4, 17, 1};
+  const int64_t d = 6, total = 52;
+  auto z0 = torch::randn({total, d}, torch::kDouble);
+  auto logits0 = torch::randn({total, 3}, torch::kDouble);
+  logits0.narrow(0, 34, 17).select(1, 1).fill_(-1e3);
+  logits0.narrow(0, 30, 4).select(1, 2).fill_(-1e3);  // and one in the M x M form
+  auto gradients = [&](bool batched) {
+    auto z = z0.clone().requires_grad_(true), logits = logits0.clone().requires_grad_(true);
+    auto soft = torch::softmax(logits / 0.5, -1);
+    auto pi = torch::one_hot(soft.argmax(-1), 3).to(torch::kDouble) - soft.detach() + soft;
+    auto zn = z * torch::rsqrt((z * z).sum(1, true));
+    torch::Tensor values;
+    if (batched) {
+      values = RateReductionOverSteps(zn, pi, rows, 0.5);
+    } else {
+      std::vector<torch::Tensor> per_step;  // the plain formulas, by autograd
+      for (int64_t t = 0, begin = 0; t < 4; begin += rows[t], ++t) {
+        auto z_t = zn.narrow(0, begin, rows[t]), pi_t = pi.narrow(0, begin, rows[t]);
+        per_step.push_back(CodingRate(z_t, 0.5) - CodingRateOfModes(z_t, pi_t, 0.5));
+      }
+      values = torch::stack(per_step);
+    }
+    // Unequal weights per step, so a gradient sent to the wrong step's rows shows.
+    (values * torch::tensor({1.0, -2.0, 0.5, 3.0}, torch::kDouble)).sum().backward();
+    return std::vector<torch::Tensor>{values.detach(), z.grad(), logits.grad()};
+  };
+  const auto batched = gradients(true), per_step = gradients(false);
+  REQUIRE(batched[0].sizes() == torch::IntArrayRef({4}));
+  for (size_t i = 0; i < batched.size(); ++i) {
+    INFO("output " << i);
+    CHECK(torch::allclose(batched[i], per_step[i], 1e-9, 1e-12));
+  }
+  CHECK(batched[0][3].item<double>() == Approx(0.0).margin(1e-12));  // one row: R = R_c
+  CHECK(per_step[2].abs().sum().item<double>() > 0);
+}
