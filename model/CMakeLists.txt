@@ -18,10 +18,11 @@ modescope_add_library(modescope_model
   internal/rate_reduction.cpp
   internal/edge_head.cpp
   internal/mdn.cpp
+  internal/lstm_sequence.cpp
   internal/mode_network.cpp
 )
 target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
 # The fused edge head's and the rate reduction's loops are written to vectorise; -fopenmp-simd lets the
 # compiler honour their `omp simd` reductions (no OpenMP runtime is linked).
-set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
+set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp internal/lstm_sequence.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)

@@ -2,6 +2,7 @@
 
 #include "model/internal/coding_rate.h"
 #include "model/internal/edge_head.h"
+#include "model/internal/lstm_sequence.h"
 
 namespace modescope::internal {
 
@@ -105,80 +106,81 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   const int64_t n = b.NumAgents(), obs = o_.window.obs_steps, steps = o_.window.Steps();
   TeacherOutput out;
   out.social = torch::zeros({});
-  auto h = torch::zeros({n, o_.hidden});
-  auto c = torch::zeros({n, o_.hidden});
-  auto lstm_step = [&](const torch::Tensor& offset, const torch::Tensor& eta) {
-    // Step 7: f_i = ReLU(FC(2 -> 128)(u, v)); h_i = LSTM(f_i + eta_i, h_i).
-    auto f = torch::relu(offset_embed_(offset));
-    if (eta.defined()) f = f + eta;
-    auto hc = lstm_(f, std::make_tuple(h, c));
-    h = std::get<0>(hc);
-    c = std::get<1>(hc);
-  };
-
   // Observed steps before the last: every input is known, so their edges are built at once.
-  const int64_t early = obs - 1;
-  {
+  const int64_t early = obs - 1, inputs = steps - 1;
+  std::vector<torch::Tensor> eta_t;  // per input step; undefined where a step has no edges
+  if (o_.UsesEdges() && early > 0) {
     auto pos_in = b.pos.narrow(1, 0, early);
     auto off_in = b.offset.narrow(1, 0, early);
-    std::vector<torch::Tensor> eta_t;
-    if (o_.UsesEdges() && early > 0) {
-      Edges edges = EdgesOverSteps(pos_in, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
-      auto rows = edges.agent * early + edges.step;
-      SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in), rows, n * early, /*training=*/true,
-                              ModePick::kArgmax, gen);
-      eta_t = s.eta.view({n, early, -1}).unbind(1);  // one unbind: per-step selects would zero-fill gradients
-    }
-    const auto off_t = off_in.unbind(1);
-    for (int64_t t = 0; t < early; ++t) lstm_step(off_t[t], eta_t.empty() ? torch::Tensor() : eta_t[t]);
+    Edges edges = EdgesOverSteps(pos_in, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
+    auto rows = edges.agent * early + edges.step;
+    SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in), rows, n * early, /*training=*/true,
+                            ModePick::kArgmax, gen);
+    eta_t = s.eta.view({n, early, -1}).unbind(1);  // one unbind: per-step selects would zero-fill gradients
+  } else {
+    eta_t.resize(early);
   }
 
-  // From the last observed step on, step by step: each step's edges come from the
-  // positions fed in, which in a free-running pass are the model's own predictions.
-  auto pos = b.pos.select(1, early);
-  auto offset = b.offset.select(1, early);
-  std::vector<torch::Tensor> losses, states;  // states: teacher-forced, the head runs once after the loop
-  // Step 5's inputs per step; the coding rates of all steps are one call after the loop.
+  // From the last observed step on, step by step: each step's edges come from the positions fed in,
+  // which in a free-running pass are the model's own predictions. Step 5's inputs are kept per step;
+  // the coding rates of all steps are one call at the end.
   std::vector<torch::Tensor> social_slices, social_modes;
   std::vector<int64_t> social_rows;
-  for (int64_t t = early; t < steps - 1; ++t) {
+  auto social_step = [&](const torch::Tensor& pos, const torch::Tensor& offset) {
     torch::Tensor eta;
+    if (!o_.UsesEdges()) return eta;
+    Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
+    if (edges.agent.size(0) == 0) return eta;
+    SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen);
+    if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
+      social_slices.push_back(s.slice);
+      social_modes.push_back(s.chosen);
+      social_rows.push_back(edges.agent.size(0));
+    }
+    return s.eta;
+  };
+
+  std::vector<torch::Tensor> losses;
+  if (!free_run) {
+    // Teacher forcing: every step's input is known before the recurrence starts, so the LSTM
+    // runs over the whole sequence in one call and the head once over all predicted steps.
+    for (int64_t t = early; t < inputs; ++t) eta_t.push_back(social_step(b.pos.select(1, t), b.offset.select(1, t)));
+    // Step 7: f_i = ReLU(FC(2 -> 128)(u, v)); h_i = LSTM(f_i + eta_i, h_i).
+    auto f = torch::relu(offset_embed_(b.offset.narrow(1, 0, inputs)));  // [N, T, E]
     if (o_.UsesEdges()) {
-      Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
-      if (edges.agent.size(0) > 0) {
-        SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true,
-                                ModePick::kArgmax, gen);
-        eta = s.eta;
-        if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
-          social_slices.push_back(s.slice);
-          social_modes.push_back(s.chosen);
-          social_rows.push_back(edges.agent.size(0));
-        }
-      }
+      for (auto& eta : eta_t)
+        if (!eta.defined()) eta = torch::zeros({n, o_.mode_dim}, f.options());
+      f = f + torch::stack(eta_t, 1);
     }
-    lstm_step(offset, eta);
-    if (!free_run) {
-      states.push_back(h);
-      offset = b.offset.select(1, t + 1);
-      pos = b.pos.select(1, t + 1);
-      continue;
-    }
-    auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
-    // The target is the offset that reaches the true next position from where the agent is now,
-    // which corrects the drift of a free-running pass.
-    auto target = b.pos.select(1, t + 1) - pos;
-    losses.push_back(MdnLoss(mixture, target));
-    torch::NoGradGuard no_grad;
-    offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
-    pos = pos + offset;
-  }
-  if (!states.empty()) {
-    // Teacher forcing: targets are the true offsets and the head is one call over all
-    // predicted steps ([N, steps, ...]) instead of one per step.
-    auto mixture = SplitMixture(head_(torch::stack(states, 1)), o_.components, o_.log_sigma_min);
-    const int64_t pred = static_cast<int64_t>(states.size());
+    auto hs = LstmSequence(f, {lstm_->weight_ih, lstm_->weight_hh, lstm_->bias_ih, lstm_->bias_hh});  // [T, N, H]
+    const int64_t pred = inputs - early;
+    auto mixture = SplitMixture(head_(hs.narrow(0, early, pred).transpose(0, 1)), o_.components, o_.log_sigma_min);
     auto target = b.pos.narrow(1, early + 1, pred) - b.pos.narrow(1, early, pred);
     losses = {MdnLoss(mixture, target)};
+  } else {
+    auto h = torch::zeros({n, o_.hidden});
+    auto c = torch::zeros({n, o_.hidden});
+    auto lstm_step = [&](const torch::Tensor& offset, const torch::Tensor& eta) {
+      auto f = torch::relu(offset_embed_(offset));
+      if (eta.defined()) f = f + eta;
+      auto hc = lstm_(f, std::make_tuple(h, c));
+      h = std::get<0>(hc);
+      c = std::get<1>(hc);
+    };
+    for (int64_t t = 0; t < early; ++t) lstm_step(b.offset.select(1, t), eta_t[t]);
+    auto pos = b.pos.select(1, early);
+    auto offset = b.offset.select(1, early);
+    for (int64_t t = early; t < inputs; ++t) {
+      lstm_step(offset, social_step(pos, offset));
+      auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
+      // The target is the offset that reaches the true next position from where the agent is now,
+      // which corrects the drift of a free-running pass.
+      auto target = b.pos.select(1, t + 1) - pos;
+      losses.push_back(MdnLoss(mixture, target));
+      torch::NoGradGuard no_grad;
+      offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
+      pos = pos + offset;
+    }
   }
   out.mdn = torch::stack(losses, 1).mean();
   if (!social_rows.empty()) {
