@@ -35,7 +35,7 @@ torch::Tensor RateReduction(const torch::Tensor& z, const torch::Tensor& pi, dou
 // step t - 1 in z [M, d] and pi [M, G], rows_per_step[t] (>= 1) of them. Returns
 // [T], entry t equal to RateReduction of step t's rows. Training's hot path: one
 // autograd node for all steps, each step in the d x d or the M x M form,
-// whichever is smaller.
+// whichever is cheaper.
 torch::Tensor RateReductionOverSteps(const torch::Tensor& z, const torch::Tensor& pi,
                                      const std::vector<int64_t>& rows_per_step, double eps2);
 

@@ -14,7 +14,8 @@ torch::Tensor GumbelStraightThrough(const torch::Tensor& log_p, double tau, at::
   auto u = torch::rand(log_p.sizes(), gen, log_p.options()).clamp(1e-10, 1.0 - 1e-7);
   auto g = -torch::log(-torch::log(u));
   auto soft = torch::softmax((log_p + g) / tau, -1);
-  auto hard = F::one_hot(soft.argmax(-1), log_p.size(-1)).to(soft.dtype());
+  // scatter, not F::one_hot: that checks its indices' range with two reductions and a sync per call.
+  auto hard = torch::zeros_like(soft).scatter_(-1, soft.argmax(-1, /*keepdim=*/true), 1.0);
   return hard - soft.detach() + soft;
 }
 

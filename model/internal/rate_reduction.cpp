@@ -22,10 +22,12 @@ using torch::autograd::tensor_list;
 //   dT_m/dtr(Pi^m) = (log det_m - [tr(Pi^m) >= 1] (d - tr S_m)) / (2M).
 // Autograd of the same forward took about twice the flops (docs/BENCHMARKS.md).
 //
-// A step with M >= d uses the d x d form; one with M < d the M x M form
-// (Sylvester and Woodbury give the same values), which at the eth training set's
-// median of about 110 edges per step avoids four 128 x 128 Choleskys and
-// inverses whose LAPACK calls cost more than the step's arithmetic.
+// A step with M >= 2d rows uses the d x d form; a smaller one the M x M form
+// (Sylvester and Woodbury give the same values). The eth training set has a median
+// of about 110 edges per step, where the d x d form's four 128 x 128 Choleskys
+// and inverses cost more in LAPACK calls than the step's arithmetic; up to about
+// 2d the M x M form's products are still cheaper than them.
+bool InFeatureForm(int64_t rows, int64_t d) { return rows >= 2 * d; }
 
 // One pass over y = [Z S_0 ... Z S_G] ([M, (G + 1) d]): the quadratic forms
 // q_ik = z_i^T S_k z_i and the row gradients dz_i = sum_k coef_ik S_k z_i, without
@@ -111,7 +113,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     std::vector<int64_t> begin(steps), feature_steps;
     for (int64_t t = 0, b = 0; t < steps; b += rows_per_step[t], ++t) {
       begin[t] = b;
-      if (rows_per_step[t] >= d) {
+      if (InFeatureForm(rows_per_step[t], d)) {
         feature_steps.push_back(t);
         continue;
       }
@@ -177,10 +179,10 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       });
       trace_s[t].copy_(torch::diagonal(s, 0, -2, -1).sum(-1).narrow(0, 1, g));
     }
-    // M x M steps: the same forms by Woodbury; tr S_m = d - a_m tr(S_m Gram_m) = d - a_m sum_i w_im q_im.
+    // The other steps: the same forms by Woodbury; tr S_m = d - a_m tr(S_m Gram_m) = d - a_m sum_i w_im q_im.
     for (int64_t t = 0; t < steps; ++t) {
       const int64_t b = begin[t], n = rows_per_step[t];
-      if (n >= d) continue;
+      if (InFeatureForm(n, d)) continue;
       auto z_t = z.narrow(0, b, n), w = GramWeights(pi.narrow(0, b, n)), zz = torch::mm(z_t, z_t.t());
       const auto grams = SampleGrams(zz, w, a[t]);
       auto q_t = q.narrow(0, b, n);
