@@ -10,13 +10,55 @@ namespace F = torch::nn::functional;
 
 at::Generator MakeGenerator(uint64_t seed) { return at::detail::createCPUGenerator(seed); }
 
+namespace {
+
+torch::Tensor GumbelNoise(const torch::Tensor& like, at::Generator& gen) {
+  auto u = torch::rand(like.sizes(), gen, like.options()).clamp(1e-10, 1.0 - 1e-7);
+  return -torch::log(-torch::log(u));
+}
+
+// scatter, not F::one_hot: that checks its indices' range with two reductions and a sync per call.
+torch::Tensor OneHotOfMax(const torch::Tensor& soft) {
+  return torch::zeros_like(soft).scatter_(-1, soft.argmax(-1, /*keepdim=*/true), 1.0);
+}
+
+using torch::autograd::AutogradContext;
+using torch::autograd::tensor_list;
+
+struct LogSoftmaxAndGumbelFn : torch::autograd::Function<LogSoftmaxAndGumbelFn> {
+  static tensor_list forward(AutogradContext* ctx, const torch::Tensor& scores, const torch::Tensor& noise, double tau) {
+    auto log_p = torch::log_softmax(scores, -1);
+    auto soft = torch::softmax((log_p + noise) / tau, -1);
+    auto chosen = OneHotOfMax(soft) - soft + soft;
+    ctx->save_for_backward({log_p.exp(), soft});
+    ctx->saved_data["tau"] = tau;
+    return {log_p, chosen};
+  }
+
+  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const auto &p = saved[0], &soft = saved[1];
+    const double tau = ctx->saved_data["tau"].toDouble();
+    // Straight through: d soft = d chosen; then the softmax's and log_softmax's Jacobians.
+    torch::Tensor d_log_p;
+    if (grads[1].defined()) d_log_p = soft * (grads[1] - (soft * grads[1]).sum(-1, /*keepdim=*/true)) / tau;
+    if (grads[0].defined()) d_log_p = d_log_p.defined() ? d_log_p + grads[0] : grads[0];
+    if (!d_log_p.defined()) return {torch::Tensor(), torch::Tensor(), torch::Tensor()};
+    return {d_log_p - p * d_log_p.sum(-1, /*keepdim=*/true), torch::Tensor(), torch::Tensor()};
+  }
+};
+
+}  // namespace
+
 torch::Tensor GumbelStraightThrough(const torch::Tensor& log_p, double tau, at::Generator& gen) {
-  auto u = torch::rand(log_p.sizes(), gen, log_p.options()).clamp(1e-10, 1.0 - 1e-7);
-  auto g = -torch::log(-torch::log(u));
-  auto soft = torch::softmax((log_p + g) / tau, -1);
-  // scatter, not F::one_hot: that checks its indices' range with two reductions and a sync per call.
-  auto hard = torch::zeros_like(soft).scatter_(-1, soft.argmax(-1, /*keepdim=*/true), 1.0);
-  return hard - soft.detach() + soft;
+  auto soft = torch::softmax((log_p + GumbelNoise(log_p, gen)) / tau, -1);
+  return OneHotOfMax(soft) - soft.detach() + soft;
+}
+
+std::pair<torch::Tensor, torch::Tensor> LogSoftmaxAndGumbelStraightThrough(const torch::Tensor& scores, double tau,
+                                                                          at::Generator& gen) {
+  auto out = LogSoftmaxAndGumbelFn::apply(scores, GumbelNoise(scores, gen), tau);
+  return {out[0], out[1]};
 }
 
 ModeNetworkImpl::ModeNetworkImpl(const ModelOptions& o) : o_(o) {
@@ -53,13 +95,14 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
     // shared FC(R -> 1) score of each slice. Fused (edge_head.h): E_hat is recomputed, never stored.
     const EdgeEmbedWeights embed{edge_embed_->weight, edge_embed_->bias};
     auto scores = ModeScores(features, embed, mode_score_->weight.view({r}), g) + mode_score_->bias;
-    out.log_p = torch::log_softmax(scores, -1);
     // Step 4: the mode: Gumbel straight-through in training, argmax (or a draw) otherwise; V5 keeps it soft.
-    if (o_.SoftModes()) {
+    if (training && !o_.SoftModes()) {
+      std::tie(out.log_p, out.chosen) = LogSoftmaxAndGumbelStraightThrough(scores, o_.tau, gen);
+    } else if (o_.SoftModes()) {
+      out.log_p = torch::log_softmax(scores, -1);
       out.chosen = out.log_p.exp();
-    } else if (training) {
-      out.chosen = GumbelStraightThrough(out.log_p, o_.tau, gen);
     } else {
+      out.log_p = torch::log_softmax(scores, -1);
       torch::NoGradGuard no_grad;
       auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
                                             : out.log_p.argmax(-1);
@@ -186,9 +229,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   out.mdn = torch::stack(losses, 1).mean();
   if (!social_rows.empty()) {
     // Step 5: the coding-rate reduction of each step's edge features (L2-normalised), averaged over steps.
-    auto slice = torch::cat(social_slices, 0);
-    auto z = slice * torch::rsqrt((slice * slice).sum(1, /*keepdim=*/true) + 1e-12);
-    auto per_step = RateReductionOverSteps(z, torch::cat(social_modes, 0), social_rows, o_.eps2);
+    auto per_step = RateReductionOfSlices(torch::cat(social_slices, 0), torch::cat(social_modes, 0), social_rows, o_.eps2);
     out.social = -o_.lambda * per_step.mean();
   }
   return out;

@@ -56,6 +56,12 @@ void FormsAndRowGradients(const torch::Tensor& y, const torch::Tensor& z, const 
   }
 }
 
+// I + a Gram is positive definite by construction: no LAPACK info check (a
+// reduction and a sync per call).
+torch::Tensor Cholesky(const torch::Tensor& c) {
+  return std::get<0>(torch::linalg_cholesky_ex(c, /*upper=*/false, /*check_errors=*/false));
+}
+
 // The M x M form of one of a step's Grams: the rows with w_ik > 0 and
 // C = I + a_k W^1/2 Z Z^T W^1/2 over them, by its Cholesky factor.
 struct SampleGram {
@@ -70,7 +76,7 @@ std::vector<SampleGram> SampleGrams(const torch::Tensor& zz, const torch::Tensor
     auto root_w = w.select(1, k).index_select(0, rows).clamp_min(0).sqrt();
     auto block = zz.index_select(0, rows).index_select(1, rows) * root_w.unsqueeze(1) * root_w.unsqueeze(0);
     auto c = torch::eye(rows.size(0), zz.options()) + a[k] * block;
-    out[k] = SampleGram{rows, root_w, torch::linalg::cholesky(c)};
+    out[k] = SampleGram{rows, root_w, Cholesky(c)};
   }
   return out;
 }
@@ -101,9 +107,14 @@ void SampleFormsAndRowGradients(const torch::Tensor& z, const torch::Tensor& zz,
 
 struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverStepsFn> {
   static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& z_in, const torch::Tensor& pi_in,
-                               const std::vector<int64_t>& rows_per_step, double eps2) {
+                               const std::vector<int64_t>& rows_per_step, double eps2, bool normalise) {
     const int64_t steps = static_cast<int64_t>(rows_per_step.size()), d = z_in.size(1), g = pi_in.size(1);
     auto z = z_in.contiguous(), pi = pi_in.contiguous();
+    torch::Tensor inv_norm;  // 1 / |s_i| when the rows come in unnormalised
+    if (normalise) {
+      inv_norm = torch::rsqrt((z * z).sum(1, /*keepdim=*/true) + 1e-12);
+      z = z * inv_norm;
+    }
     auto sizes = torch::tensor(rows_per_step, torch::TensorOptions().dtype(torch::kLong));
     auto step_of_row = torch::repeat_interleave(sizes);                                    // [M]
     auto m_t = sizes.to(z.dtype());                                                         // [T]
@@ -141,12 +152,12 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       grams.select(1, 0).copy_(grams.narrow(1, 1, g).sum(1));  // memberships sum to one per edge
       auto index = torch::tensor(feature_steps, torch::TensorOptions().dtype(torch::kLong));
       auto mats = torch::eye(d, z.options()) + a.index_select(0, index).view({f, g + 1, 1, 1}) * grams;
-      chol = torch::linalg::cholesky(mats);
+      chol = Cholesky(mats);
       logdets.index_copy_(0, index, 2.0 * torch::log(torch::diagonal(chol, 0, -2, -1)).sum(-1));
     }
     // An empty mode has weight tr(Pi^m) = 0 and log det(I) = 0: it drops out, as SPEC.md asks.
     auto value = 0.5 * logdets.select(1, 0) - (counts / (2.0 * m_t.unsqueeze(1)) * logdets.narrow(1, 1, g)).sum(1);
-    ctx->save_for_backward({z, pi, chol, logdets, counts, a, m_t, step_of_row});
+    ctx->save_for_backward({z, pi, chol, logdets, counts, a, m_t, step_of_row, inv_norm});
     ctx->saved_data["rows_per_step"] = rows_per_step;
     ctx->saved_data["feature_steps"] = feature_steps;
     return value;  // [T]
@@ -155,7 +166,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
     const auto saved = ctx->get_saved_variables();
     const auto &z = saved[0], &pi = saved[1], &chol = saved[2], &logdets = saved[3], &counts = saved[4], &a = saved[5],
-               &m_t = saved[6], &step_of_row = saved[7];
+               &m_t = saved[6], &step_of_row = saved[7], &inv_norm = saved[8];
     const auto rows_per_step = ctx->saved_data["rows_per_step"].toIntVector();
     const auto feature_steps = ctx->saved_data["feature_steps"].toIntVector();
     const int64_t steps = m_t.size(0), m = z.size(0), d = z.size(1), g = pi.size(1);
@@ -195,14 +206,18 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     auto d_pi = grad_row * (0.5 * a0_row * q.narrow(1, 0, 1) - c_row * q.narrow(1, 1, g) -
                             d_count.index_select(0, step_of_row));
     d_z.mul_(grad_row);
-    return {d_z, d_pi, torch::Tensor(), torch::Tensor()};
+    // Through z = s / |s|: ds = (dz - z (z . dz)) / |s|.
+    if (inv_norm.defined()) d_z = (d_z - z * (z * d_z).sum(1, /*keepdim=*/true)) * inv_norm;
+    return {d_z, d_pi, torch::Tensor(), torch::Tensor(), torch::Tensor()};
   }
 };
 
 }  // namespace
 
-torch::Tensor RateReductionOverSteps(const torch::Tensor& z, const torch::Tensor& pi,
-                                     const std::vector<int64_t>& rows_per_step, double eps2) {
+namespace {
+
+torch::Tensor ApplyOverSteps(const torch::Tensor& z, const torch::Tensor& pi, const std::vector<int64_t>& rows_per_step,
+                             double eps2, bool normalise) {
   TORCH_CHECK(z.dim() == 2 && pi.dim() == 2 && pi.size(0) == z.size(0), "z [M, d] and pi [M, G] expected");
   int64_t total = 0;
   for (int64_t rows : rows_per_step) {
@@ -210,7 +225,19 @@ torch::Tensor RateReductionOverSteps(const torch::Tensor& z, const torch::Tensor
     total += rows;
   }
   TORCH_CHECK(total == z.size(0), "rows_per_step must add up to z's rows");
-  return RateReductionOverStepsFn::apply(z, pi, rows_per_step, eps2);
+  return RateReductionOverStepsFn::apply(z, pi, rows_per_step, eps2, normalise);
+}
+
+}  // namespace
+
+torch::Tensor RateReductionOverSteps(const torch::Tensor& z, const torch::Tensor& pi,
+                                     const std::vector<int64_t>& rows_per_step, double eps2) {
+  return ApplyOverSteps(z, pi, rows_per_step, eps2, /*normalise=*/false);
+}
+
+torch::Tensor RateReductionOfSlices(const torch::Tensor& slices, const torch::Tensor& pi,
+                                    const std::vector<int64_t>& rows_per_step, double eps2) {
+  return ApplyOverSteps(slices, pi, rows_per_step, eps2, /*normalise=*/true);
 }
 
 torch::Tensor RateReduction(const torch::Tensor& z, const torch::Tensor& pi, double eps2) {

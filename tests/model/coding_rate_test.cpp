@@ -164,3 +164,23 @@ TEST_CASE("CodingRate: RateReductionOverSteps equals the coding rates step by st
   CHECK(batched[0][3].item<double>() == Approx(0.0).margin(1e-12));  // one row: R = R_c
   CHECK(per_step[2].abs().sum().item<double>() > 0);
 }
+
+TEST_CASE("CodingRate: RateReductionOfSlices normalises the rows inside, value and gradients", "[model]") {
+  torch::manual_seed(12);
+  const std::vector<int64_t> rows = {20, 5};
+  auto s0 = 3.0 * torch::randn({25, 6}, torch::kDouble);  // far from unit length
+  auto pi = torch::softmax(torch::randn({25, 3}, torch::kDouble), 1);
+  auto run = [&](bool inside) {
+    auto s = s0.clone().requires_grad_(true);
+    auto values = inside ? RateReductionOfSlices(s, pi, rows, 0.5)
+                         : RateReductionOverSteps(s * torch::rsqrt((s * s).sum(1, true) + 1e-12), pi, rows, 0.5);
+    (values * torch::tensor({1.0, -0.7}, torch::kDouble)).sum().backward();
+    return std::vector<torch::Tensor>{values.detach(), s.grad()};
+  };
+  const auto inside = run(true), outside = run(false);
+  for (size_t i = 0; i < inside.size(); ++i) {
+    INFO("output " << i);
+    CHECK(torch::allclose(inside[i], outside[i], 1e-10, 1e-12));
+  }
+  CHECK(inside[1].abs().sum().item<double>() > 0);
+}

@@ -54,6 +54,32 @@ TEST_CASE("Gumbel straight-through: one-hot forward, gradient flows, frequencies
   for (int g = 0; g < 3; ++g) CHECK(freq[g].item<double>() == Approx(p[g]).margin(0.015));
 }
 
+TEST_CASE("Gumbel straight-through: the fused log-softmax and draw equal the two calls, value and gradient", "[model]") {
+  torch::manual_seed(4);
+  auto scores0 = torch::randn({50, 3}, torch::kDouble);
+  // Weights on both outputs, so the gradient through log p and through the straight-through path both count.
+  auto w_chosen = torch::randn({50, 3}, torch::kDouble), w_log_p = torch::randn({50, 3}, torch::kDouble);
+  auto run = [&](bool fused) {
+    auto gen = MakeGenerator(21);
+    auto scores = scores0.clone().requires_grad_(true);
+    torch::Tensor log_p, chosen;
+    if (fused) {
+      std::tie(log_p, chosen) = LogSoftmaxAndGumbelStraightThrough(scores, 0.5, gen);
+    } else {
+      log_p = torch::log_softmax(scores, -1);
+      chosen = GumbelStraightThrough(log_p, 0.5, gen);
+    }
+    ((chosen * w_chosen).sum() + (log_p * w_log_p).sum()).backward();
+    return std::vector<torch::Tensor>{log_p.detach(), chosen.detach(), scores.grad()};
+  };
+  const auto fused = run(true), plain = run(false);
+  for (size_t i = 0; i < fused.size(); ++i) {
+    INFO("output " << i << " (log p, chosen, d scores)");
+    CHECK(torch::allclose(fused[i], plain[i], 1e-12, 1e-12));
+  }
+  CHECK(fused[2].abs().sum().item<double>() > 0);
+}
+
 TEST_CASE("Network: a pedestrian outside the radius changes nothing for the agent", "[model]") {
   Predictor model(ModelOptions{}, 5);
   const Window near = ThreeWalkers();
