@@ -1,5 +1,7 @@
 #include "model/internal/lstm_sequence.h"
 
+#include "model/internal/fast_matmul.h"
+
 namespace modescope::internal {
 
 namespace {
@@ -36,7 +38,7 @@ struct LstmSequenceFn : torch::autograd::Function<LstmSequenceFn> {
     const int64_t n = x.size(0), steps = x.size(1), in = x.size(2), hidden = w_hh.size(1);
     // Time-major inputs, so that each step's rows are contiguous.
     auto x_tm = x.transpose(0, 1).reshape({steps * n, in});
-    auto xw = torch::addmm(b_ih + b_hh, x_tm, w_ih.t()).view({steps, n, 4 * hidden});
+    auto xw = MatMul(x_tm, w_ih.t()).add_(b_ih + b_hh).view({steps, n, 4 * hidden});
     auto act = torch::empty({steps, n, 4 * hidden}, x.options());  // activated gates i, f, g, o
     auto cs = torch::empty({steps, n, hidden}, x.options());
     auto tanh_cs = torch::empty({steps, n, hidden}, x.options());
@@ -44,8 +46,8 @@ struct LstmSequenceFn : torch::autograd::Function<LstmSequenceFn> {
     auto w_hh_t = w_hh.t();
     for (int64_t t = 0; t < steps; ++t) {
       auto gates = act[t];
-      if (t == 0) gates.copy_(xw[0]);
-      else at::addmm_out(gates, xw[t], hs[t - 1], w_hh_t);
+      gates.copy_(xw[t]);
+      if (t > 0) MatMulInto(gates, hs[t - 1], w_hh_t, /*accumulate=*/true);
       auto ifgo = gates.chunk(4, 1);
       ifgo[0].sigmoid_();
       ifgo[1].sigmoid_();
@@ -74,8 +76,8 @@ struct LstmSequenceFn : torch::autograd::Function<LstmSequenceFn> {
     auto dh = torch::empty({n, hidden}, hs.options());
     for (int64_t t = steps - 1; t >= 0; --t) {
       // dh_t = the output's gradient + dgates_t+1 W_hh.
-      if (t == steps - 1) dh.copy_(grad[t]);
-      else at::addmm_out(dh, grad[t], dgates[t + 1], w_hh);
+      dh.copy_(grad[t]);
+      if (t < steps - 1) MatMulInto(dh, dgates[t + 1], w_hh, /*accumulate=*/true);
       AT_DISPATCH_FLOATING_TYPES(hs.scalar_type(), "LstmSequenceBackward", [&] {
         GateBackward<scalar_t>(n, hidden, act[t].data_ptr<scalar_t>(), tanh_cs[t].data_ptr<scalar_t>(),
                                t > 0 ? cs[t - 1].data_ptr<scalar_t>() : nullptr, dh.data_ptr<scalar_t>(),
@@ -85,9 +87,9 @@ struct LstmSequenceFn : torch::autograd::Function<LstmSequenceFn> {
     auto dg = dgates.view({steps * n, 4 * hidden});
     // h_t-1 for every step, h_-1 = 0.
     auto h_prev = torch::cat({torch::zeros({n, hidden}, hs.options()), hs.narrow(0, 0, steps - 1).reshape({-1, hidden})});
-    auto d_x = torch::mm(dg, w_ih).view({steps, n, in}).transpose(0, 1);
-    auto d_w_ih = torch::mm(dg.t(), x_tm);
-    auto d_w_hh = torch::mm(dg.t(), h_prev);
+    auto d_x = MatMul(dg, w_ih).view({steps, n, in}).transpose(0, 1);
+    auto d_w_ih = MatMul(dg.t(), x_tm);
+    auto d_w_hh = MatMul(dg.t(), h_prev);
     auto d_b = dg.sum(0);
     return {d_x, d_w_ih, d_w_hh, d_b, d_b.clone()};
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "model/internal/coding_rate.h"
+#include "model/internal/fast_matmul.h"
 
 namespace modescope::internal {
 
@@ -146,7 +147,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
           if (rows.size(0) == 0) continue;
           auto zk = z.narrow(0, begin[t], rows_per_step[t]).index_select(0, rows);
           auto gram = grams.select(0, i).select(0, k + 1);
-          at::mm_out(gram, (zk * w.index_select(0, rows).unsqueeze(1)).t(), zk);
+          MatMulInto(gram, (zk * w.index_select(0, rows).unsqueeze(1)).t(), zk);
         }
       }
       grams.select(1, 0).copy_(grams.narrow(1, 1, g).sum(1));  // memberships sum to one per edge
@@ -183,7 +184,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     for (size_t i = 0; i < feature_steps.size(); ++i) {
       const int64_t t = feature_steps[i], b = begin[t], n = rows_per_step[t];
       auto s = torch::cholesky_inverse(chol.select(0, i));                             // [G + 1, d, d]
-      auto y = torch::mm(z.narrow(0, b, n), s.permute({1, 0, 2}).reshape({d, (g + 1) * d}));
+      auto y = MatMul(z.narrow(0, b, n), s.permute({1, 0, 2}).reshape({d, (g + 1) * d}));
       auto q_t = q.narrow(0, b, n), d_z_t = d_z.narrow(0, b, n);
       AT_DISPATCH_FLOATING_TYPES(z.scalar_type(), "RateReductionBackward", [&] {
         FormsAndRowGradients<scalar_t>(y, z.narrow(0, b, n), coef.narrow(0, b, n), q_t, d_z_t);

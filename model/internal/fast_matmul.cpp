@@ -1,0 +1,56 @@
+#include "model/internal/fast_matmul.h"
+
+#include "model/internal/fast_matmul_avx512.h"
+
+namespace modescope::internal {
+
+namespace {
+
+bool HasAvx512() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+         __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+#else
+  return false;
+#endif
+}
+
+// A view Eigen can read directly: unit stride along one of the two dimensions.
+bool AsFloatMatrix(const torch::Tensor& t, FloatMatrix& m) {
+  if (t.stride(1) == 1 || t.size(1) == 1) m.row_major = true;
+  else if (t.stride(0) == 1 || t.size(0) == 1) m.row_major = false;
+  else return false;
+  m.data = t.data_ptr<float>();
+  m.rows = t.size(0);
+  m.cols = t.size(1);
+  m.stride = std::max<int64_t>(1, m.row_major ? (t.size(0) > 1 ? t.stride(0) : t.size(1))
+                                              : (t.size(1) > 1 ? t.stride(1) : t.size(0)));
+  return true;
+}
+
+}  // namespace
+
+void MatMulInto(torch::Tensor out, const torch::Tensor& a, const torch::Tensor& b, bool accumulate) {
+  TORCH_CHECK(a.dim() == 2 && b.dim() == 2 && out.dim() == 2 && a.size(1) == b.size(0) && out.size(0) == a.size(0) &&
+                  out.size(1) == b.size(1),
+              "MatMulInto: shapes do not fit");
+  FloatMatrix fa, fb;
+  const bool eigen = a.scalar_type() == torch::kFloat && b.scalar_type() == torch::kFloat &&
+                     out.scalar_type() == torch::kFloat && a.size(1) > 0 && (out.stride(1) == 1 || out.size(1) == 1) &&
+                     AsFloatMatrix(a, fa) && AsFloatMatrix(b, fb) && HasAvx512();
+  if (!eigen) {
+    if (accumulate) out.addmm_(a, b);
+    else at::mm_out(out, a, b);
+    return;
+  }
+  const int64_t ldo = out.size(0) > 1 ? out.stride(0) : out.size(1);
+  Avx512MatMul(out.data_ptr<float>(), std::max<int64_t>(1, ldo), fa, fb, accumulate);
+}
+
+torch::Tensor MatMul(const torch::Tensor& a, const torch::Tensor& b) {
+  auto out = torch::empty({a.size(0), b.size(1)}, a.options());
+  MatMulInto(out, a, b);
+  return out;
+}
+
+}  // namespace modescope::internal

@@ -1,0 +1,45 @@
+#include "model/internal/fast_matmul_avx512.h"
+
+// Eigen's few non-template helpers are inline functions that every file using
+// Eigen also emits; the linker keeps one copy, which could be this file's AVX-512
+// build and then run on a CPU without it. Renamed here, they stay this file's own
+// (tests/check_avx512_symbols.sh checks that no other symbol is shared).
+#define queryCacheSizes modescope_avx512_queryCacheSizes
+#define queryCacheSizes_intel modescope_avx512_queryCacheSizes_intel
+#define queryCacheSizes_amd modescope_avx512_queryCacheSizes_amd
+#define queryL1CacheSize modescope_avx512_queryL1CacheSize
+#define queryTopLevelCacheSize modescope_avx512_queryTopLevelCacheSize
+#define manage_caching_sizes modescope_avx512_manage_caching_sizes
+#define throw_std_bad_alloc modescope_avx512_throw_std_bad_alloc
+#include <Eigen/Core>
+
+namespace modescope::internal {
+
+namespace {
+
+template <int Order>
+using ConstMap = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Order>, 0, Eigen::OuterStride<>>;
+using OutMap = Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>, 0, Eigen::OuterStride<>>;
+
+template <int Order>
+ConstMap<Order> MapOf(const FloatMatrix& m) {
+  return ConstMap<Order>(m.data, m.rows, m.cols, Eigen::OuterStride<>(m.stride));
+}
+
+template <typename A, typename B>
+void Product(OutMap& out, const A& a, const B& b, bool accumulate) {
+  if (accumulate) out.noalias() += a * b;
+  else out.noalias() = a * b;
+}
+
+}  // namespace
+
+void Avx512MatMul(float* out, int64_t ldo, const FloatMatrix& a, const FloatMatrix& b, bool accumulate) {
+  OutMap c(out, a.rows, b.cols, Eigen::OuterStride<>(ldo));
+  if (a.row_major && b.row_major) Product(c, MapOf<Eigen::RowMajor>(a), MapOf<Eigen::RowMajor>(b), accumulate);
+  else if (a.row_major) Product(c, MapOf<Eigen::RowMajor>(a), MapOf<Eigen::ColMajor>(b), accumulate);
+  else if (b.row_major) Product(c, MapOf<Eigen::ColMajor>(a), MapOf<Eigen::RowMajor>(b), accumulate);
+  else Product(c, MapOf<Eigen::ColMajor>(a), MapOf<Eigen::ColMajor>(b), accumulate);
+}
+
+}  // namespace modescope::internal
