@@ -19,8 +19,8 @@ modescope_add_library(modescope_model
   internal/edge_head.cpp
   internal/mdn.cpp
   internal/lstm_sequence.cpp
-  internal/fast_matmul.cpp
-  internal/fast_matmul_avx512.cpp
+  internal/fast_linalg.cpp
+  internal/fast_linalg_avx512.cpp
   internal/mode_network.cpp
 )
 target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json)
@@ -28,7 +28,7 @@ target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
 # The fused edge head's and the rate reduction's loops are written to vectorise; -fopenmp-simd lets the
 # compiler honour their `omp simd` reductions (no OpenMP runtime is linked).
 set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp internal/lstm_sequence.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
-# Only this file is built for AVX-512, and it includes nothing but Eigen; fast_matmul.cpp calls it
-# after checking the CPU (fast_matmul.h).
-set_source_files_properties(internal/fast_matmul_avx512.cpp PROPERTIES
+# Only this file is built for AVX-512, and it includes nothing but Eigen; fast_linalg.cpp calls it
+# after checking the CPU (fast_linalg.h).
+set_source_files_properties(internal/fast_linalg_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;-Wno-maybe-uninitialized" SKIP_PRECOMPILE_HEADERS ON)

@@ -5,7 +5,7 @@ target_link_libraries(modescope_catch_main PUBLIC Catch2::Catch2)
 
 modescope_add_test(test_model
   TAGS data model
-  SOURCES model/scene_test.cpp model/window_test.cpp model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/lstm_sequence_test.cpp model/fast_matmul_test.cpp
+  SOURCES model/scene_test.cpp model/window_test.cpp model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/lstm_sequence_test.cpp model/fast_linalg_test.cpp
           model/evaluate_test.cpp
   LIBS modescope_model torch)
 target_precompile_headers(test_model REUSE_FROM modescope_model)
@@ -32,5 +32,5 @@ modescope_add_test(test_cli
   LIBS modescope_model modescope_renderer)
 add_dependencies(test_cli modescope)
 
-# The AVX-512 product shares no linkable symbol with the rest of the program (model/internal/fast_matmul.h).
+# The AVX-512 product shares no linkable symbol with the rest of the program (model/internal/fast_linalg.h).
 add_test(NAME avx512_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_avx512_symbols.sh ${CMAKE_BINARY_DIR})

@@ -1,6 +1,6 @@
 #include "model/internal/lstm_sequence.h"
 
-#include "model/internal/fast_matmul.h"
+#include "model/internal/fast_linalg.h"
 
 namespace modescope::internal {
 

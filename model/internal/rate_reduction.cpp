@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "model/internal/coding_rate.h"
-#include "model/internal/fast_matmul.h"
+#include "model/internal/fast_linalg.h"
 
 namespace modescope::internal {
 
@@ -57,12 +57,6 @@ void FormsAndRowGradients(const torch::Tensor& y, const torch::Tensor& z, const 
   }
 }
 
-// I + a Gram is positive definite by construction: no LAPACK info check (a
-// reduction and a sync per call).
-torch::Tensor Cholesky(const torch::Tensor& c) {
-  return std::get<0>(torch::linalg_cholesky_ex(c, /*upper=*/false, /*check_errors=*/false));
-}
-
 // The M x M form of one of a step's Grams: the rows with w_ik > 0 and
 // C = I + a_k W^1/2 Z Z^T W^1/2 over them, by its Cholesky factor.
 struct SampleGram {
@@ -77,7 +71,7 @@ std::vector<SampleGram> SampleGrams(const torch::Tensor& zz, const torch::Tensor
     auto root_w = w.select(1, k).index_select(0, rows).clamp_min(0).sqrt();
     auto block = zz.index_select(0, rows).index_select(1, rows) * root_w.unsqueeze(1) * root_w.unsqueeze(0);
     auto c = torch::eye(rows.size(0), zz.options()) + a[k] * block;
-    out[k] = SampleGram{rows, root_w, Cholesky(c)};
+    out[k] = SampleGram{rows, root_w, SpdCholesky(c)};
   }
   return out;
 }
@@ -153,7 +147,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       grams.select(1, 0).copy_(grams.narrow(1, 1, g).sum(1));  // memberships sum to one per edge
       auto index = torch::tensor(feature_steps, torch::TensorOptions().dtype(torch::kLong));
       auto mats = torch::eye(d, z.options()) + a.index_select(0, index).view({f, g + 1, 1, 1}) * grams;
-      chol = Cholesky(mats);
+      chol = SpdCholesky(mats);
       logdets.index_copy_(0, index, 2.0 * torch::log(torch::diagonal(chol, 0, -2, -1)).sum(-1));
     }
     // An empty mode has weight tr(Pi^m) = 0 and log det(I) = 0: it drops out, as SPEC.md asks.
@@ -183,7 +177,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     // d x d steps: one product Z_t [S_0 ... S_G] per step (S is symmetric) and one pass over it.
     for (size_t i = 0; i < feature_steps.size(); ++i) {
       const int64_t t = feature_steps[i], b = begin[t], n = rows_per_step[t];
-      auto s = torch::cholesky_inverse(chol.select(0, i));                             // [G + 1, d, d]
+      auto s = InverseFromCholesky(chol.select(0, i));                             // [G + 1, d, d]
       auto y = MatMul(z.narrow(0, b, n), s.permute({1, 0, 2}).reshape({d, (g + 1) * d}));
       auto q_t = q.narrow(0, b, n), d_z_t = d_z.narrow(0, b, n);
       AT_DISPATCH_FLOATING_TYPES(z.scalar_type(), "RateReductionBackward", [&] {

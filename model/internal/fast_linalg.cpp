@@ -1,6 +1,6 @@
-#include "model/internal/fast_matmul.h"
+#include "model/internal/fast_linalg.h"
 
-#include "model/internal/fast_matmul_avx512.h"
+#include "model/internal/fast_linalg_avx512.h"
 
 namespace modescope::internal {
 
@@ -45,6 +45,34 @@ void MatMulInto(torch::Tensor out, const torch::Tensor& a, const torch::Tensor& 
   }
   const int64_t ldo = out.size(0) > 1 ? out.stride(0) : out.size(1);
   Avx512MatMul(out.data_ptr<float>(), std::max<int64_t>(1, ldo), fa, fb, accumulate);
+}
+
+namespace {
+
+// Applies f(in, out, d) to each d x d matrix of a contiguous float batch.
+template <typename F>
+torch::Tensor EachSquare(const torch::Tensor& in, F f) {
+  auto src = in.contiguous();
+  auto out = torch::empty_like(src);
+  const int64_t d = src.size(-1), count = src.numel() / (d * d);
+  const float* p = src.data_ptr<float>();
+  float* q = out.data_ptr<float>();
+  for (int64_t i = 0; i < count; ++i) f(p + i * d * d, q + i * d * d, d);
+  return out;
+}
+
+bool Avx512Floats(const torch::Tensor& t) { return t.scalar_type() == torch::kFloat && t.numel() > 0 && HasAvx512(); }
+
+}  // namespace
+
+torch::Tensor SpdCholesky(const torch::Tensor& mats) {
+  if (!Avx512Floats(mats)) return std::get<0>(torch::linalg_cholesky_ex(mats, /*upper=*/false, /*check_errors=*/false));
+  return EachSquare(mats, Avx512Cholesky);
+}
+
+torch::Tensor InverseFromCholesky(const torch::Tensor& chol) {
+  if (!Avx512Floats(chol)) return torch::cholesky_inverse(chol);
+  return EachSquare(chol, Avx512InverseFromCholesky);
 }
 
 torch::Tensor MatMul(const torch::Tensor& a, const torch::Tensor& b) {

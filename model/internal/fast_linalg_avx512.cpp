@@ -1,4 +1,4 @@
-#include "model/internal/fast_matmul_avx512.h"
+#include "model/internal/fast_linalg_avx512.h"
 
 // Eigen's few non-template helpers are inline functions that every file using
 // Eigen also emits; the linker keeps one copy, which could be this file's AVX-512
@@ -11,6 +11,7 @@
 #define queryTopLevelCacheSize modescope_avx512_queryTopLevelCacheSize
 #define manage_caching_sizes modescope_avx512_manage_caching_sizes
 #define throw_std_bad_alloc modescope_avx512_throw_std_bad_alloc
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace modescope::internal {
@@ -40,6 +41,24 @@ void Avx512MatMul(float* out, int64_t ldo, const FloatMatrix& a, const FloatMatr
   else if (a.row_major) Product(c, MapOf<Eigen::RowMajor>(a), MapOf<Eigen::ColMajor>(b), accumulate);
   else if (b.row_major) Product(c, MapOf<Eigen::ColMajor>(a), MapOf<Eigen::RowMajor>(b), accumulate);
   else Product(c, MapOf<Eigen::ColMajor>(a), MapOf<Eigen::ColMajor>(b), accumulate);
+}
+
+void Avx512Cholesky(const float* a, float* l, int64_t d) {
+  using Square = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<const Square> in(a, d, d);
+  Eigen::Map<Square> out(l, d, d);
+  out = in;
+  Eigen::LLT<Eigen::Ref<Square>> llt(out);  // factorises out in place, L in its lower triangle
+  out.triangularView<Eigen::StrictlyUpper>().setZero();
+}
+
+void Avx512InverseFromCholesky(const float* l, float* s, int64_t d) {
+  using Square = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<const Square> factor(l, d, d);
+  Eigen::Map<Square> out(s, d, d);
+  Square inv_l = Square::Identity(d, d);
+  factor.triangularView<Eigen::Lower>().solveInPlace(inv_l);  // L^-1
+  out.noalias() = inv_l.transpose() * inv_l;                 // (L L^T)^-1 = L^-T L^-1
 }
 
 }  // namespace modescope::internal

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "model/internal/fast_matmul.h"
+#include "model/internal/fast_linalg.h"
 
 using namespace modescope::internal;
 
@@ -28,4 +28,19 @@ TEST_CASE("MatMul: equals at::mm for plain, transposed and strided operands, and
   // Doubles go through ATen.
   auto a = torch::randn({4, 3}, torch::kDouble), b = torch::randn({3, 2}, torch::kDouble);
   CHECK(torch::allclose(MatMul(a, b), torch::mm(a, b), 1e-14, 1e-14));
+}
+
+TEST_CASE("SpdCholesky and InverseFromCholesky equal LAPACK's for I + a Gram", "[model]") {
+  torch::manual_seed(10);
+  for (int64_t d : {1, 5, 128}) {
+    INFO("d=" << d);
+    auto z = torch::randn({3, 2 * d + 7, d});
+    auto mats = torch::eye(d) + 0.05 * torch::bmm(z.transpose(1, 2), z);  // [3, d, d], as in the rate reduction
+    auto chol = SpdCholesky(mats);
+    CHECK((chol - torch::linalg::cholesky(mats)).abs().max().item<double>() < 1e-4);
+    CHECK((chol.triu(1)).abs().max().item<double>() == 0);
+    auto inv = InverseFromCholesky(chol);
+    CHECK((inv - torch::cholesky_inverse(chol)).abs().max().item<double>() < 1e-4);
+    CHECK((torch::bmm(inv, mats) - torch::eye(d)).abs().max().item<double>() < 1e-4);
+  }
 }

@@ -1,0 +1,26 @@
+#pragma once
+// Internal to model/: the float dense linear algebra of training's two hot paths
+// (the rate reduction and the LSTM sequence): products and SPD factorisations. This workplace pins
+// OpenBLAS to its Haswell (AVX2) kernels (OPENBLAS_CORETYPE, set because older
+// OpenBLAS builds miscompute on some processors); on a CPU with AVX-512 these
+// run in Eigen built for AVX-512 instead, products about 1.8x faster here
+// (docs/BENCHMARKS.md). Other dtypes and CPUs use ATen.
+#include <torch/torch.h>
+
+namespace modescope::internal {
+
+// out = a b, or out += a b with accumulate. a [m, k] and b [k, n] may be
+// transposed views; out [m, n] must have unit column stride.
+void MatMulInto(torch::Tensor out, const torch::Tensor& a, const torch::Tensor& b, bool accumulate = false);
+
+// a b as a new [m, n] tensor.
+torch::Tensor MatMul(const torch::Tensor& a, const torch::Tensor& b);
+
+// Lower Cholesky factors of symmetric positive definite matrices [..., d, d]
+// (no check: callers pass I + a Gram, positive definite by construction).
+torch::Tensor SpdCholesky(const torch::Tensor& mats);
+
+// The inverses (L L^T)^-1 of lower Cholesky factors [..., d, d].
+torch::Tensor InverseFromCholesky(const torch::Tensor& chol);
+
+}  // namespace modescope::internal
