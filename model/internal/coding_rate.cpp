@@ -1,7 +1,5 @@
 #include "model/internal/coding_rate.h"
 
-#include <algorithm>
-
 namespace modescope::internal {
 
 torch::Tensor LogDetGram(const torch::Tensor& z, const torch::Tensor& w, const torch::Tensor& a, LogDetForm form) {

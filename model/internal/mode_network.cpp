@@ -6,8 +6,6 @@
 
 namespace modescope::internal {
 
-namespace F = torch::nn::functional;
-
 at::Generator MakeGenerator(uint64_t seed) { return at::detail::createCPUGenerator(seed); }
 
 namespace {
@@ -17,10 +15,13 @@ torch::Tensor GumbelNoise(const torch::Tensor& like, at::Generator& gen) {
   return -torch::log(-torch::log(u));
 }
 
-// scatter, not F::one_hot: that checks its indices' range with two reductions and a sync per call.
-torch::Tensor OneHotOfMax(const torch::Tensor& soft) {
-  return torch::zeros_like(soft).scatter_(-1, soft.argmax(-1, /*keepdim=*/true), 1.0);
+// One-hot rows [E, G] of mode indices [E]. scatter, not F::one_hot: that checks its
+// indices' range with two reductions and a sync per call.
+torch::Tensor OneHot(const torch::Tensor& idx, const torch::Tensor& like) {
+  return torch::zeros_like(like).scatter_(-1, idx.unsqueeze(-1), 1.0);
 }
+
+torch::Tensor OneHotOfMax(const torch::Tensor& soft) { return OneHot(soft.argmax(-1), soft); }
 
 using torch::autograd::AutogradContext;
 using torch::autograd::tensor_list;
@@ -98,15 +99,16 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
     // Step 4: the mode: Gumbel straight-through in training, argmax (or a draw) otherwise; V5 keeps it soft.
     if (training && !o_.SoftModes()) {
       std::tie(out.log_p, out.chosen) = LogSoftmaxAndGumbelStraightThrough(scores, o_.tau, gen);
-    } else if (o_.SoftModes()) {
-      out.log_p = torch::log_softmax(scores, -1);
-      out.chosen = out.log_p.exp();
     } else {
       out.log_p = torch::log_softmax(scores, -1);
-      torch::NoGradGuard no_grad;
-      auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
-                                            : out.log_p.argmax(-1);
-      out.chosen = F::one_hot(idx, g).to(features.dtype());
+      if (o_.SoftModes()) {
+        out.chosen = out.log_p.exp();
+      } else {
+        torch::NoGradGuard no_grad;
+        auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
+                                              : out.log_p.argmax(-1);
+        out.chosen = OneHot(idx, out.log_p);
+      }
     }
     // Step 6: G_hat = FC(G -> R)(mode); eta_i = sum_j G_hat_ij * E_hat_ij,g(ij).
     out.slice = ChosenSlice(features, embed, out.chosen);
