@@ -21,6 +21,7 @@ modescope_add_library(modescope_model
   internal/lstm_sequence.cpp
   internal/fast_linalg.cpp
   internal/fast_linalg_avx512.cpp
+  internal/mode_choice.cpp
   internal/mode_network.cpp
 )
 target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json)

@@ -101,16 +101,31 @@ template <typename T>
   }
 }
 
+// The gate of step 6 for one edge: G_hat = FC(G -> R)(chosen) = bias + sum_g chosen_g W^T_g,
+// with pwt the pattern weight transposed to [G, R].
+template <typename T>
+[[gnu::always_inline]] inline void PatternGate(const T* pwt, const T* pb, const T* c, int64_t modes, int64_t r, T* gate) {
+#pragma omp simd
+  for (int64_t j = 0; j < r; ++j) gate[j] = pb[j];
+  for (int64_t g = 0; g < modes; ++g) {
+    const T w = c[g];
+    if (w == 0) continue;
+    const T* pg = pwt + g * r;
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) gate[j] += w * pg[j];
+  }
+}
+
 template <typename T>
 [[gnu::always_inline]] inline void SliceForward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
-                  torch::Tensor& slice) {
+                  const torch::Tensor& pwt, const torch::Tensor& pb, torch::Tensor& slice, torch::Tensor& term) {
   const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
   const auto m = EmbedOf<T>(wt, b, k);
-  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>();
-  T* out = slice.data_ptr<T>();
-  std::vector<T> a(k);
+  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *ppw = pwt.data_ptr<T>(), *ppb = pb.data_ptr<T>();
+  T *out = slice.data_ptr<T>(), *pt = term.data_ptr<T>();
+  std::vector<T> a(k), gate(r);
   for (int64_t i = 0; i < e; ++i) {
-    T* s = out + i * r;
+    T *s = out + i * r, *t = pt + i * r;
     for (int64_t g = 0; g < modes; ++g) {
       const T w = pc[i * modes + g];
       if (w == 0) continue;  // one-hot modes: only the chosen slice is computed
@@ -119,32 +134,59 @@ template <typename T>
 #pragma omp simd
       for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
     }
+    PatternGate(ppw, ppb, pc + i * modes, modes, r, gate.data());
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) t[j] = gate[j] * s[j];
   }
 }
 
+// ds, dt: the gradients of the slice and of the gated term, [E, R] each.
 template <typename T>
 [[gnu::always_inline]] inline void SliceBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
-                   const torch::Tensor& dslice, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dchosen) {
+                   const torch::Tensor& pwt, const torch::Tensor& pb, const torch::Tensor& ds, const torch::Tensor& dt,
+                   torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
   const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
   const auto m = EmbedOf<T>(wt, b, k);
-  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *pd = dslice.data_ptr<T>();
+  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *pds = ds.data_ptr<T>(), *pdt = dt.data_ptr<T>();
+  const T *ppw = pwt.data_ptr<T>(), *ppb = pb.data_ptr<T>();
   T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdc = dchosen.data_ptr<T>();
-  std::vector<T> a(k), da(k);
+  T *pdpw = dpwt.data_ptr<T>(), *pdpb = dpb.data_ptr<T>();
+  std::vector<T> a(k), da(k), s(r), gate(r), d_s(r), d_gate(r);
   for (int64_t i = 0; i < e; ++i) {
     // Every mode's slice is needed: the straight-through gradient reaches all of chosen's entries.
     PreActivation(m, px + 4 * i, 0, k, a.data());
-    const T* gs = pd + i * r;
+    const T *ce = pc + i * modes, *dsi = pds + i * r, *dti = pdt + i * r;
+    std::fill(s.begin(), s.end(), T(0));
+    for (int64_t g = 0; g < modes; ++g) {
+      const T w = ce[g];
+      if (w == 0) continue;
+      const T* ag = a.data() + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
+    }
+    PatternGate(ppw, ppb, ce, modes, r, gate.data());
+    // term = gate * slice: the slice's gradient gains dt * gate; the gate's is dt * slice.
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) {
+      d_s[j] = dsi[j] + dti[j] * gate[j];
+      d_gate[j] = dti[j] * s[j];
+      pdpb[j] += d_gate[j];
+    }
     for (int64_t g = 0; g < modes; ++g) {
       const T* ag = a.data() + g * r;
+      const T* pg = ppw + g * r;
       T acc = 0;
 #pragma omp simd reduction(+ : acc)
-      for (int64_t j = 0; j < r; ++j) acc += gs[j] * Relu(ag[j]);
+      for (int64_t j = 0; j < r; ++j) acc += d_s[j] * Relu(ag[j]) + d_gate[j] * pg[j];
       pdc[i * modes + g] = acc;
-      const T w = pc[i * modes + g];
+      const T w = ce[g];
       if (w == 0) continue;
+      T* dpg = pdpw + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) dpg[j] += w * d_gate[j];
       T* dag = da.data() + g * r;
 #pragma omp simd
-      for (int64_t j = 0; j < r; ++j) dag[j] = ag[j] > 0 ? w * gs[j] : T(0);
+      for (int64_t j = 0; j < r; ++j) dag[j] = ag[j] > 0 ? w * d_s[j] : T(0);
       AccumulateEmbedGrad(px + 4 * i, da.data(), g * r, (g + 1) * r, k, pdwt, pdb);
     }
   }
@@ -169,13 +211,15 @@ MODESCOPE_CLONES void ScoresBackwardF(const torch::Tensor& x, const torch::Tenso
   ScoresBackward<float>(x, wt, b, ws, modes, ds, dwt, db, dws);
 }
 MODESCOPE_CLONES void SliceForwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
-                                    const torch::Tensor& c, torch::Tensor& slice) {
-  SliceForward<float>(x, wt, b, c, slice);
+                                    const torch::Tensor& c, const torch::Tensor& pwt, const torch::Tensor& pb,
+                                    torch::Tensor& slice, torch::Tensor& term) {
+  SliceForward<float>(x, wt, b, c, pwt, pb, slice, term);
 }
 MODESCOPE_CLONES void SliceBackwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
-                                     const torch::Tensor& c, const torch::Tensor& dslice, torch::Tensor& dwt,
-                                     torch::Tensor& db, torch::Tensor& dchosen) {
-  SliceBackward<float>(x, wt, b, c, dslice, dwt, db, dchosen);
+                                     const torch::Tensor& c, const torch::Tensor& pwt, const torch::Tensor& pb,
+                                     const torch::Tensor& ds, const torch::Tensor& dt, torch::Tensor& dwt,
+                                     torch::Tensor& db, torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
+  SliceBackward<float>(x, wt, b, c, pwt, pb, ds, dt, dwt, db, dpwt, dpb, dchosen);
 }
 
 void CheckEmbed(const torch::Tensor& features, const torch::Tensor& weight, const torch::Tensor& bias) {
@@ -214,30 +258,40 @@ struct ModeScoresFn : torch::autograd::Function<ModeScoresFn> {
 };
 
 struct ChosenSliceFn : torch::autograd::Function<ChosenSliceFn> {
-  static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& features, const torch::Tensor& weight,
-                               const torch::Tensor& bias, const torch::Tensor& chosen) {
+  static tensor_list forward(AutogradContext* ctx, const torch::Tensor& features, const torch::Tensor& weight,
+                             const torch::Tensor& bias, const torch::Tensor& chosen, const torch::Tensor& pattern_weight,
+                             const torch::Tensor& pattern_bias) {
     CheckEmbed(features, weight, bias);
     const int64_t e = features.size(0), k = weight.size(0), modes = chosen.size(1), r = k / modes;
     TORCH_CHECK(chosen.dim() == 2 && chosen.size(0) == e && r * modes == k, "chosen must be [E, G] with G * R = K");
+    TORCH_CHECK(pattern_weight.dim() == 2 && pattern_weight.size(0) == r && pattern_weight.size(1) == modes &&
+                    pattern_bias.dim() == 1 && pattern_bias.size(0) == r,
+                "the pattern gate must be FC(G -> R)");
     auto x = features.contiguous(), wt = weight.t().contiguous(), b = bias.contiguous(), c = chosen.contiguous();
-    ctx->save_for_backward({x, wt, b, c});
-    auto slice = torch::zeros({e, r}, x.options());
-    if (x.scalar_type() == torch::kFloat) SliceForwardF(x, wt, b, c, slice);
-    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSlice", [&] { SliceForward<scalar_t>(x, wt, b, c, slice); });
-    return slice;
+    auto pwt = pattern_weight.t().contiguous(), pb = pattern_bias.contiguous();
+    ctx->save_for_backward({x, wt, b, c, pwt, pb});
+    auto slice = torch::zeros({e, r}, x.options()), term = torch::empty({e, r}, x.options());
+    if (x.scalar_type() == torch::kFloat) SliceForwardF(x, wt, b, c, pwt, pb, slice, term);
+    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSlice",
+                                    [&] { SliceForward<scalar_t>(x, wt, b, c, pwt, pb, slice, term); });
+    return {slice, term};
   }
 
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
     const auto saved = ctx->get_saved_variables();
-    const auto &x = saved[0], &wt = saved[1], &b = saved[2], &c = saved[3];
-    const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1);
-    auto dslice = grads[0].contiguous();
+    const auto &x = saved[0], &wt = saved[1], &b = saved[2], &c = saved[3], &pwt = saved[4], &pb = saved[5];
+    const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
+    // Either output may be unused (v3 has no social loss on the slice).
+    auto ds = grads[0].defined() ? grads[0].contiguous() : torch::zeros({e, r}, x.options());
+    auto dt = grads[1].defined() ? grads[1].contiguous() : torch::zeros({e, r}, x.options());
     auto dwt = torch::zeros({4, k}, x.options()), db = torch::zeros({k}, x.options());
+    auto dpwt = torch::zeros({modes, r}, x.options()), dpb = torch::zeros({r}, x.options());
     auto dchosen = torch::empty({e, modes}, x.options());
-    if (x.scalar_type() == torch::kFloat) SliceBackwardF(x, wt, b, c, dslice, dwt, db, dchosen);
-    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSliceBackward",
-                                    [&] { SliceBackward<scalar_t>(x, wt, b, c, dslice, dwt, db, dchosen); });
-    return {torch::Tensor(), dwt.t().contiguous(), db, dchosen};
+    if (x.scalar_type() == torch::kFloat) SliceBackwardF(x, wt, b, c, pwt, pb, ds, dt, dwt, db, dpwt, dpb, dchosen);
+    else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSliceBackward", [&] {
+      SliceBackward<scalar_t>(x, wt, b, c, pwt, pb, ds, dt, dwt, db, dpwt, dpb, dchosen);
+    });
+    return {torch::Tensor(), dwt.t().contiguous(), db, dchosen, dpwt.t().contiguous(), dpb};
   }
 };
 
@@ -248,8 +302,10 @@ torch::Tensor ModeScores(const torch::Tensor& features, const EdgeEmbedWeights& 
   return ModeScoresFn::apply(features, embed.weight, embed.bias, score_weight, modes);
 }
 
-torch::Tensor ChosenSlice(const torch::Tensor& features, const EdgeEmbedWeights& embed, const torch::Tensor& chosen) {
-  return ChosenSliceFn::apply(features, embed.weight, embed.bias, chosen);
+ChosenSliceAndTerm ChosenSliceAndPatternTerm(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                                              const torch::Tensor& chosen, const PatternGateWeights& pattern) {
+  auto out = ChosenSliceFn::apply(features, embed.weight, embed.bias, chosen, pattern.weight, pattern.bias);
+  return {out[0], out[1]};
 }
 
 }  // namespace modescope::internal

@@ -1,6 +1,6 @@
 #pragma once
 // Internal to model/: the edge head of the social layer (SPEC.md steps 2-3 and
-// the chosen slice of step 6) as two fused autograd functions.
+// step 6's chosen slice and its pattern-gated term) as two fused autograd functions.
 //
 // E_hat_ij = ReLU(FC(4 -> G*R)(E_ij)) is never stored: each function recomputes
 // an edge's G*R values from its 4 features, in cache, in its forward and its
@@ -22,8 +22,21 @@ struct EdgeEmbedWeights {
 torch::Tensor ModeScores(const torch::Tensor& features, const EdgeEmbedWeights& embed,
                          const torch::Tensor& score_weight, int64_t modes);
 
-// sum_g chosen_e,g E_hat_e,g: [E, R]; chosen [E, G] (one-hot, straight-through or
-// soft). Differentiable in the weights and in chosen (d chosen_e,g = d slice . E_hat_e,g).
-torch::Tensor ChosenSlice(const torch::Tensor& features, const EdgeEmbedWeights& embed, const torch::Tensor& chosen);
+// The weights of step 6's pattern gate FC(G -> R): weight [R, G], bias [R].
+struct PatternGateWeights {
+  torch::Tensor weight;
+  torch::Tensor bias;
+};
+
+struct ChosenSliceAndTerm {
+  torch::Tensor slice;  // [E, R] sum_g chosen_e,g E_hat_e,g, the chosen mode's slice (step 5's rows)
+  torch::Tensor term;   // [E, R] G_hat_e * slice_e with G_hat_e = FC(G -> R)(chosen_e), the edge's term of eta
+};
+
+// Step 6 per edge: the chosen slice (chosen [E, G] one-hot, straight-through or soft)
+// and its gated term. Differentiable in all weights and in chosen
+// (d chosen_e,g = d slice' . E_hat_e,g + d G_hat_e . W_g, slice' the slice's total gradient).
+ChosenSliceAndTerm ChosenSliceAndPatternTerm(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                                              const torch::Tensor& chosen, const PatternGateWeights& pattern);
 
 }  // namespace modescope::internal

@@ -3,64 +3,11 @@
 #include "model/internal/coding_rate.h"
 #include "model/internal/edge_head.h"
 #include "model/internal/lstm_sequence.h"
+#include "model/internal/mode_choice.h"
 
 namespace modescope::internal {
 
 at::Generator MakeGenerator(uint64_t seed) { return at::detail::createCPUGenerator(seed); }
-
-namespace {
-
-torch::Tensor GumbelNoise(const torch::Tensor& like, at::Generator& gen) {
-  auto u = torch::rand(like.sizes(), gen, like.options()).clamp(1e-10, 1.0 - 1e-7);
-  return -torch::log(-torch::log(u));
-}
-
-// One-hot rows [E, G] of mode indices [E]. scatter, not F::one_hot: that checks its
-// indices' range with two reductions and a sync per call.
-torch::Tensor OneHot(const torch::Tensor& idx, const torch::Tensor& like) {
-  return torch::zeros_like(like).scatter_(-1, idx.unsqueeze(-1), 1.0);
-}
-
-torch::Tensor OneHotOfMax(const torch::Tensor& soft) { return OneHot(soft.argmax(-1), soft); }
-
-using torch::autograd::AutogradContext;
-using torch::autograd::tensor_list;
-
-struct LogSoftmaxAndGumbelFn : torch::autograd::Function<LogSoftmaxAndGumbelFn> {
-  static tensor_list forward(AutogradContext* ctx, const torch::Tensor& scores, const torch::Tensor& noise, double tau) {
-    auto log_p = torch::log_softmax(scores, -1);
-    auto soft = torch::softmax((log_p + noise) / tau, -1);
-    auto chosen = OneHotOfMax(soft) - soft + soft;
-    ctx->save_for_backward({log_p.exp(), soft});
-    ctx->saved_data["tau"] = tau;
-    return {log_p, chosen};
-  }
-
-  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
-    const auto saved = ctx->get_saved_variables();
-    const auto &p = saved[0], &soft = saved[1];
-    const double tau = ctx->saved_data["tau"].toDouble();
-    // Straight through: d soft = d chosen; then the softmax's and log_softmax's Jacobians.
-    torch::Tensor d_log_p;
-    if (grads[1].defined()) d_log_p = soft * (grads[1] - (soft * grads[1]).sum(-1, /*keepdim=*/true)) / tau;
-    if (grads[0].defined()) d_log_p = d_log_p.defined() ? d_log_p + grads[0] : grads[0];
-    if (!d_log_p.defined()) return {torch::Tensor(), torch::Tensor(), torch::Tensor()};
-    return {d_log_p - p * d_log_p.sum(-1, /*keepdim=*/true), torch::Tensor(), torch::Tensor()};
-  }
-};
-
-}  // namespace
-
-torch::Tensor GumbelStraightThrough(const torch::Tensor& log_p, double tau, at::Generator& gen) {
-  auto soft = torch::softmax((log_p + GumbelNoise(log_p, gen)) / tau, -1);
-  return OneHotOfMax(soft) - soft.detach() + soft;
-}
-
-std::pair<torch::Tensor, torch::Tensor> LogSoftmaxAndGumbelStraightThrough(const torch::Tensor& scores, double tau,
-                                                                          at::Generator& gen) {
-  auto out = LogSoftmaxAndGumbelFn::apply(scores, GumbelNoise(scores, gen), tau);
-  return {out[0], out[1]};
-}
 
 ModeNetworkImpl::ModeNetworkImpl(const ModelOptions& o) : o_(o) {
   const int g = o.modes, r = o.mode_dim;
@@ -111,8 +58,10 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
       }
     }
     // Step 6: G_hat = FC(G -> R)(mode); eta_i = sum_j G_hat_ij * E_hat_ij,g(ij).
-    out.slice = ChosenSlice(features, embed, out.chosen);
-    contribution = pattern_embed_(out.chosen) * out.slice;
+    auto slice_and_term = ChosenSliceAndPatternTerm(features, embed, out.chosen,
+                                                    {pattern_embed_->weight, pattern_embed_->bias});
+    out.slice = slice_and_term.slice;
+    contribution = slice_and_term.term;
   }
   out.eta = torch::zeros({rows, r}, features.options()).index_add(0, row_of_edge, contribution);
   return out;

@@ -6,6 +6,7 @@
 #include "model/internal/batch.h"
 #include "model/internal/edges.h"
 #include "model/internal/mdn.h"
+#include "model/internal/mode_choice.h"
 #include "model/model_options.h"
 
 namespace modescope::internal {
@@ -73,16 +74,6 @@ class ModeNetworkImpl : public torch::nn::Module {
   torch::nn::LSTMCell lstm_{nullptr};
 };
 TORCH_MODULE(ModeNetwork);
-
-// Straight-through Gumbel-softmax: one-hot forward, softmax((log p + g) / tau) gradient.
-torch::Tensor GumbelStraightThrough(const torch::Tensor& log_p, double tau, at::Generator& gen);
-
-// Training's steps 3-4 in one autograd node: log p = log_softmax(scores) and
-// GumbelStraightThrough(log p), with the same draws from gen. Equal in value and
-// gradient to the two calls; the [E, G] softmaxes and their backward over G = 3
-// were several percent of a training step as separate ATen operations.
-std::pair<torch::Tensor, torch::Tensor> LogSoftmaxAndGumbelStraightThrough(const torch::Tensor& scores, double tau,
-                                                                          at::Generator& gen);
 
 // A generator every random draw of a run comes from.
 at::Generator MakeGenerator(uint64_t seed);

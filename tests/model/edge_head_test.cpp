@@ -8,32 +8,41 @@ using namespace modescope::internal;
 namespace {
 
 // The edge head written as plain ATen operations (what edge_head.cpp fuses):
-// E_hat = ReLU(FC(4 -> G*R)) as [E, G, R], scores E_hat . w, slice sum_g chosen_g E_hat_g.
+// E_hat = ReLU(FC(4 -> G*R)) as [E, G, R], scores E_hat . w, slice sum_g chosen_g E_hat_g,
+// term FC(G -> R)(chosen) * slice.
 struct Reference {
-  torch::Tensor scores, slice;
+  torch::Tensor scores, slice, term;
 };
 
 Reference Plain(const torch::Tensor& x, const torch::Tensor& w, const torch::Tensor& b, const torch::Tensor& ws,
-                const torch::Tensor& chosen) {
+                const torch::Tensor& chosen, const torch::Tensor& pw, const torch::Tensor& pb) {
   const int64_t e = x.size(0), g = chosen.size(1), r = ws.size(0);
   auto emb = torch::relu(torch::addmm(b, x, w.t())).view({e, g, r});
-  return {torch::matmul(emb, ws), (chosen.unsqueeze(-1) * emb).sum(1)};
+  auto slice = (chosen.unsqueeze(-1) * emb).sum(1);
+  return {torch::matmul(emb, ws), slice, torch::addmm(pb, chosen, pw.t()) * slice};
+}
+
+Reference Fused(const torch::Tensor& x, const torch::Tensor& w, const torch::Tensor& b, const torch::Tensor& ws,
+                const torch::Tensor& chosen, const torch::Tensor& pw, const torch::Tensor& pb) {
+  auto st = ChosenSliceAndPatternTerm(x, {w, b}, chosen, {pw, pb});
+  return {ModeScores(x, {w, b}, ws, chosen.size(1)), st.slice, st.term};
 }
 
 struct Case {
-  torch::Tensor x, w, b, ws, logits;
+  torch::Tensor x, w, b, ws, logits, pw, pb;
 };
 
 Case Draw(int64_t edges, int64_t g, int64_t r, torch::Dtype dtype, uint64_t seed) {
   auto gen = MakeGenerator(seed);
   auto opt = torch::TensorOptions().dtype(dtype);
   return {torch::randn({edges, 4}, gen, opt) * 2.0, torch::randn({g * r, 4}, gen, opt) * 0.5,
-          torch::randn({g * r}, gen, opt) * 0.5, torch::randn({r}, gen, opt), torch::randn({edges, g}, gen, opt)};
+          torch::randn({g * r}, gen, opt) * 0.5, torch::randn({r}, gen, opt), torch::randn({edges, g}, gen, opt),
+          torch::randn({r, g}, gen, opt), torch::randn({r}, gen, opt)};
 }
 
 }  // namespace
 
-TEST_CASE("Edge head: fused scores and chosen slice equal the ATen layer, values and gradients", "[model]") {
+TEST_CASE("Edge head: fused scores, chosen slice and gated term equal the ATen layer, values and gradients", "[model]") {
   const int64_t edges = 37, g = 3, r = 19;  // r not a multiple of the vector width
   for (int kind = 0; kind < 3; ++kind) {   // one-hot, straight-through one-hot, soft
     INFO("chosen kind " << kind);
@@ -42,32 +51,37 @@ TEST_CASE("Edge head: fused scores and chosen slice equal the ATen layer, values
     auto run = [&](bool fused) {
       auto w = c.w.clone().requires_grad_(true), b = c.b.clone().requires_grad_(true);
       auto ws = c.ws.clone().requires_grad_(true), logits = c.logits.clone().requires_grad_(true);
+      auto pw = c.pw.clone().requires_grad_(true), pb = c.pb.clone().requires_grad_(true);
       torch::Tensor chosen;
       if (kind == 0) chosen = torch::one_hot(logits.argmax(-1), g).to(torch::kDouble);
       else if (kind == 1) chosen = GumbelStraightThrough(torch::log_softmax(logits, -1), 0.5, gen);
       else chosen = torch::softmax(logits, -1);
-      Reference out;
-      if (fused) out = {ModeScores(c.x, {w, b}, ws, g), ChosenSlice(c.x, {w, b}, chosen)};
-      else out = Plain(c.x, w, b, ws, chosen);
+      const Reference out = (fused ? Fused : Plain)(c.x, w, b, ws, chosen, pw, pb);
       // A loss that weighs every output differently, so each gradient entry is tested.
       auto weights_s = torch::linspace(-1, 2, edges * g, torch::kDouble).view({edges, g});
       auto weights_z = torch::linspace(1, -3, edges * r, torch::kDouble).view({edges, r});
-      ((out.scores * weights_s).sum() + (out.slice * weights_z).sum() + out.slice.pow(2).sum()).backward();
-      return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), w.grad(), b.grad(), ws.grad(),
+      auto weights_t = torch::linspace(-2, 1, edges * r, torch::kDouble).view({edges, r});
+      ((out.scores * weights_s).sum() + (out.slice * weights_z).sum() + out.slice.pow(2).sum() +
+       (out.term * weights_t).sum() + out.term.pow(2).sum())
+          .backward();
+      return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), out.term.detach(), w.grad(),
+                                        b.grad(), ws.grad(), pw.grad(), pb.grad(),
                                         kind == 0 ? torch::zeros({1}) : logits.grad()};
     };
     gen = MakeGenerator(5);
     const auto fused = run(true);
     gen = MakeGenerator(5);
     const auto plain = run(false);
-    const char* names[] = {"scores", "slice", "d weight", "d bias", "d score weight", "d chosen logits"};
+    const char* names[] = {"scores", "slice", "term", "d weight", "d bias", "d score weight", "d pattern weight",
+                           "d pattern bias", "d chosen logits"};
     for (size_t i = 0; i < fused.size(); ++i) {
       INFO(names[i]);
       REQUIRE(fused[i].sizes() == plain[i].sizes());
       CHECK(torch::allclose(fused[i], plain[i], 1e-10, 1e-10));
     }
-    CHECK(plain[2].abs().sum().item<double>() > 0);
-    if (kind > 0) CHECK(plain[5].abs().sum().item<double>() > 0);
+    CHECK(plain[3].abs().sum().item<double>() > 0);
+    CHECK(plain[6].abs().sum().item<double>() > 0);
+    if (kind > 0) CHECK(plain[8].abs().sum().item<double>() > 0);
   }
 }
 
@@ -76,12 +90,13 @@ TEST_CASE("Edge head: float path (the training dtype's kernels) agrees with the 
   auto run = [&](bool fused) {
     auto w = c.w.clone().requires_grad_(true), b = c.b.clone().requires_grad_(true);
     auto ws = c.ws.clone().requires_grad_(true), logits = c.logits.clone().requires_grad_(true);
+    auto pw = c.pw.clone().requires_grad_(true), pb = c.pb.clone().requires_grad_(true);
     auto soft = torch::softmax(logits, -1);
     auto chosen = torch::one_hot(soft.argmax(-1), 3).to(torch::kFloat) - soft.detach() + soft;
-    Reference out = fused ? Reference{ModeScores(c.x, {w, b}, ws, 3), ChosenSlice(c.x, {w, b}, chosen)}
-                          : Plain(c.x, w, b, ws, chosen);
-    (out.scores.pow(2).sum() + out.slice.pow(2).sum()).backward();
-    return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), w.grad(), b.grad(), ws.grad(),
+    const Reference out = (fused ? Fused : Plain)(c.x, w, b, ws, chosen, pw, pb);
+    (out.scores.pow(2).sum() + out.slice.pow(2).sum() + out.term.pow(2).sum()).backward();
+    return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), out.term.detach(), w.grad(),
+                                      b.grad(),           ws.grad(),           pw.grad(),         pb.grad(),
                                       logits.grad()};
   };
   const auto fused = run(true), plain = run(false);
@@ -92,5 +107,7 @@ TEST_CASE("Edge head: float path (the training dtype's kernels) agrees with the 
   }
   auto none = torch::zeros({0, 4});
   CHECK(ModeScores(none, {c.w, c.b}, c.ws, 3).sizes() == torch::IntArrayRef({0, 3}));
-  CHECK(ChosenSlice(none, {c.w, c.b}, torch::zeros({0, 3})).sizes() == torch::IntArrayRef({0, 128}));
+  const auto empty = ChosenSliceAndPatternTerm(none, {c.w, c.b}, torch::zeros({0, 3}), {c.pw, c.pb});
+  CHECK(empty.slice.sizes() == torch::IntArrayRef({0, 128}));
+  CHECK(empty.term.sizes() == torch::IntArrayRef({0, 128}));
 }

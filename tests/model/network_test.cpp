@@ -150,6 +150,42 @@ TEST_CASE("Network: the loss of a few windows falls far in a few seconds of trai
   CHECK(last < first - 3.0);  // nats per predicted offset
 }
 
+TEST_CASE("Network: every variant's training pass is finite and reaches the weights it uses", "[model]") {
+  const Window w1 = ThreeWalkers();
+  Batch b = MakeBatch({&w1});
+  for (const std::string variant : {"v1", "v3", "v4", "v5", "lstm"}) {
+    INFO("variant " << variant);
+    ModelOptions o;
+    o.variant = variant;
+    Predictor model(o, 3);
+    auto& net = model.impl().net;
+    net->train();
+    auto gen = MakeGenerator(2);
+    for (const bool free_run : {false, true}) {
+      net->zero_grad();
+      auto out = net->ForwardTeacher(b, gen, free_run);
+      (out.mdn + o.beta * out.social).backward();
+      CHECK(std::isfinite(out.mdn.item<double>()));
+      CHECK(std::isfinite(out.social.item<double>()));
+      CHECK((out.social.item<double>() != 0) == (variant == "v1"));
+      for (const auto& p : net->named_parameters()) {
+        // Three walkers within 4 m: every edge-side weight of the variant takes part; the
+        // no-social LSTM keeps the edge layers unused.
+        INFO(p.key() << (free_run ? " (free run)" : ""));
+        const bool edge_layer = p.key().rfind("edge_embed", 0) == 0 || p.key().rfind("mode_score", 0) == 0 ||
+                                p.key().rfind("pattern_embed", 0) == 0;
+        if (variant == "lstm" && edge_layer) {
+          CHECK(!p.value().grad().defined());
+          continue;
+        }
+        REQUIRE(p.value().grad().defined());
+        CHECK(torch::isfinite(p.value().grad()).all().item<bool>());
+        if (p.key().find("bias") == std::string::npos) CHECK(p.value().grad().abs().sum().item<double>() > 0);
+      }
+    }
+  }
+}
+
 TEST_CASE("Network: the blocked inference path gives the same eta as the social layer", "[model]") {
   Predictor model(ModelOptions{}, 4);
   auto& net = model.impl().net;
