@@ -16,6 +16,7 @@ modescope_add_library(modescope_model
   internal/edges.cpp
   internal/coding_rate.cpp
   internal/rate_reduction.cpp
+  internal/rate_reduction_avx512.cpp
   internal/edge_head.cpp
   internal/mdn.cpp
   internal/lstm_sequence.cpp
@@ -29,7 +30,7 @@ target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
 # The fused edge head's and the rate reduction's loops are written to vectorise; -fopenmp-simd lets the
 # compiler honour their `omp simd` reductions (no OpenMP runtime is linked).
 set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp internal/lstm_sequence.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
-# Only this file is built for AVX-512, and it includes nothing but Eigen; fast_linalg.cpp calls it
-# after checking the CPU (fast_linalg.h).
-set_source_files_properties(internal/fast_linalg_avx512.cpp PROPERTIES
+# Only the *_avx512.cpp files are built for AVX-512, and they include nothing but Eigen; their callers
+# check the CPU first (fast_linalg.h).
+set_source_files_properties(internal/fast_linalg_avx512.cpp internal/rate_reduction_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;-Wno-maybe-uninitialized" SKIP_PRECOMPILE_HEADERS ON)

@@ -4,9 +4,7 @@
 
 namespace modescope::internal {
 
-namespace {
-
-bool HasAvx512() {
+bool CpuHasAvx512() {
 #if defined(__x86_64__) && defined(__GNUC__)
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
@@ -14,6 +12,8 @@ bool HasAvx512() {
   return false;
 #endif
 }
+
+namespace {
 
 // A view Eigen can read directly: unit stride along one of the two dimensions.
 bool AsFloatMatrix(const torch::Tensor& t, FloatMatrix& m) {
@@ -37,7 +37,7 @@ void MatMulInto(torch::Tensor out, const torch::Tensor& a, const torch::Tensor& 
   FloatMatrix fa, fb;
   const bool eigen = a.scalar_type() == torch::kFloat && b.scalar_type() == torch::kFloat &&
                      out.scalar_type() == torch::kFloat && a.size(1) > 0 && (out.stride(1) == 1 || out.size(1) == 1) &&
-                     AsFloatMatrix(a, fa) && AsFloatMatrix(b, fb) && HasAvx512();
+                     AsFloatMatrix(a, fa) && AsFloatMatrix(b, fb) && CpuHasAvx512();
   if (!eigen) {
     if (accumulate) out.addmm_(a, b);
     else at::mm_out(out, a, b);
@@ -61,7 +61,7 @@ torch::Tensor EachSquare(const torch::Tensor& in, F f) {
   return out;
 }
 
-bool Avx512Floats(const torch::Tensor& t) { return t.scalar_type() == torch::kFloat && t.numel() > 0 && HasAvx512(); }
+bool Avx512Floats(const torch::Tensor& t) { return t.scalar_type() == torch::kFloat && t.numel() > 0 && CpuHasAvx512(); }
 
 }  // namespace
 

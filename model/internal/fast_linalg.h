@@ -9,6 +9,9 @@
 
 namespace modescope::internal {
 
+// Whether the CPU has the AVX-512 subsets (F, DQ, BW, VL) the *_avx512.cpp files are built for.
+bool CpuHasAvx512();
+
 // out = a b, or out += a b with accumulate. a [m, k] and b [k, n] may be
 // transposed views; out [m, n] must have unit column stride.
 void MatMulInto(torch::Tensor out, const torch::Tensor& a, const torch::Tensor& b, bool accumulate = false);

@@ -1,18 +1,6 @@
 #include "model/internal/fast_linalg_avx512.h"
 
-// Eigen's few non-template helpers are inline functions that every file using
-// Eigen also emits; the linker keeps one copy, which could be this file's AVX-512
-// build and then run on a CPU without it. Renamed here, they stay this file's own
-// (tests/check_avx512_symbols.sh checks that no other symbol is shared).
-#define queryCacheSizes modescope_avx512_queryCacheSizes
-#define queryCacheSizes_intel modescope_avx512_queryCacheSizes_intel
-#define queryCacheSizes_amd modescope_avx512_queryCacheSizes_amd
-#define queryL1CacheSize modescope_avx512_queryL1CacheSize
-#define queryTopLevelCacheSize modescope_avx512_queryTopLevelCacheSize
-#define manage_caching_sizes modescope_avx512_manage_caching_sizes
-#define throw_std_bad_alloc modescope_avx512_throw_std_bad_alloc
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
+#include "model/internal/avx512_eigen.h"
 
 namespace modescope::internal {
 

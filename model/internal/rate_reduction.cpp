@@ -2,9 +2,11 @@
 // social loss's hot path in training (coding_rate.h). coding_rate.cpp keeps the
 // plain formulas, which the tests use as the reference.
 #include <algorithm>
+#include <cmath>
 
 #include "model/internal/coding_rate.h"
 #include "model/internal/fast_linalg.h"
+#include "model/internal/rate_reduction_avx512.h"
 
 namespace modescope::internal {
 
@@ -58,20 +60,113 @@ void FormsAndRowGradients(const torch::Tensor& y, const torch::Tensor& z, const 
 }
 
 // The M x M form of one of a step's Grams: the rows with w_ik > 0 and
-// C = I + a_k W^1/2 Z Z^T W^1/2 over them, by its Cholesky factor.
+// C = I + a_k W^1/2 Z Z^T W^1/2 over them, by its Cholesky factor. Kept from the
+// forward pass for the backward (empty tensors for an empty Gram).
 struct SampleGram {
   torch::Tensor rows, root_w, chol;  // rows [n], sqrt(w) [n], chol(C) [n, n]
 };
 
-std::vector<SampleGram> SampleGrams(const torch::Tensor& zz, const torch::Tensor& w, const torch::Tensor& a) {
-  std::vector<SampleGram> out(w.size(1));
-  for (int64_t k = 0; k < w.size(1); ++k) {
-    auto rows = torch::nonzero(w.select(1, k)).squeeze(1);
-    if (rows.size(0) == 0) continue;
-    auto root_w = w.select(1, k).index_select(0, rows).clamp_min(0).sqrt();
-    auto block = zz.index_select(0, rows).index_select(1, rows) * root_w.unsqueeze(1) * root_w.unsqueeze(0);
-    auto c = torch::eye(rows.size(0), zz.options()) + a[k] * block;
-    out[k] = SampleGram{rows, root_w, SpdCholesky(c)};
+// A step in the M x M form: Z Z^T and its G + 1 Grams.
+struct SampleStep {
+  torch::Tensor zz;
+  std::vector<SampleGram> grams;
+};
+
+// The rows of Gram k (0: all rows, weight sum_m pi_im; m >= 1: mode m, weight pi_im) and
+// the square roots of their weights, by a loop: these steps have fewer than 2d rows.
+template <typename T>
+void GramRows(const torch::Tensor& pi, int64_t k, torch::Tensor& rows, torch::Tensor& root_w) {
+  const int64_t n = pi.size(0), g = pi.size(1);
+  const T* p = pi.data_ptr<T>();
+  std::vector<int64_t> idx;
+  std::vector<T> roots;
+  for (int64_t i = 0; i < n; ++i) {
+    T w = 0;
+    if (k == 0)
+      for (int64_t m = 0; m < g; ++m) w += p[i * g + m];
+    else
+      w = p[i * g + k - 1];
+    if (w == 0) continue;
+    idx.push_back(i);
+    roots.push_back(std::sqrt(std::max(w, T(0))));
+  }
+  rows = torch::tensor(idx, torch::TensorOptions().dtype(torch::kLong));
+  root_w = torch::tensor(roots, pi.options());
+}
+
+bool FastSampleForm(const torch::Tensor& zz) { return zz.scalar_type() == torch::kFloat && CpuHasAvx512(); }
+
+// The step's Grams, and their log det C_k into logdets [G + 1] (0 for an empty Gram).
+SampleStep SampleGrams(const torch::Tensor& z_t, const torch::Tensor& pi_t, const std::vector<double>& a,
+                       double* logdets) {
+  SampleStep step{MatMul(z_t, z_t.t()).contiguous(), std::vector<SampleGram>(a.size())};
+  const torch::Tensor& zz = step.zz;
+  for (size_t k = 0; k < a.size(); ++k) {
+    auto& s = step.grams[k];
+    AT_DISPATCH_FLOATING_TYPES(pi_t.scalar_type(), "GramRows", [&] { GramRows<scalar_t>(pi_t, k, s.rows, s.root_w); });
+    const int64_t nk = s.rows.size(0);
+    logdets[k] = 0;
+    s.chol = torch::empty({nk, nk}, zz.options());
+    if (nk == 0) continue;
+    if (FastSampleForm(zz)) {
+      logdets[k] = Avx512SampleGramCholesky(zz.data_ptr<float>(), zz.size(0), s.rows.data_ptr<int64_t>(),
+                                            s.root_w.data_ptr<float>(), nk, static_cast<float>(a[k]),
+                                            s.chol.data_ptr<float>());
+    } else {
+      auto block = zz.index_select(0, s.rows).index_select(1, s.rows) * s.root_w.unsqueeze(1) * s.root_w.unsqueeze(0);
+      s.chol.copy_(SpdCholesky(torch::eye(nk, zz.options()) + a[k] * block));
+      logdets[k] = 2.0 * torch::log(s.chol.diagonal()).sum().item<double>();
+    }
+  }
+  return step;
+}
+
+// For a step in the M x M form: q [M, G + 1] and dz [M, d] as FormsAndRowGradients
+// gives them, by Woodbury: S_k = I - a_k Z_R^T W^1/2 C^-1 W^1/2 Z_R, so
+// q_ik = |z_i|^2 - a_k p_i^T C^-1 p_i with p_i = W^1/2 Z_R z_i.
+void SampleFormsAndRowGradients(const torch::Tensor& z, const SampleStep& step, const std::vector<double>& a,
+                                const torch::Tensor& coef, torch::Tensor q, torch::Tensor dz) {
+  const auto& zz = step.zz;
+  q.zero_();
+  dz.zero_();
+  const int64_t n = z.size(0), d = z.size(1), k1 = q.size(1);
+  for (size_t k = 0; k < step.grams.size(); ++k) {
+    const auto& s = step.grams[k];
+    const int64_t nk = s.rows.size(0);
+    if (nk == 0) continue;
+    if (FastSampleForm(zz)) {
+      Avx512SampleGramForms(z.data_ptr<float>(), d, zz.data_ptr<float>(), n, s.rows.data_ptr<int64_t>(),
+                            s.root_w.data_ptr<float>(), nk, static_cast<float>(a[k]), s.chol.data_ptr<float>(),
+                            coef.data_ptr<float>() + k, k1, q.data_ptr<float>() + k, k1, dz.data_ptr<float>());
+      continue;
+    }
+    auto p = s.root_w.unsqueeze(1) * zz.index_select(0, s.rows);  // [n, M]
+    auto x = torch::cholesky_solve(p, s.chol);                    // C^-1 P
+    q.select(1, k).copy_(zz.diagonal() - a[k] * (p * x).sum(0));
+    // S_k z_i for the rows in this Gram (the only ones with coef_ik != 0).
+    auto z_r = z.index_select(0, s.rows);
+    auto sz = z_r - a[k] * torch::mm(x.index_select(1, s.rows).t(), s.root_w.unsqueeze(1) * z_r);
+    dz.index_add_(0, s.rows, coef.select(1, k).index_select(0, s.rows).unsqueeze(1) * sz);
+  }
+}
+
+// The saved M x M steps as one flat list for the autograd context: per step zz, then
+// rows, root_w and chol of each Gram.
+std::vector<torch::Tensor> Flatten(const std::vector<SampleStep>& steps) {
+  std::vector<torch::Tensor> out;
+  for (const auto& s : steps) {
+    out.push_back(s.zz);
+    for (const auto& g : s.grams) out.insert(out.end(), {g.rows, g.root_w, g.chol});
+  }
+  return out;
+}
+
+std::vector<SampleStep> Unflatten(const std::vector<torch::Tensor>& flat, int64_t grams) {
+  std::vector<SampleStep> out;
+  for (size_t i = 0; i < flat.size();) {
+    SampleStep s{flat[i++], {}};
+    for (int64_t k = 0; k < grams; ++k, i += 3) s.grams.push_back(SampleGram{flat[i], flat[i + 1], flat[i + 2]});
+    out.push_back(std::move(s));
   }
   return out;
 }
@@ -79,25 +174,10 @@ std::vector<SampleGram> SampleGrams(const torch::Tensor& zz, const torch::Tensor
 // w [M, G + 1] of one step's rows: the whole set's weights, then the modes'.
 torch::Tensor GramWeights(const torch::Tensor& pi) { return torch::cat({pi.sum(1, /*keepdim=*/true), pi}, 1); }
 
-// For a step in the M x M form: q [M, G + 1] and dz [M, d] as FormsAndRowGradients
-// gives them, by Woodbury: S_k = I - a_k Z_R^T W^1/2 C^-1 W^1/2 Z_R, so
-// q_ik = |z_i|^2 - a_k p_i^T C^-1 p_i with p_i = W^1/2 Z_R z_i.
-void SampleFormsAndRowGradients(const torch::Tensor& z, const torch::Tensor& zz, const std::vector<SampleGram>& grams,
-                                const torch::Tensor& a, const torch::Tensor& coef, torch::Tensor q, torch::Tensor dz) {
-  auto norms = zz.diagonal();
-  q.zero_();
-  dz.zero_();
-  for (size_t k = 0; k < grams.size(); ++k) {
-    const auto& s = grams[k];
-    if (!s.rows.defined()) continue;
-    auto p = s.root_w.unsqueeze(1) * zz.index_select(0, s.rows);  // [n, M]
-    auto x = torch::cholesky_solve(p, s.chol);                    // C^-1 P
-    q.select(1, k).copy_(norms - a[k] * (p * x).sum(0));
-    // S_k z_i for the rows in this Gram (the only ones with coef_ik != 0).
-    auto z_r = z.index_select(0, s.rows);
-    auto sz = z_r - a[k] * torch::mm(x.index_select(1, s.rows).t(), s.root_w.unsqueeze(1) * z_r);
-    dz.index_add_(0, s.rows, coef.select(1, k).index_select(0, s.rows).unsqueeze(1) * sz);
-  }
+// a_t,k of one step as doubles.
+std::vector<double> StepScales(const torch::Tensor& a, int64_t t) {
+  auto row = a[t].to(torch::kDouble).contiguous();
+  return std::vector<double>(row.data_ptr<double>(), row.data_ptr<double>() + row.numel());
 }
 
 struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverStepsFn> {
@@ -115,19 +195,19 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     auto m_t = sizes.to(z.dtype());                                                         // [T]
     auto counts = torch::zeros({steps, g}, z.options()).index_add_(0, step_of_row, pi);    // tr(Pi_t^m) [T, G]
     auto a = static_cast<double>(d) / (torch::cat({m_t.unsqueeze(1), counts.clamp_min(1.0)}, 1) * eps2);  // [T, G + 1]
-    auto logdets = torch::zeros({steps, g + 1}, z.options());
+    auto sample_logdets = torch::zeros({steps, g + 1}, torch::kDouble);
     std::vector<int64_t> begin(steps), feature_steps;
+    std::vector<SampleStep> sample_steps;
     for (int64_t t = 0, b = 0; t < steps; b += rows_per_step[t], ++t) {
       begin[t] = b;
       if (InFeatureForm(rows_per_step[t], d)) {
         feature_steps.push_back(t);
         continue;
       }
-      auto z_t = z.narrow(0, b, rows_per_step[t]);
-      const auto grams = SampleGrams(torch::mm(z_t, z_t.t()), GramWeights(pi.narrow(0, b, rows_per_step[t])), a[t]);
-      for (int64_t k = 0; k <= g; ++k)
-        if (grams[k].chol.defined()) logdets[t][k] = 2.0 * torch::log(grams[k].chol.diagonal()).sum();
+      sample_steps.push_back(SampleGrams(z.narrow(0, b, rows_per_step[t]), pi.narrow(0, b, rows_per_step[t]),
+                                         StepScales(a, t), sample_logdets[t].data_ptr<double>()));
     }
+    auto logdets = sample_logdets.to(z.dtype());
     torch::Tensor chol;  // [F, G + 1, d, d] for the steps in the d x d form
     if (!feature_steps.empty()) {
       const int64_t f = static_cast<int64_t>(feature_steps.size());
@@ -153,6 +233,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     // An empty mode has weight tr(Pi^m) = 0 and log det(I) = 0: it drops out, as SPEC.md asks.
     auto value = 0.5 * logdets.select(1, 0) - (counts / (2.0 * m_t.unsqueeze(1)) * logdets.narrow(1, 1, g)).sum(1);
     ctx->save_for_backward({z, pi, chol, logdets, counts, a, m_t, step_of_row, inv_norm});
+    ctx->saved_data["sample_steps"] = Flatten(sample_steps);
     ctx->saved_data["rows_per_step"] = rows_per_step;
     ctx->saved_data["feature_steps"] = feature_steps;
     return value;  // [T]
@@ -185,14 +266,16 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       });
       trace_s[t].copy_(torch::diagonal(s, 0, -2, -1).sum(-1).narrow(0, 1, g));
     }
-    // The other steps: the same forms by Woodbury; tr S_m = d - a_m tr(S_m Gram_m) = d - a_m sum_i w_im q_im.
-    for (int64_t t = 0; t < steps; ++t) {
+    // The other steps, from the forward's factors: the same forms by Woodbury;
+    // tr S_m = d - a_m tr(S_m Gram_m) = d - a_m sum_i w_im q_im.
+    const auto sample_steps = Unflatten(ctx->saved_data["sample_steps"].toTensorVector(), g + 1);
+    for (int64_t t = 0, i = 0; t < steps; ++t) {
       const int64_t b = begin[t], n = rows_per_step[t];
       if (InFeatureForm(n, d)) continue;
-      auto z_t = z.narrow(0, b, n), w = GramWeights(pi.narrow(0, b, n)), zz = torch::mm(z_t, z_t.t());
-      const auto grams = SampleGrams(zz, w, a[t]);
       auto q_t = q.narrow(0, b, n);
-      SampleFormsAndRowGradients(z_t, zz, grams, a[t], coef.narrow(0, b, n), q_t, d_z.narrow(0, b, n));
+      SampleFormsAndRowGradients(z.narrow(0, b, n), sample_steps[i++], StepScales(a, t), coef.narrow(0, b, n), q_t,
+                                 d_z.narrow(0, b, n));
+      auto w = GramWeights(pi.narrow(0, b, n));
       trace_s[t].copy_(static_cast<double>(d) - a[t].narrow(0, 1, g) * (w * q_t).sum(0).narrow(0, 1, g));
     }
     auto d_count = (logdets.narrow(1, 1, g) - (counts >= 1.0).to(z.dtype()) * (static_cast<double>(d) - trace_s)) /

@@ -184,3 +184,29 @@ TEST_CASE("CodingRate: RateReductionOfSlices normalises the rows inside, value a
   }
   CHECK(inside[1].abs().sum().item<double>() > 0);
 }
+
+TEST_CASE("CodingRate: the float path (Eigen for AVX-512 where the CPU has it) agrees with double", "[model]") {
+  torch::manual_seed(13);
+  // d = 32: steps of 10, 50 and 1 rows take the M x M form, 70 the d x d form; an empty mode in the second.
+  const std::vector<int64_t> rows = {10, 50, 70, 1};
+  const int64_t d = 32, total = 131;
+  auto z0 = torch::relu(torch::randn({total, d}, torch::kDouble)) + 0.01;
+  auto logits0 = torch::randn({total, 3}, torch::kDouble);
+  logits0.narrow(0, 10, 50).select(1, 2).fill_(-1e3);
+  auto run = [&](torch::Dtype dtype) {
+    auto z = z0.to(dtype).requires_grad_(true), logits = logits0.to(dtype).requires_grad_(true);
+    auto soft = torch::softmax(logits / 0.5, -1);
+    auto pi = torch::one_hot(soft.argmax(-1), 3).to(dtype) - soft.detach() + soft;
+    auto values = RateReductionOfSlices(z, pi, rows, 0.5);
+    (values * torch::tensor({1.0, -2.0, 0.5, 3.0}, dtype)).sum().backward();
+    return std::vector<torch::Tensor>{values.detach().to(torch::kDouble), z.grad().to(torch::kDouble),
+                                      logits.grad().to(torch::kDouble)};
+  };
+  const auto f = run(torch::kFloat), dbl = run(torch::kDouble);
+  for (size_t i = 0; i < f.size(); ++i) {
+    INFO("output " << i << " (values, d z, d logits)");
+    const double scale = dbl[i].abs().max().item<double>();
+    CHECK(scale > 0);
+    CHECK((f[i] - dbl[i]).abs().max().item<double>() <= 1e-4 * scale);
+  }
+}
