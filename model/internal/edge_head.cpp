@@ -118,14 +118,16 @@ template <typename T>
 
 template <typename T>
 [[gnu::always_inline]] inline void SliceForward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
-                  const torch::Tensor& pwt, const torch::Tensor& pb, torch::Tensor& slice, torch::Tensor& term) {
+                  const torch::Tensor& pwt, const torch::Tensor& pb, const torch::Tensor& row_of_edge,
+                  torch::Tensor& slice, torch::Tensor& eta) {
   const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
   const auto m = EmbedOf<T>(wt, b, k);
   const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *ppw = pwt.data_ptr<T>(), *ppb = pb.data_ptr<T>();
-  T *out = slice.data_ptr<T>(), *pt = term.data_ptr<T>();
+  const int64_t* row = row_of_edge.data_ptr<int64_t>();
+  T *out = slice.data_ptr<T>(), *peta = eta.data_ptr<T>();
   std::vector<T> a(k), gate(r);
   for (int64_t i = 0; i < e; ++i) {
-    T *s = out + i * r, *t = pt + i * r;
+    T *s = out + i * r, *t = peta + row[i] * r;
     for (int64_t g = 0; g < modes; ++g) {
       const T w = pc[i * modes + g];
       if (w == 0) continue;  // one-hot modes: only the chosen slice is computed
@@ -136,18 +138,19 @@ template <typename T>
     }
     PatternGate(ppw, ppb, pc + i * modes, modes, r, gate.data());
 #pragma omp simd
-    for (int64_t j = 0; j < r; ++j) t[j] = gate[j] * s[j];
+    for (int64_t j = 0; j < r; ++j) t[j] += gate[j] * s[j];
   }
 }
 
-// ds, dt: the gradients of the slice and of the gated term, [E, R] each.
+// ds [E, R]: the slice's gradient; d_eta [rows, R]: eta's, of which row_of_edge gives each edge's term its row.
 template <typename T>
 [[gnu::always_inline]] inline void SliceBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
-                   const torch::Tensor& pwt, const torch::Tensor& pb, const torch::Tensor& ds, const torch::Tensor& dt,
-                   torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
+                   const torch::Tensor& pwt, const torch::Tensor& pb, const torch::Tensor& row_of_edge,
+                   const torch::Tensor& ds, const torch::Tensor& d_eta, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
   const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
   const auto m = EmbedOf<T>(wt, b, k);
-  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *pds = ds.data_ptr<T>(), *pdt = dt.data_ptr<T>();
+  const T *px = x.data_ptr<T>(), *pc = c.data_ptr<T>(), *pds = ds.data_ptr<T>(), *pdt = d_eta.data_ptr<T>();
+  const int64_t* row = row_of_edge.data_ptr<int64_t>();
   const T *ppw = pwt.data_ptr<T>(), *ppb = pb.data_ptr<T>();
   T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdc = dchosen.data_ptr<T>();
   T *pdpw = dpwt.data_ptr<T>(), *pdpb = dpb.data_ptr<T>();
@@ -155,7 +158,7 @@ template <typename T>
   for (int64_t i = 0; i < e; ++i) {
     // Every mode's slice is needed: the straight-through gradient reaches all of chosen's entries.
     PreActivation(m, px + 4 * i, 0, k, a.data());
-    const T *ce = pc + i * modes, *dsi = pds + i * r, *dti = pdt + i * r;
+    const T *ce = pc + i * modes, *dsi = pds + i * r, *dti = pdt + row[i] * r;
     std::fill(s.begin(), s.end(), T(0));
     for (int64_t g = 0; g < modes; ++g) {
       const T w = ce[g];
@@ -212,14 +215,15 @@ MODESCOPE_CLONES void ScoresBackwardF(const torch::Tensor& x, const torch::Tenso
 }
 MODESCOPE_CLONES void SliceForwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
                                     const torch::Tensor& c, const torch::Tensor& pwt, const torch::Tensor& pb,
-                                    torch::Tensor& slice, torch::Tensor& term) {
-  SliceForward<float>(x, wt, b, c, pwt, pb, slice, term);
+                                    const torch::Tensor& row_of_edge, torch::Tensor& slice, torch::Tensor& eta) {
+  SliceForward<float>(x, wt, b, c, pwt, pb, row_of_edge, slice, eta);
 }
 MODESCOPE_CLONES void SliceBackwardF(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b,
                                      const torch::Tensor& c, const torch::Tensor& pwt, const torch::Tensor& pb,
-                                     const torch::Tensor& ds, const torch::Tensor& dt, torch::Tensor& dwt,
-                                     torch::Tensor& db, torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
-  SliceBackward<float>(x, wt, b, c, pwt, pb, ds, dt, dwt, db, dpwt, dpb, dchosen);
+                                     const torch::Tensor& row_of_edge, const torch::Tensor& ds,
+                                     const torch::Tensor& d_eta, torch::Tensor& dwt, torch::Tensor& db,
+                                     torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
+  SliceBackward<float>(x, wt, b, c, pwt, pb, row_of_edge, ds, d_eta, dwt, db, dpwt, dpb, dchosen);
 }
 
 void CheckEmbed(const torch::Tensor& features, const torch::Tensor& weight, const torch::Tensor& bias) {
@@ -260,38 +264,47 @@ struct ModeScoresFn : torch::autograd::Function<ModeScoresFn> {
 struct ChosenSliceFn : torch::autograd::Function<ChosenSliceFn> {
   static tensor_list forward(AutogradContext* ctx, const torch::Tensor& features, const torch::Tensor& weight,
                              const torch::Tensor& bias, const torch::Tensor& chosen, const torch::Tensor& pattern_weight,
-                             const torch::Tensor& pattern_bias) {
+                             const torch::Tensor& pattern_bias, const torch::Tensor& row_of_edge, int64_t rows) {
     CheckEmbed(features, weight, bias);
     const int64_t e = features.size(0), k = weight.size(0), modes = chosen.size(1), r = k / modes;
     TORCH_CHECK(chosen.dim() == 2 && chosen.size(0) == e && r * modes == k, "chosen must be [E, G] with G * R = K");
     TORCH_CHECK(pattern_weight.dim() == 2 && pattern_weight.size(0) == r && pattern_weight.size(1) == modes &&
                     pattern_bias.dim() == 1 && pattern_bias.size(0) == r,
                 "the pattern gate must be FC(G -> R)");
+    TORCH_CHECK(row_of_edge.dim() == 1 && row_of_edge.size(0) == e && row_of_edge.scalar_type() == torch::kLong,
+                "row_of_edge must be [E] indices");
+    auto row = row_of_edge.contiguous();
+    const int64_t* pr = row.data_ptr<int64_t>();
+    TORCH_CHECK(std::all_of(pr, pr + e, [&](int64_t i) { return i >= 0 && i < rows; }), "row_of_edge out of range");
     auto x = features.contiguous(), wt = weight.t().contiguous(), b = bias.contiguous(), c = chosen.contiguous();
     auto pwt = pattern_weight.t().contiguous(), pb = pattern_bias.contiguous();
-    ctx->save_for_backward({x, wt, b, c, pwt, pb});
-    auto slice = torch::zeros({e, r}, x.options()), term = torch::empty({e, r}, x.options());
-    if (x.scalar_type() == torch::kFloat) SliceForwardF(x, wt, b, c, pwt, pb, slice, term);
+    ctx->save_for_backward({x, wt, b, c, pwt, pb, row});
+    ctx->saved_data["rows"] = rows;
+    auto slice = torch::zeros({e, r}, x.options()), eta = torch::zeros({rows, r}, x.options());
+    if (x.scalar_type() == torch::kFloat) SliceForwardF(x, wt, b, c, pwt, pb, row, slice, eta);
     else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSlice",
-                                    [&] { SliceForward<scalar_t>(x, wt, b, c, pwt, pb, slice, term); });
-    return {slice, term};
+                                    [&] { SliceForward<scalar_t>(x, wt, b, c, pwt, pb, row, slice, eta); });
+    return {slice, eta};
   }
 
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
     const auto saved = ctx->get_saved_variables();
-    const auto &x = saved[0], &wt = saved[1], &b = saved[2], &c = saved[3], &pwt = saved[4], &pb = saved[5];
+    const auto &x = saved[0], &wt = saved[1], &b = saved[2], &c = saved[3], &pwt = saved[4], &pb = saved[5],
+               &row = saved[6];
     const int64_t e = x.size(0), k = wt.size(1), modes = c.size(1), r = k / modes;
     // Either output may be unused (v3 has no social loss on the slice).
     auto ds = grads[0].defined() ? grads[0].contiguous() : torch::zeros({e, r}, x.options());
-    auto dt = grads[1].defined() ? grads[1].contiguous() : torch::zeros({e, r}, x.options());
+    auto d_eta = grads[1].defined() ? grads[1].contiguous()
+                                    : torch::zeros({ctx->saved_data["rows"].toInt(), r}, x.options());
     auto dwt = torch::zeros({4, k}, x.options()), db = torch::zeros({k}, x.options());
     auto dpwt = torch::zeros({modes, r}, x.options()), dpb = torch::zeros({r}, x.options());
     auto dchosen = torch::empty({e, modes}, x.options());
-    if (x.scalar_type() == torch::kFloat) SliceBackwardF(x, wt, b, c, pwt, pb, ds, dt, dwt, db, dpwt, dpb, dchosen);
+    if (x.scalar_type() == torch::kFloat) SliceBackwardF(x, wt, b, c, pwt, pb, row, ds, d_eta, dwt, db, dpwt, dpb, dchosen);
     else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSliceBackward", [&] {
-      SliceBackward<scalar_t>(x, wt, b, c, pwt, pb, ds, dt, dwt, db, dpwt, dpb, dchosen);
+      SliceBackward<scalar_t>(x, wt, b, c, pwt, pb, row, ds, d_eta, dwt, db, dpwt, dpb, dchosen);
     });
-    return {torch::Tensor(), dwt.t().contiguous(), db, dchosen, dpwt.t().contiguous(), dpb};
+    return {torch::Tensor(), dwt.t().contiguous(), db, dchosen, dpwt.t().contiguous(), dpb, torch::Tensor(),
+            torch::Tensor()};
   }
 };
 
@@ -302,9 +315,11 @@ torch::Tensor ModeScores(const torch::Tensor& features, const EdgeEmbedWeights& 
   return ModeScoresFn::apply(features, embed.weight, embed.bias, score_weight, modes);
 }
 
-ChosenSliceAndTerm ChosenSliceAndPatternTerm(const torch::Tensor& features, const EdgeEmbedWeights& embed,
-                                              const torch::Tensor& chosen, const PatternGateWeights& pattern) {
-  auto out = ChosenSliceFn::apply(features, embed.weight, embed.bias, chosen, pattern.weight, pattern.bias);
+ChosenSliceAndEta ChosenSliceAndPatternEta(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                                           const torch::Tensor& chosen, const PatternGateWeights& pattern,
+                                           const torch::Tensor& row_of_edge, int64_t rows) {
+  auto out = ChosenSliceFn::apply(features, embed.weight, embed.bias, chosen, pattern.weight, pattern.bias,
+                                  row_of_edge, rows);
   return {out[0], out[1]};
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Internal to model/: the edge head of the social layer (SPEC.md steps 2-3 and
-// step 6's chosen slice and its pattern-gated term) as two fused autograd functions.
+// step 6's chosen slice and eta) as two fused autograd functions.
 //
 // E_hat_ij = ReLU(FC(4 -> G*R)(E_ij)) is never stored: each function recomputes
 // an edge's G*R values from its 4 features, in cache, in its forward and its
@@ -28,15 +28,17 @@ struct PatternGateWeights {
   torch::Tensor bias;
 };
 
-struct ChosenSliceAndTerm {
+struct ChosenSliceAndEta {
   torch::Tensor slice;  // [E, R] sum_g chosen_e,g E_hat_e,g, the chosen mode's slice (step 5's rows)
-  torch::Tensor term;   // [E, R] G_hat_e * slice_e with G_hat_e = FC(G -> R)(chosen_e), the edge's term of eta
+  torch::Tensor eta;    // [rows, R] eta_i = sum over i's edges e of G_hat_e * slice_e, G_hat_e = FC(G -> R)(chosen_e)
 };
 
-// Step 6 per edge: the chosen slice (chosen [E, G] one-hot, straight-through or soft)
-// and its gated term. Differentiable in all weights and in chosen
-// (d chosen_e,g = d slice' . E_hat_e,g + d G_hat_e . W_g, slice' the slice's total gradient).
-ChosenSliceAndTerm ChosenSliceAndPatternTerm(const torch::Tensor& features, const EdgeEmbedWeights& embed,
-                                              const torch::Tensor& chosen, const PatternGateWeights& pattern);
+// Step 6: each edge's chosen slice (chosen [E, G] one-hot, straight-through or soft)
+// and eta, the sum of the gated slices over the edges of each output row
+// (row_of_edge [E] in [0, rows)). Differentiable in all weights and in chosen
+// (d chosen_e,g = d slice'_e . E_hat_e,g + d G_hat_e . W_g, slice' the slice's total gradient).
+ChosenSliceAndEta ChosenSliceAndPatternEta(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                                           const torch::Tensor& chosen, const PatternGateWeights& pattern,
+                                           const torch::Tensor& row_of_edge, int64_t rows);
 
 }  // namespace modescope::internal

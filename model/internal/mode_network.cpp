@@ -28,7 +28,6 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
                                      bool training, ModePick pick, at::Generator& gen) {
   const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
   SocialOutput out;
-  torch::Tensor contribution;
   if (o_.variant == "v4") {
     // Step 2: E_hat_ij = ReLU(FC(4 -> G*R)).
     // Ablation V4: attention over neighbours instead of modes (softmax per agent row).
@@ -37,33 +36,33 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
     auto ex = torch::exp(score - (e > 0 ? score.max().detach() : torch::zeros({})));
     auto denom = torch::zeros({rows}, ex.options()).index_add(0, row_of_edge, ex);
     auto weight = ex / denom.index_select(0, row_of_edge).clamp_min(1e-12);
-    contribution = weight.unsqueeze(1) * attn_value_(flat);
-  } else {
-    // Steps 2-3: E_hat_ij = ReLU(FC(4 -> G*R)) as (G, R); p(G | E_ij) = softmax over modes of a
-    // shared FC(R -> 1) score of each slice. Fused (edge_head.h): E_hat is recomputed, never stored.
-    const EdgeEmbedWeights embed{edge_embed_->weight, edge_embed_->bias};
-    auto scores = ModeScores(features, embed, mode_score_->weight.view({r}), g) + mode_score_->bias;
-    // Step 4: the mode: Gumbel straight-through in training, argmax (or a draw) otherwise; V5 keeps it soft.
-    if (training && !o_.SoftModes()) {
-      std::tie(out.log_p, out.chosen) = LogSoftmaxAndGumbelStraightThrough(scores, o_.tau, gen);
-    } else {
-      out.log_p = torch::log_softmax(scores, -1);
-      if (o_.SoftModes()) {
-        out.chosen = out.log_p.exp();
-      } else {
-        torch::NoGradGuard no_grad;
-        auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
-                                              : out.log_p.argmax(-1);
-        out.chosen = OneHot(idx, out.log_p);
-      }
-    }
-    // Step 6: G_hat = FC(G -> R)(mode); eta_i = sum_j G_hat_ij * E_hat_ij,g(ij).
-    auto slice_and_term = ChosenSliceAndPatternTerm(features, embed, out.chosen,
-                                                    {pattern_embed_->weight, pattern_embed_->bias});
-    out.slice = slice_and_term.slice;
-    contribution = slice_and_term.term;
+    out.eta = torch::zeros({rows, r}, features.options())
+                  .index_add(0, row_of_edge, weight.unsqueeze(1) * attn_value_(flat));
+    return out;
   }
-  out.eta = torch::zeros({rows, r}, features.options()).index_add(0, row_of_edge, contribution);
+  // Steps 2-3: E_hat_ij = ReLU(FC(4 -> G*R)) as (G, R); p(G | E_ij) = softmax over modes of a
+  // shared FC(R -> 1) score of each slice. Fused (edge_head.h): E_hat is recomputed, never stored.
+  const EdgeEmbedWeights embed{edge_embed_->weight, edge_embed_->bias};
+  auto scores = ModeScores(features, embed, mode_score_->weight.view({r}), g) + mode_score_->bias;
+  // Step 4: the mode: Gumbel straight-through in training, argmax (or a draw) otherwise; V5 keeps it soft.
+  if (training && !o_.SoftModes()) {
+    std::tie(out.log_p, out.chosen) = LogSoftmaxAndGumbelStraightThrough(scores, o_.tau, gen);
+  } else {
+    out.log_p = torch::log_softmax(scores, -1);
+    if (o_.SoftModes()) {
+      out.chosen = out.log_p.exp();
+    } else {
+      torch::NoGradGuard no_grad;
+      auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
+                                            : out.log_p.argmax(-1);
+      out.chosen = OneHot(idx, out.log_p);
+    }
+  }
+  // Step 6: G_hat = FC(G -> R)(mode); eta_i = sum_j G_hat_ij * E_hat_ij,g(ij).
+  auto slice_and_eta = ChosenSliceAndPatternEta(features, embed, out.chosen,
+                                                {pattern_embed_->weight, pattern_embed_->bias}, row_of_edge, rows);
+  out.slice = slice_and_eta.slice;
+  out.eta = slice_and_eta.eta;
   return out;
 }
 

@@ -59,6 +59,58 @@ void FormsAndRowGradients(const torch::Tensor& y, const torch::Tensor& z, const 
   }
 }
 
+// z_i = s_i / |s_i| and inv_norm_i = 1 / |s_i| in one pass over the rows.
+template <typename T>
+void NormaliseRows(const T* s, int64_t m, int64_t d, T* z, T* inv_norm) {
+  for (int64_t i = 0; i < m; ++i) {
+    const T* si = s + i * d;
+    T sq = 0;
+#pragma omp simd reduction(+ : sq)
+    for (int64_t r = 0; r < d; ++r) sq += si[r] * si[r];
+    const T inv = T(1) / std::sqrt(sq + T(1e-12));
+    inv_norm[i] = inv;
+#pragma omp simd
+    for (int64_t r = 0; r < d; ++r) z[i * d + r] = si[r] * inv;
+  }
+}
+
+// dz_i *= scale_i and, with inv_norm, back through z = s / |s|: ds_i = (dz_i - z_i (z_i . dz_i)) / |s_i|, in place.
+template <typename T>
+void ScaleAndUnnormaliseRows(const T* z, const T* scale, const T* inv_norm, int64_t m, int64_t d, T* dz) {
+  for (int64_t i = 0; i < m; ++i) {
+    T* di = dz + i * d;
+    const T* zi = z + i * d;
+    const T c = scale[i];
+    if (!inv_norm) {
+#pragma omp simd
+      for (int64_t r = 0; r < d; ++r) di[r] *= c;
+      continue;
+    }
+    T dot = 0;
+#pragma omp simd reduction(+ : dot)
+    for (int64_t r = 0; r < d; ++r) dot += zi[r] * di[r];
+    const T inv = inv_norm[i];
+#pragma omp simd
+    for (int64_t r = 0; r < d; ++r) di[r] = c * (di[r] - zi[r] * dot) * inv;
+  }
+}
+
+// sqrt(w_i) z_i for the given rows of a step: Gram = X^T X of the result.
+template <typename T>
+torch::Tensor WeightedRows(const torch::Tensor& z_t, const torch::Tensor& rows, const torch::Tensor& root_w) {
+  const int64_t n = rows.size(0), d = z_t.size(1);
+  auto out = torch::empty({n, d}, z_t.options());
+  const T *pz = z_t.data_ptr<T>(), *pw = root_w.data_ptr<T>();
+  const int64_t* pr = rows.data_ptr<int64_t>();
+  T* po = out.data_ptr<T>();
+  for (int64_t i = 0; i < n; ++i) {
+    const T* zi = pz + pr[i] * d;
+#pragma omp simd
+    for (int64_t r = 0; r < d; ++r) po[i * d + r] = pw[i] * zi[r];
+  }
+  return out;
+}
+
 // The M x M form of one of a step's Grams: the rows with w_ik > 0 and
 // C = I + a_k W^1/2 Z Z^T W^1/2 over them, by its Cholesky factor. Kept from the
 // forward pass for the backward (empty tensors for an empty Gram).
@@ -187,8 +239,13 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     auto z = z_in.contiguous(), pi = pi_in.contiguous();
     torch::Tensor inv_norm;  // 1 / |s_i| when the rows come in unnormalised
     if (normalise) {
-      inv_norm = torch::rsqrt((z * z).sum(1, /*keepdim=*/true) + 1e-12);
-      z = z * inv_norm;
+      auto s = z;
+      z = torch::empty_like(s);
+      inv_norm = torch::empty({s.size(0)}, s.options());
+      AT_DISPATCH_FLOATING_TYPES(s.scalar_type(), "NormaliseRows", [&] {
+        NormaliseRows<scalar_t>(s.data_ptr<scalar_t>(), s.size(0), d, z.data_ptr<scalar_t>(),
+                                inv_norm.data_ptr<scalar_t>());
+      });
     }
     auto sizes = torch::tensor(rows_per_step, torch::TensorOptions().dtype(torch::kLong));
     auto step_of_row = torch::repeat_interleave(sizes);                                    // [M]
@@ -216,12 +273,13 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
         // Each mode's Gram from its own rows (a third of the dense product for one-hot memberships).
         for (int64_t i = 0; i < f; ++i) {
           const int64_t t = feature_steps[i];
-          auto w = pi.narrow(0, begin[t], rows_per_step[t]).select(1, k);
-          auto rows = torch::nonzero(w).squeeze(1);
-          if (rows.size(0) == 0) continue;
-          auto zk = z.narrow(0, begin[t], rows_per_step[t]).index_select(0, rows);
-          auto gram = grams.select(0, i).select(0, k + 1);
-          MatMulInto(gram, (zk * w.index_select(0, rows).unsqueeze(1)).t(), zk);
+          AT_DISPATCH_FLOATING_TYPES(z.scalar_type(), "ModeGram", [&] {
+            torch::Tensor rows, root_w;
+            GramRows<scalar_t>(pi.narrow(0, begin[t], rows_per_step[t]), k + 1, rows, root_w);
+            if (rows.size(0) == 0) return;
+            auto x = WeightedRows<scalar_t>(z.narrow(0, begin[t], rows_per_step[t]), rows, root_w);
+            MatMulInto(grams.select(0, i).select(0, k + 1), x.t(), x);
+          });
         }
       }
       grams.select(1, 0).copy_(grams.narrow(1, 1, g).sum(1));  // memberships sum to one per edge
@@ -283,9 +341,12 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     auto grad_row = grads[0].index_select(0, step_of_row).unsqueeze(1);  // [M, 1]
     auto d_pi = grad_row * (0.5 * a0_row * q.narrow(1, 0, 1) - c_row * q.narrow(1, 1, g) -
                             d_count.index_select(0, step_of_row));
-    d_z.mul_(grad_row);
-    // Through z = s / |s|: ds = (dz - z (z . dz)) / |s|.
-    if (inv_norm.defined()) d_z = (d_z - z * (z * d_z).sum(1, /*keepdim=*/true)) * inv_norm;
+    auto row_scale = grad_row.contiguous();
+    AT_DISPATCH_FLOATING_TYPES(z.scalar_type(), "ScaleAndUnnormaliseRows", [&] {
+      ScaleAndUnnormaliseRows<scalar_t>(z.data_ptr<scalar_t>(), row_scale.data_ptr<scalar_t>(),
+                                        inv_norm.defined() ? inv_norm.data_ptr<scalar_t>() : nullptr, m, d,
+                                        d_z.data_ptr<scalar_t>());
+    });
     return {d_z, d_pi, torch::Tensor(), torch::Tensor(), torch::Tensor()};
   }
 };

@@ -9,23 +9,28 @@ namespace {
 
 // The edge head written as plain ATen operations (what edge_head.cpp fuses):
 // E_hat = ReLU(FC(4 -> G*R)) as [E, G, R], scores E_hat . w, slice sum_g chosen_g E_hat_g,
-// term FC(G -> R)(chosen) * slice.
+// eta = the sum over each row's edges of FC(G -> R)(chosen) * slice.
 struct Reference {
-  torch::Tensor scores, slice, term;
+  torch::Tensor scores, slice, eta;
 };
+
+// Edges spread over 5 output rows, unevenly and out of order, one row with none.
+torch::Tensor RowsOf(int64_t edges) { return torch::tensor(std::vector<int64_t>{3, 0, 3, 1, 4}).repeat(edges).narrow(0, 0, edges); }
+constexpr int64_t kRows = 6;
 
 Reference Plain(const torch::Tensor& x, const torch::Tensor& w, const torch::Tensor& b, const torch::Tensor& ws,
                 const torch::Tensor& chosen, const torch::Tensor& pw, const torch::Tensor& pb) {
   const int64_t e = x.size(0), g = chosen.size(1), r = ws.size(0);
   auto emb = torch::relu(torch::addmm(b, x, w.t())).view({e, g, r});
   auto slice = (chosen.unsqueeze(-1) * emb).sum(1);
-  return {torch::matmul(emb, ws), slice, torch::addmm(pb, chosen, pw.t()) * slice};
+  auto eta = torch::zeros({kRows, r}, x.options()).index_add(0, RowsOf(e), torch::addmm(pb, chosen, pw.t()) * slice);
+  return {torch::matmul(emb, ws), slice, eta};
 }
 
 Reference Fused(const torch::Tensor& x, const torch::Tensor& w, const torch::Tensor& b, const torch::Tensor& ws,
                 const torch::Tensor& chosen, const torch::Tensor& pw, const torch::Tensor& pb) {
-  auto st = ChosenSliceAndPatternTerm(x, {w, b}, chosen, {pw, pb});
-  return {ModeScores(x, {w, b}, ws, chosen.size(1)), st.slice, st.term};
+  auto st = ChosenSliceAndPatternEta(x, {w, b}, chosen, {pw, pb}, RowsOf(x.size(0)), kRows);
+  return {ModeScores(x, {w, b}, ws, chosen.size(1)), st.slice, st.eta};
 }
 
 struct Case {
@@ -42,7 +47,7 @@ Case Draw(int64_t edges, int64_t g, int64_t r, torch::Dtype dtype, uint64_t seed
 
 }  // namespace
 
-TEST_CASE("Edge head: fused scores, chosen slice and gated term equal the ATen layer, values and gradients", "[model]") {
+TEST_CASE("Edge head: fused scores, chosen slice and eta equal the ATen layer, values and gradients", "[model]") {
   const int64_t edges = 37, g = 3, r = 19;  // r not a multiple of the vector width
   for (int kind = 0; kind < 3; ++kind) {   // one-hot, straight-through one-hot, soft
     INFO("chosen kind " << kind);
@@ -60,11 +65,11 @@ TEST_CASE("Edge head: fused scores, chosen slice and gated term equal the ATen l
       // A loss that weighs every output differently, so each gradient entry is tested.
       auto weights_s = torch::linspace(-1, 2, edges * g, torch::kDouble).view({edges, g});
       auto weights_z = torch::linspace(1, -3, edges * r, torch::kDouble).view({edges, r});
-      auto weights_t = torch::linspace(-2, 1, edges * r, torch::kDouble).view({edges, r});
+      auto weights_t = torch::linspace(-2, 1, kRows * r, torch::kDouble).view({kRows, r});
       ((out.scores * weights_s).sum() + (out.slice * weights_z).sum() + out.slice.pow(2).sum() +
-       (out.term * weights_t).sum() + out.term.pow(2).sum())
+       (out.eta * weights_t).sum() + out.eta.pow(2).sum())
           .backward();
-      return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), out.term.detach(), w.grad(),
+      return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), out.eta.detach(), w.grad(),
                                         b.grad(), ws.grad(), pw.grad(), pb.grad(),
                                         kind == 0 ? torch::zeros({1}) : logits.grad()};
     };
@@ -72,7 +77,7 @@ TEST_CASE("Edge head: fused scores, chosen slice and gated term equal the ATen l
     const auto fused = run(true);
     gen = MakeGenerator(5);
     const auto plain = run(false);
-    const char* names[] = {"scores", "slice", "term", "d weight", "d bias", "d score weight", "d pattern weight",
+    const char* names[] = {"scores", "slice", "eta", "d weight", "d bias", "d score weight", "d pattern weight",
                            "d pattern bias", "d chosen logits"};
     for (size_t i = 0; i < fused.size(); ++i) {
       INFO(names[i]);
@@ -94,8 +99,8 @@ TEST_CASE("Edge head: float path (the training dtype's kernels) agrees with the 
     auto soft = torch::softmax(logits, -1);
     auto chosen = torch::one_hot(soft.argmax(-1), 3).to(torch::kFloat) - soft.detach() + soft;
     const Reference out = (fused ? Fused : Plain)(c.x, w, b, ws, chosen, pw, pb);
-    (out.scores.pow(2).sum() + out.slice.pow(2).sum() + out.term.pow(2).sum()).backward();
-    return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), out.term.detach(), w.grad(),
+    (out.scores.pow(2).sum() + out.slice.pow(2).sum() + out.eta.pow(2).sum()).backward();
+    return std::vector<torch::Tensor>{out.scores.detach(), out.slice.detach(), out.eta.detach(), w.grad(),
                                       b.grad(),           ws.grad(),           pw.grad(),         pb.grad(),
                                       logits.grad()};
   };
@@ -107,7 +112,11 @@ TEST_CASE("Edge head: float path (the training dtype's kernels) agrees with the 
   }
   auto none = torch::zeros({0, 4});
   CHECK(ModeScores(none, {c.w, c.b}, c.ws, 3).sizes() == torch::IntArrayRef({0, 3}));
-  const auto empty = ChosenSliceAndPatternTerm(none, {c.w, c.b}, torch::zeros({0, 3}), {c.pw, c.pb});
+  const auto empty = ChosenSliceAndPatternEta(none, {c.w, c.b}, torch::zeros({0, 3}), {c.pw, c.pb},
+                                              torch::zeros({0}, torch::kLong), 4);
   CHECK(empty.slice.sizes() == torch::IntArrayRef({0, 128}));
-  CHECK(empty.term.sizes() == torch::IntArrayRef({0, 128}));
+  CHECK(torch::equal(empty.eta, torch::zeros({4, 128})));
+  // A row index outside eta is an error, not a write past its end.
+  CHECK_THROWS(ChosenSliceAndPatternEta(c.x.narrow(0, 0, 2), {c.w, c.b}, torch::zeros({2, 3}), {c.pw, c.pb},
+                                        torch::tensor(std::vector<int64_t>{0, 4}), 4));
 }
