@@ -1,24 +1,53 @@
 #include "model/internal/edges.h"
 
+#include <vector>
+
 namespace modescope::internal {
+
+namespace {
+
+// The edges of every step in the order EdgesOverSteps promises, by one pass over
+// steps and pairs: as ATen operations the [P, T, 2] differences and their
+// reductions over 2 coordinates were a few percent of a training step.
+template <typename T>
+void CollectEdges(const torch::Tensor& p, const torch::Tensor& present, const int64_t* pi, const int64_t* pj,
+                  int64_t pairs, double radius2, bool radius, std::vector<int64_t>& step, std::vector<int64_t>& pair) {
+  const int64_t steps = p.size(1), sn = p.stride(0), st = p.stride(1), sc = p.stride(2);
+  const T* pp = p.data_ptr<T>();
+  const bool* pr = present.defined() ? present.data_ptr<bool>() : nullptr;
+  const int64_t rn = present.defined() ? present.stride(0) : 0, rt = present.defined() ? present.stride(1) : 0;
+  for (int64_t t = 0; t < steps; ++t) {
+    for (int64_t k = 0; k < pairs; ++k) {
+      const int64_t i = pi[k], j = pj[k];
+      if (pr && !(pr[i * rn + t * rt] && pr[j * rn + t * rt])) continue;
+      if (radius) {
+        const T dx = pp[i * sn + t * st] - pp[j * sn + t * st], dy = pp[i * sn + t * st + sc] - pp[j * sn + t * st + sc];
+        if (!(dx * dx + dy * dy < static_cast<T>(radius2))) continue;  // compared in T, as the tensor form did
+      }
+      step.push_back(t);
+      pair.push_back(k);
+    }
+  }
+}
+
+}  // namespace
 
 Edges EdgesOverSteps(const torch::Tensor& pos, const torch::Tensor& pair_i, const torch::Tensor& pair_j,
                      const torch::Tensor& present, const NeighborhoodRule& rule) {
   torch::NoGradGuard no_grad;
   const auto p = pos.dim() == 2 ? pos.unsqueeze(1) : pos;  // [N, T, 2]
-  const int64_t steps = p.size(1);
-  auto m = torch::ones({steps, pair_i.size(0)}, torch::kBool);  // [T, P]
-  if (rule.kind == "radius") {
-    auto d2 = (p.index_select(0, pair_i) - p.index_select(0, pair_j)).pow(2).sum(-1);  // [P, T]
-    m = m & (d2 < rule.radius_m * rule.radius_m).t();
-  }
-  if (present.defined()) {
-    auto pr = present.dim() == 1 ? present.unsqueeze(1) : present;  // [N, T]
-    m = m & (pr.index_select(0, pair_i) & pr.index_select(0, pair_j)).t();
-  }
-  auto idx = torch::nonzero(m);  // [E, 2]: t, pair
-  auto pair = idx.select(1, 1);
-  return Edges{pair_i.index_select(0, pair), pair_j.index_select(0, pair), idx.select(1, 0).contiguous()};
+  TORCH_CHECK(p.dim() == 3 && p.size(2) == 2, "positions must be [N, T, 2] or [N, 2]");
+  torch::Tensor pr;
+  if (present.defined()) pr = (present.dim() == 1 ? present.unsqueeze(1) : present).to(torch::kBool);  // [N, T]
+  auto pi = pair_i.to(torch::kLong).contiguous(), pj = pair_j.to(torch::kLong).contiguous();
+  std::vector<int64_t> step, pair;
+  AT_DISPATCH_FLOATING_TYPES(p.scalar_type(), "EdgesOverSteps", [&] {
+    CollectEdges<scalar_t>(p, pr, pi.data_ptr<int64_t>(), pj.data_ptr<int64_t>(), pi.size(0),
+                           rule.radius_m * rule.radius_m, rule.kind == "radius", step, pair);
+  });
+  auto pair_t = torch::tensor(pair, torch::TensorOptions().dtype(torch::kLong));
+  return Edges{pi.index_select(0, pair_t), pj.index_select(0, pair_t),
+               torch::tensor(step, torch::TensorOptions().dtype(torch::kLong))};
 }
 
 torch::Tensor EdgeFeatures(const Edges& e, const torch::Tensor& pos, const torch::Tensor& offset) {

@@ -24,12 +24,15 @@ void ChooseRows(int64_t rows, int64_t g, T tau, const T* s, const T* noise, T* l
     T max_s = se[0];
     for (int64_t j = 1; j < g; ++j) max_s = std::max(max_s, se[j]);
     T sum = 0;
-    for (int64_t j = 0; j < g; ++j) sum += std::exp(se[j] - max_s);
+    for (int64_t j = 0; j < g; ++j) {
+      pe[j] = std::exp(se[j] - max_s);  // p before normalising: one exp per mode, not two
+      sum += pe[j];
+    }
     const T log_sum = std::log(sum);
     T max_y = -std::numeric_limits<T>::infinity();
     for (int64_t j = 0; j < g; ++j) {
       lp[j] = se[j] - max_s - log_sum;
-      pe[j] = std::exp(lp[j]);
+      pe[j] /= sum;
       so[j] = (lp[j] + ne[j]) / tau;  // y, softmaxed below
       max_y = std::max(max_y, so[j]);
     }

@@ -250,7 +250,14 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
     auto sizes = torch::tensor(rows_per_step, torch::TensorOptions().dtype(torch::kLong));
     auto step_of_row = torch::repeat_interleave(sizes);                                    // [M]
     auto m_t = sizes.to(z.dtype());                                                         // [T]
-    auto counts = torch::zeros({steps, g}, z.options()).index_add_(0, step_of_row, pi);    // tr(Pi_t^m) [T, G]
+    auto counts = torch::zeros({steps, g}, z.options());  // tr(Pi_t^m) [T, G]
+    AT_DISPATCH_FLOATING_TYPES(z.scalar_type(), "ModeCounts", [&] {
+      const scalar_t* p = pi.data_ptr<scalar_t>();
+      scalar_t* c = counts.data_ptr<scalar_t>();
+      for (int64_t t = 0, i = 0; t < steps; ++t)  // a step's rows are consecutive
+        for (int64_t end = i + rows_per_step[t]; i < end; ++i)
+          for (int64_t k = 0; k < g; ++k) c[t * g + k] += p[i * g + k];
+    });
     auto a = static_cast<double>(d) / (torch::cat({m_t.unsqueeze(1), counts.clamp_min(1.0)}, 1) * eps2);  // [T, G + 1]
     auto sample_logdets = torch::zeros({steps, g + 1}, torch::kDouble);
     std::vector<int64_t> begin(steps), feature_steps;

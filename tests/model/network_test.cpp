@@ -80,6 +80,33 @@ TEST_CASE("Gumbel straight-through: the fused log-softmax and draw equal the two
   CHECK(fused[2].abs().sum().item<double>() > 0);
 }
 
+TEST_CASE("Edges: the radius rule and presence over steps give the hand-listed edges, in order", "[model]") {
+  // Three agents over three steps (x, y in metres); agent 2 is absent at step 1.
+  auto pos = torch::tensor({0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,     // agent 0 stays at the origin
+                            3.0f, 0.0f, 5.0f, 0.0f, 2.0f, 2.0f,     // agent 1: 3 m, 5 m, sqrt(8) m away
+                            0.0f, 3.9f, 0.0f, 1.0f, 0.0f, 4.0f})    // agent 2: 3.9 m, (absent), exactly 4 m
+                 .view({3, 3, 2});
+  auto present = torch::ones({3, 3}, torch::kBool);
+  present[2][1] = false;
+  auto pair_i = torch::tensor(std::vector<int64_t>{0, 1, 0, 2, 1, 2});
+  auto pair_j = torch::tensor(std::vector<int64_t>{1, 0, 2, 0, 2, 1});
+  const Edges e = EdgesOverSteps(pos, pair_i, pair_j, present, NeighborhoodRule{});  // radius 4 m, strict
+  // Step 0: 0-1 (3 m), 0-2 (3.9 m), 1-2 (5 m, no). Step 1: 0-1 is 5 m; agent 2 absent. Step 2: 0-1 (2.83 m),
+  // 0-2 at exactly 4 m is out, 1-2 (sqrt(8) m) in.
+  const std::vector<int64_t> agent = {0, 1, 0, 2, 0, 1, 1, 2}, neighbor = {1, 0, 2, 0, 1, 0, 2, 1},
+                             step = {0, 0, 0, 0, 2, 2, 2, 2};
+  auto list = [](const torch::Tensor& t) { return std::vector<int64_t>(t.data_ptr<int64_t>(), t.data_ptr<int64_t>() + t.numel()); };
+  CHECK(list(e.agent) == agent);
+  CHECK(list(e.neighbor) == neighbor);
+  CHECK(list(e.step) == step);
+  // One step as [N, 2]: step index 0; the "all" rule keeps every present pair.
+  NeighborhoodRule all;
+  all.kind = "all";
+  CHECK(EdgesOverSteps(pos.select(1, 1), pair_i, pair_j, torch::Tensor(), all).agent.size(0) == 6);
+  CHECK(list(EdgesOverSteps(pos.select(1, 2), pair_i, pair_j, torch::Tensor(), NeighborhoodRule{}).agent) ==
+        std::vector<int64_t>{0, 1, 1, 2});
+}
+
 TEST_CASE("Network: a pedestrian outside the radius changes nothing for the agent", "[model]") {
   Predictor model(ModelOptions{}, 5);
   const Window near = ThreeWalkers();
