@@ -76,6 +76,33 @@ template <typename T>
   }
 }
 
+// The weight gradient of FC(4 -> K) for a block of kEdgeBlock edges at once: x [kEdgeBlock, 4],
+// da [kEdgeBlock, K]. Each output element is read and written once per block, not once per edge:
+// edge by edge, those loads and stores bounded the loop.
+constexpr int kEdgeBlock = 8;
+
+template <typename T>
+[[gnu::always_inline]] inline void AccumulateEmbedGradBlock(const T* x, const T* da, int64_t k, T* dwt, T* db) {
+  T *d0 = dwt, *d1 = dwt + k, *d2 = dwt + 2 * k, *d3 = dwt + 3 * k;
+#pragma omp simd
+  for (int64_t i = 0; i < k; ++i) {
+    T s0 = 0, s1 = 0, s2 = 0, s3 = 0, sb = 0;
+    for (int e = 0; e < kEdgeBlock; ++e) {
+      const T v = da[e * k + i];
+      s0 += v * x[4 * e];
+      s1 += v * x[4 * e + 1];
+      s2 += v * x[4 * e + 2];
+      s3 += v * x[4 * e + 3];
+      sb += v;
+    }
+    d0[i] += s0;
+    d1[i] += s1;
+    d2[i] += s2;
+    d3[i] += s3;
+    db[i] += sb;
+  }
+}
+
 template <typename T>
 [[gnu::always_inline]] inline void ScoresBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& ws,
                     int64_t modes, const torch::Tensor& ds, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dws) {
@@ -83,21 +110,32 @@ template <typename T>
   const auto m = EmbedOf<T>(wt, b, k);
   const T *px = x.data_ptr<T>(), *pw = ws.data_ptr<T>(), *pds = ds.data_ptr<T>();
   T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdws = dws.data_ptr<T>();
-  std::vector<T> a(k), da(k);
-  for (int64_t i = 0; i < e; ++i) {
-    PreActivation(m, px + 4 * i, 0, k, a.data());
-    for (int64_t g = 0; g < modes; ++g) {
-      const T d = pds[i * modes + g];
-      const T* ag = a.data() + g * r;
-      T* dag = da.data() + g * r;
+  std::vector<T> a(k), da(kEdgeBlock * k), xb(4 * kEdgeBlock);
+  for (int64_t begin = 0; begin < e; begin += kEdgeBlock) {
+    const int64_t count = std::min<int64_t>(kEdgeBlock, e - begin);
+    for (int64_t n = 0; n < kEdgeBlock; ++n) {
+      T* dan = da.data() + n * k;
+      if (n >= count) {  // the last block's missing edges add nothing
+        std::fill(dan, dan + k, T(0));
+        std::fill(xb.begin() + 4 * n, xb.begin() + 4 * n + 4, T(0));
+        continue;
+      }
+      const int64_t i = begin + n;
+      std::copy(px + 4 * i, px + 4 * i + 4, xb.begin() + 4 * n);
+      PreActivation(m, px + 4 * i, 0, k, a.data());
+      for (int64_t g = 0; g < modes; ++g) {
+        const T d = pds[i * modes + g];
+        const T* ag = a.data() + g * r;
+        T* dag = dan + g * r;
 #pragma omp simd
-      for (int64_t j = 0; j < r; ++j) {
-        const bool on = ag[j] > 0;
-        pdws[j] += on ? d * ag[j] : T(0);
-        dag[j] = on ? d * pw[j] : T(0);
+        for (int64_t j = 0; j < r; ++j) {
+          const bool on = ag[j] > 0;
+          pdws[j] += on ? d * ag[j] : T(0);
+          dag[j] = on ? d * pw[j] : T(0);
+        }
       }
     }
-    AccumulateEmbedGrad(px + 4 * i, da.data(), 0, k, k, pdwt, pdb);
+    AccumulateEmbedGradBlock(xb.data(), da.data(), k, pdwt, pdb);
   }
 }
 

@@ -85,13 +85,15 @@ struct LstmSequenceFn : torch::autograd::Function<LstmSequenceFn> {
       });
     }
     auto dg = dgates.view({steps * n, 4 * hidden});
-    // h_t-1 for every step, h_-1 = 0.
-    auto h_prev = torch::cat({torch::zeros({n, hidden}, hs.options()), hs.narrow(0, 0, steps - 1).reshape({-1, hidden})});
     auto d_x = MatMul(dg, w_ih).view({steps, n, in}).transpose(0, 1);
-    auto d_w_ih = MatMul(dg.t(), x_tm);
-    auto d_w_hh = MatMul(dg.t(), h_prev);
+    // Both weight gradients from one product, dg^T [x_t | h_t-1] (h_-1 = 0): a little faster than two.
+    auto xh = torch::empty({steps * n, in + hidden}, hs.options());
+    xh.narrow(1, 0, in).copy_(x_tm);
+    xh.narrow(1, in, hidden).narrow(0, 0, n).zero_();
+    xh.narrow(1, in, hidden).narrow(0, n, (steps - 1) * n).copy_(hs.narrow(0, 0, steps - 1).reshape({-1, hidden}));
+    auto d_w = MatMul(dg.t(), xh);
     auto d_b = dg.sum(0);
-    return {d_x, d_w_ih, d_w_hh, d_b, d_b.clone()};
+    return {d_x, d_w.narrow(1, 0, in).contiguous(), d_w.narrow(1, in, hidden).contiguous(), d_b, d_b.clone()};
   }
 };
 
