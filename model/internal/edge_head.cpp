@@ -166,6 +166,7 @@ template <typename T>
   std::vector<T> a(k), gate(r);
   for (int64_t i = 0; i < e; ++i) {
     T *s = out + i * r, *t = peta + row[i] * r;
+    std::fill(s, s + r, T(0));  // here, in cache, rather than a pass over all [E, R] before
     for (int64_t g = 0; g < modes; ++g) {
       const T w = pc[i * modes + g];
       if (w == 0) continue;  // one-hot modes: only the chosen slice is computed
@@ -318,7 +319,7 @@ struct ChosenSliceFn : torch::autograd::Function<ChosenSliceFn> {
     auto pwt = pattern_weight.t().contiguous(), pb = pattern_bias.contiguous();
     ctx->save_for_backward({x, wt, b, c, pwt, pb, row});
     ctx->saved_data["rows"] = rows;
-    auto slice = torch::zeros({e, r}, x.options()), eta = torch::zeros({rows, r}, x.options());
+    auto slice = torch::empty({e, r}, x.options()), eta = torch::zeros({rows, r}, x.options());
     if (x.scalar_type() == torch::kFloat) SliceForwardF(x, wt, b, c, pwt, pb, row, slice, eta);
     else AT_DISPATCH_FLOATING_TYPES(x.scalar_type(), "ChosenSlice",
                                     [&] { SliceForward<scalar_t>(x, wt, b, c, pwt, pb, row, slice, eta); });
