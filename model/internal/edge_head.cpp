@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "model/internal/mode_choice_rows.h"
+
 namespace modescope::internal {
 
 namespace {
@@ -234,6 +236,133 @@ template <typename T>
   }
 }
 
+// Training's steps 2-6 for every edge, forward (edge_head.h, EdgeHeadForTraining): the
+// pre-activations once per edge for the scores, step 4's draw and the chosen slice.
+struct HeadTensors {
+  torch::Tensor x, wt, b, ws, pwt, pb, row;  // features, FC(4 -> K)^T, bias, score weight, gate^T, gate bias, rows
+};
+
+template <typename T>
+[[gnu::always_inline]] inline void HeadForward(const HeadTensors& h, int64_t modes, T score_bias, T tau,
+                                               const torch::Tensor& noise, torch::Tensor& log_p, torch::Tensor& p,
+                                               torch::Tensor& soft, torch::Tensor& chosen, torch::Tensor& slice,
+                                               torch::Tensor& eta) {
+  const int64_t e = h.x.size(0), k = h.wt.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(h.wt, h.b, k);
+  const T *px = h.x.data_ptr<T>(), *pw = h.ws.data_ptr<T>(), *ppw = h.pwt.data_ptr<T>(), *ppb = h.pb.data_ptr<T>();
+  const T* pn = noise.data_ptr<T>();
+  const int64_t* row = h.row.data_ptr<int64_t>();
+  T *plp = log_p.data_ptr<T>(), *pp = p.data_ptr<T>(), *pso = soft.data_ptr<T>(), *pc = chosen.data_ptr<T>();
+  T *out = slice.data_ptr<T>(), *peta = eta.data_ptr<T>();
+  std::vector<T> a(k), scores(modes), gate(r);
+  for (int64_t i = 0; i < e; ++i) {
+    PreActivation(m, px + 4 * i, 0, k, a.data());
+    for (int64_t g = 0; g < modes; ++g) {
+      const T* ag = a.data() + g * r;
+      T acc = 0;
+#pragma omp simd reduction(+ : acc)
+      for (int64_t j = 0; j < r; ++j) acc += Relu(ag[j]) * pw[j];
+      scores[g] = acc + score_bias;
+    }
+    const int64_t o = i * modes;
+    ChooseRow(modes, tau, scores.data(), pn + o, plp + o, pp + o, pso + o, pc + o);
+    T *s = out + i * r, *t = peta + row[i] * r;
+    std::fill(s, s + r, T(0));
+    for (int64_t g = 0; g < modes; ++g) {
+      const T w = pc[o + g];
+      if (w == 0) continue;
+      const T* ag = a.data() + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
+    }
+    PatternGate(ppw, ppb, pc + o, modes, r, gate.data());
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) t[j] += gate[j] * s[j];
+  }
+}
+
+// The gradients the backward writes: FC(4 -> K)^T and bias, score weight and bias, gate^T and bias.
+struct HeadGrads {
+  torch::Tensor dwt, db, dws, dsb, dpwt, dpb;
+};
+
+// d_log_p and d_chosen may be undefined (no gradient); d_slice [E, R] and d_eta [rows, R] are given.
+template <typename T>
+[[gnu::always_inline]] inline void HeadBackward(const HeadTensors& h, int64_t modes, T tau, const torch::Tensor& p,
+                                                const torch::Tensor& soft, const torch::Tensor& chosen,
+                                                const torch::Tensor& d_log_p, const torch::Tensor& d_chosen,
+                                                const torch::Tensor& d_slice, const torch::Tensor& d_eta, HeadGrads& out) {
+  const int64_t e = h.x.size(0), k = h.wt.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(h.wt, h.b, k);
+  const T *px = h.x.data_ptr<T>(), *pw = h.ws.data_ptr<T>(), *ppw = h.pwt.data_ptr<T>(), *ppb = h.pb.data_ptr<T>();
+  const int64_t* row = h.row.data_ptr<int64_t>();
+  const T *pp = p.data_ptr<T>(), *pso = soft.data_ptr<T>(), *pc = chosen.data_ptr<T>();
+  const T* pdl = d_log_p.defined() ? d_log_p.data_ptr<T>() : nullptr;
+  const T* pdc = d_chosen.defined() ? d_chosen.data_ptr<T>() : nullptr;
+  const T *pds = d_slice.data_ptr<T>(), *pdeta = d_eta.data_ptr<T>();
+  T *pdwt = out.dwt.data_ptr<T>(), *pdb = out.db.data_ptr<T>(), *pdws = out.dws.data_ptr<T>();
+  T *pdsb = out.dsb.data_ptr<T>(), *pdpw = out.dpwt.data_ptr<T>(), *pdpb = out.dpb.data_ptr<T>();
+  std::vector<T> a(k), da(kEdgeBlock * k), xb(4 * kEdgeBlock), s(r), gate(r), d_s(r), d_gate(r);
+  std::vector<T> dchosen(modes), dscores(modes);
+  for (int64_t begin = 0; begin < e; begin += kEdgeBlock) {
+    const int64_t count = std::min<int64_t>(kEdgeBlock, e - begin);
+    for (int64_t n = 0; n < kEdgeBlock; ++n) {
+      T* dan = da.data() + n * k;
+      if (n >= count) {  // the last block's missing edges add nothing
+        std::fill(dan, dan + k, T(0));
+        std::fill(xb.begin() + 4 * n, xb.begin() + 4 * n + 4, T(0));
+        continue;
+      }
+      const int64_t i = begin + n, o = i * modes;
+      std::copy(px + 4 * i, px + 4 * i + 4, xb.begin() + 4 * n);
+      PreActivation(m, px + 4 * i, 0, k, a.data());
+      const T *ce = pc + o, *dsi = pds + i * r, *dti = pdeta + row[i] * r;
+      std::fill(s.begin(), s.end(), T(0));
+      for (int64_t g = 0; g < modes; ++g) {
+        const T w = ce[g];
+        if (w == 0) continue;
+        const T* ag = a.data() + g * r;
+#pragma omp simd
+        for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
+      }
+      PatternGate(ppw, ppb, ce, modes, r, gate.data());
+      // eta = gate * slice: the slice's gradient gains d_eta * gate; the gate's is d_eta * slice.
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) {
+        d_s[j] = dsi[j] + dti[j] * gate[j];
+        d_gate[j] = dti[j] * s[j];
+        pdpb[j] += d_gate[j];
+      }
+      for (int64_t g = 0; g < modes; ++g) {
+        const T* ag = a.data() + g * r;
+        const T* pg = ppw + g * r;
+        T acc = 0;
+#pragma omp simd reduction(+ : acc)
+        for (int64_t j = 0; j < r; ++j) acc += d_s[j] * Relu(ag[j]) + d_gate[j] * pg[j];
+        dchosen[g] = acc + (pdc ? pdc[o + g] : T(0));
+        if (ce[g] == 0) continue;
+        T* dpg = pdpw + g * r;
+#pragma omp simd
+        for (int64_t j = 0; j < r; ++j) dpg[j] += ce[g] * d_gate[j];
+      }
+      ChooseRowBackward(modes, tau, pp + o, pso + o, dchosen.data(), pdl ? pdl + o : nullptr, dscores.data());
+      for (int64_t g = 0; g < modes; ++g) {
+        const T d = dscores[g], w = ce[g];
+        pdsb[0] += d;
+        const T* ag = a.data() + g * r;
+        T* dag = dan + g * r;
+#pragma omp simd
+        for (int64_t j = 0; j < r; ++j) {
+          const bool on = ag[j] > 0;
+          pdws[j] += on ? d * ag[j] : T(0);
+          dag[j] = on ? w * d_s[j] + d * pw[j] : T(0);
+        }
+      }
+    }
+    AccumulateEmbedGradBlock(xb.data(), da.data(), k, pdwt, pdb);
+  }
+}
+
 // The float kernels (training's dtype) are built once per instruction set and
 // picked at load time. The x86-64 baseline, all the binary may assume of its
 // machine, ran them slower than the ATen layer; the AVX-512 clone about 3x faster.
@@ -263,6 +392,19 @@ MODESCOPE_CLONES void SliceBackwardF(const torch::Tensor& x, const torch::Tensor
                                      const torch::Tensor& d_eta, torch::Tensor& dwt, torch::Tensor& db,
                                      torch::Tensor& dpwt, torch::Tensor& dpb, torch::Tensor& dchosen) {
   SliceBackward<float>(x, wt, b, c, pwt, pb, row_of_edge, ds, d_eta, dwt, db, dpwt, dpb, dchosen);
+}
+
+MODESCOPE_CLONES void HeadForwardF(const HeadTensors& h, int64_t modes, float score_bias, float tau,
+                                   const torch::Tensor& noise, torch::Tensor& log_p, torch::Tensor& p,
+                                   torch::Tensor& soft, torch::Tensor& chosen, torch::Tensor& slice,
+                                   torch::Tensor& eta) {
+  HeadForward<float>(h, modes, score_bias, tau, noise, log_p, p, soft, chosen, slice, eta);
+}
+MODESCOPE_CLONES void HeadBackwardF(const HeadTensors& h, int64_t modes, float tau, const torch::Tensor& p,
+                                    const torch::Tensor& soft, const torch::Tensor& chosen,
+                                    const torch::Tensor& d_log_p, const torch::Tensor& d_chosen,
+                                    const torch::Tensor& d_slice, const torch::Tensor& d_eta, HeadGrads& out) {
+  HeadBackward<float>(h, modes, tau, p, soft, chosen, d_log_p, d_chosen, d_slice, d_eta, out);
 }
 
 void CheckEmbed(const torch::Tensor& features, const torch::Tensor& weight, const torch::Tensor& bias) {
@@ -347,6 +489,67 @@ struct ChosenSliceFn : torch::autograd::Function<ChosenSliceFn> {
   }
 };
 
+struct EdgeHeadFn : torch::autograd::Function<EdgeHeadFn> {
+  static tensor_list forward(AutogradContext* ctx, const torch::Tensor& features, const torch::Tensor& weight,
+                             const torch::Tensor& bias, const torch::Tensor& score_weight,
+                             const torch::Tensor& score_bias, const torch::Tensor& pattern_weight,
+                             const torch::Tensor& pattern_bias, const torch::Tensor& noise, double tau,
+                             const torch::Tensor& row_of_edge, int64_t rows) {
+    CheckEmbed(features, weight, bias);
+    const int64_t e = features.size(0), k = weight.size(0), modes = pattern_weight.size(1), r = k / modes;
+    TORCH_CHECK(r * modes == k && score_weight.dim() == 1 && score_weight.size(0) == r && score_bias.numel() == 1,
+                "the score must be FC(R -> 1) with G * R = K");
+    TORCH_CHECK(pattern_weight.dim() == 2 && pattern_weight.size(0) == r && pattern_bias.dim() == 1 &&
+                    pattern_bias.size(0) == r,
+                "the pattern gate must be FC(G -> R)");
+    TORCH_CHECK(noise.dim() == 2 && noise.size(0) == e && noise.size(1) == modes, "noise must be [E, G]");
+    TORCH_CHECK(row_of_edge.dim() == 1 && row_of_edge.size(0) == e && row_of_edge.scalar_type() == torch::kLong,
+                "row_of_edge must be [E] indices");
+    HeadTensors h{features.contiguous(), weight.t().contiguous(), bias.contiguous(), score_weight.contiguous(),
+                  pattern_weight.t().contiguous(), pattern_bias.contiguous(), row_of_edge.contiguous()};
+    const int64_t* pr = h.row.data_ptr<int64_t>();
+    TORCH_CHECK(std::all_of(pr, pr + e, [&](int64_t i) { return i >= 0 && i < rows; }), "row_of_edge out of range");
+    auto opt = h.x.options();
+    auto log_p = torch::empty({e, modes}, opt), p = torch::empty({e, modes}, opt), soft = torch::empty({e, modes}, opt);
+    auto chosen = torch::empty({e, modes}, opt), slice = torch::empty({e, r}, opt), eta = torch::zeros({rows, r}, opt);
+    auto n = noise.contiguous();
+    const double sb = score_bias.item<double>();
+    if (h.x.scalar_type() == torch::kFloat)
+      HeadForwardF(h, modes, static_cast<float>(sb), static_cast<float>(tau), n, log_p, p, soft, chosen, slice, eta);
+    else AT_DISPATCH_FLOATING_TYPES(h.x.scalar_type(), "EdgeHead", [&] {
+      HeadForward<scalar_t>(h, modes, static_cast<scalar_t>(sb), static_cast<scalar_t>(tau), n, log_p, p, soft,
+                            chosen, slice, eta);
+    });
+    ctx->save_for_backward({h.x, h.wt, h.b, h.ws, h.pwt, h.pb, h.row, p, soft, chosen});
+    ctx->saved_data["tau"] = tau;
+    ctx->saved_data["rows"] = rows;
+    return {log_p, chosen, slice, eta};
+  }
+
+  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    HeadTensors h{saved[0], saved[1], saved[2], saved[3], saved[4], saved[5], saved[6]};
+    const auto &p = saved[7], &soft = saved[8], &chosen = saved[9];
+    const double tau = ctx->saved_data["tau"].toDouble();
+    const int64_t e = h.x.size(0), k = h.wt.size(1), modes = chosen.size(1), r = k / modes;
+    auto opt = h.x.options();
+    auto contiguous_or_undefined = [](const torch::Tensor& t) { return t.defined() ? t.contiguous() : t; };
+    auto d_log_p = contiguous_or_undefined(grads[0]), d_chosen = contiguous_or_undefined(grads[1]);
+    auto d_slice = grads[2].defined() ? grads[2].contiguous() : torch::zeros({e, r}, opt);
+    auto d_eta = grads[3].defined() ? grads[3].contiguous() : torch::zeros({ctx->saved_data["rows"].toInt(), r}, opt);
+    HeadGrads g{torch::zeros({4, k}, opt), torch::zeros({k}, opt),     torch::zeros({r}, opt),
+                torch::zeros({1}, opt),    torch::zeros({modes, r}, opt), torch::zeros({r}, opt)};
+    if (h.x.scalar_type() == torch::kFloat)
+      HeadBackwardF(h, modes, static_cast<float>(tau), p, soft, chosen, d_log_p, d_chosen, d_slice, d_eta, g);
+    else AT_DISPATCH_FLOATING_TYPES(h.x.scalar_type(), "EdgeHeadBackward", [&] {
+      HeadBackward<scalar_t>(h, modes, static_cast<scalar_t>(tau), p, soft, chosen, d_log_p, d_chosen, d_slice,
+                             d_eta, g);
+    });
+    return {torch::Tensor(), g.dwt.t().contiguous(), g.db, g.dws, g.dsb, g.dpwt.t().contiguous(), g.dpb,
+            torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor()};
+  }
+};
+
 }  // namespace
 
 torch::Tensor ModeScores(const torch::Tensor& features, const EdgeEmbedWeights& embed,
@@ -360,6 +563,15 @@ ChosenSliceAndEta ChosenSliceAndPatternEta(const torch::Tensor& features, const 
   auto out = ChosenSliceFn::apply(features, embed.weight, embed.bias, chosen, pattern.weight, pattern.bias,
                                   row_of_edge, rows);
   return {out[0], out[1]};
+}
+
+EdgeHeadOutput EdgeHeadForTraining(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                                   const torch::Tensor& score_weight, const torch::Tensor& score_bias,
+                                   const PatternGateWeights& pattern, const torch::Tensor& noise, double tau,
+                                   const torch::Tensor& row_of_edge, int64_t rows) {
+  auto out = EdgeHeadFn::apply(features, embed.weight, embed.bias, score_weight, score_bias, pattern.weight,
+                               pattern.bias, noise, tau, row_of_edge, rows);
+  return {out[0], out[1], out[2], out[3]};
 }
 
 }  // namespace modescope::internal

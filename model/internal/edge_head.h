@@ -41,4 +41,19 @@ ChosenSliceAndEta ChosenSliceAndPatternEta(const torch::Tensor& features, const 
                                            const torch::Tensor& chosen, const PatternGateWeights& pattern,
                                            const torch::Tensor& row_of_edge, int64_t rows);
 
+struct EdgeHeadOutput {
+  torch::Tensor log_p, chosen, slice, eta;  // [E, G], [E, G], [E, R], [rows, R]
+};
+
+// Training's steps 2-6 (v1 and v3) in one autograd node: the scores (score_weight [R],
+// score_bias [1]), log p and the straight-through Gumbel draw with the given noise [E, G]
+// (mode_choice.h), the chosen slice and eta. Equal in value and gradient to ModeScores,
+// LogSoftmaxAndGumbelStraightThrough and ChosenSliceAndPatternEta in a row, but each
+// edge's G*R pre-activations are computed once per pass instead of once per node, and
+// one weight-gradient accumulation serves the scores and the slice.
+EdgeHeadOutput EdgeHeadForTraining(const torch::Tensor& features, const EdgeEmbedWeights& embed,
+                                   const torch::Tensor& score_weight, const torch::Tensor& score_bias,
+                                   const PatternGateWeights& pattern, const torch::Tensor& noise, double tau,
+                                   const torch::Tensor& row_of_edge, int64_t rows);
+
 }  // namespace modescope::internal

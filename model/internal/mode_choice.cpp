@@ -1,5 +1,7 @@
 #include "model/internal/mode_choice.h"
 
+#include "model/internal/mode_choice_rows.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,66 +10,18 @@ namespace modescope::internal {
 
 namespace {
 
-torch::Tensor GumbelNoise(const torch::Tensor& like, at::Generator& gen) {
-  auto u = torch::rand(like.sizes(), gen, like.options()).clamp(1e-10, 1.0 - 1e-7);
-  return -torch::log(-torch::log(u));
-}
-
-// Row by row over [E, G]: log p = log_softmax(s), soft = softmax((log p + noise) / tau) and
-// chosen = one-hot(argmax soft) - soft + soft, in the operation order of the ATen calls
-// GumbelStraightThrough makes, so that the two agree to rounding.
 template <typename T>
 void ChooseRows(int64_t rows, int64_t g, T tau, const T* s, const T* noise, T* log_p, T* p, T* soft, T* chosen) {
-  for (int64_t e = 0; e < rows; ++e) {
-    const T *se = s + e * g, *ne = noise + e * g;
-    T *lp = log_p + e * g, *pe = p + e * g, *so = soft + e * g, *ch = chosen + e * g;
-    T max_s = se[0];
-    for (int64_t j = 1; j < g; ++j) max_s = std::max(max_s, se[j]);
-    T sum = 0;
-    for (int64_t j = 0; j < g; ++j) {
-      pe[j] = std::exp(se[j] - max_s);  // p before normalising: one exp per mode, not two
-      sum += pe[j];
-    }
-    const T log_sum = std::log(sum);
-    T max_y = -std::numeric_limits<T>::infinity();
-    for (int64_t j = 0; j < g; ++j) {
-      lp[j] = se[j] - max_s - log_sum;
-      pe[j] /= sum;
-      so[j] = (lp[j] + ne[j]) / tau;  // y, softmaxed below
-      max_y = std::max(max_y, so[j]);
-    }
-    T sum_y = 0;
-    for (int64_t j = 0; j < g; ++j) {
-      so[j] = std::exp(so[j] - max_y);
-      sum_y += so[j];
-    }
-    int64_t best = 0;
-    for (int64_t j = 0; j < g; ++j) {
-      so[j] /= sum_y;
-      if (so[j] > so[best]) best = j;  // the first of equal maxima, as argmax
-    }
-    for (int64_t j = 0; j < g; ++j) ch[j] = (T(j == best ? 1 : 0) - so[j]) + so[j];
-  }
+  for (int64_t e = 0; e < rows; ++e)
+    ChooseRow(g, tau, s + e * g, noise + e * g, log_p + e * g, p + e * g, soft + e * g, chosen + e * g);
 }
 
-// d scores from d chosen (straight through: d soft = d chosen, then the softmax's Jacobian)
-// and d log p, then through log_softmax. Either gradient may be absent (null).
 template <typename T>
 void ChooseRowsBackward(int64_t rows, int64_t g, T tau, const T* p, const T* soft, const T* d_chosen, const T* d_log_p,
                         T* d_scores) {
-  for (int64_t e = 0; e < rows; ++e) {
-    const T *pe = p + e * g, *so = soft + e * g;
-    T* ds = d_scores + e * g;
-    T dot = 0;
-    if (d_chosen)
-      for (int64_t j = 0; j < g; ++j) dot += so[j] * d_chosen[e * g + j];
-    T sum = 0;
-    for (int64_t j = 0; j < g; ++j) {
-      ds[j] = (d_chosen ? so[j] * (d_chosen[e * g + j] - dot) / tau : T(0)) + (d_log_p ? d_log_p[e * g + j] : T(0));
-      sum += ds[j];
-    }
-    for (int64_t j = 0; j < g; ++j) ds[j] -= pe[j] * sum;
-  }
+  for (int64_t e = 0; e < rows; ++e)
+    ChooseRowBackward(g, tau, p + e * g, soft + e * g, d_chosen ? d_chosen + e * g : nullptr,
+                      d_log_p ? d_log_p + e * g : nullptr, d_scores + e * g);
 }
 
 using torch::autograd::AutogradContext;
@@ -112,6 +66,11 @@ struct LogSoftmaxAndGumbelFn : torch::autograd::Function<LogSoftmaxAndGumbelFn> 
 torch::Tensor OneHotOfMax(const torch::Tensor& soft) { return OneHot(soft.argmax(-1), soft); }
 
 }  // namespace
+
+torch::Tensor GumbelNoise(const torch::Tensor& like, at::Generator& gen) {
+  auto u = torch::rand(like.sizes(), gen, like.options()).clamp(1e-10, 1.0 - 1e-7);
+  return -torch::log(-torch::log(u));
+}
 
 // scatter, not F::one_hot: that checks its indices' range with two reductions and a sync per call.
 torch::Tensor OneHot(const torch::Tensor& idx, const torch::Tensor& like) {

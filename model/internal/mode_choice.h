@@ -6,6 +6,9 @@
 
 namespace modescope::internal {
 
+// Gumbel(0, 1) draws of like's shape and dtype from gen.
+torch::Tensor GumbelNoise(const torch::Tensor& like, at::Generator& gen);
+
 // One-hot rows [E, G] of mode indices idx [E], with like's dtype and shape.
 torch::Tensor OneHot(const torch::Tensor& idx, const torch::Tensor& like);
 

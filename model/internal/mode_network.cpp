@@ -43,24 +43,31 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
   // Steps 2-3: E_hat_ij = ReLU(FC(4 -> G*R)) as (G, R); p(G | E_ij) = softmax over modes of a
   // shared FC(R -> 1) score of each slice. Fused (edge_head.h): E_hat is recomputed, never stored.
   const EdgeEmbedWeights embed{edge_embed_->weight, edge_embed_->bias};
-  auto scores = ModeScores(features, embed, mode_score_->weight.view({r}), g) + mode_score_->bias;
-  // Step 4: the mode: Gumbel straight-through in training, argmax (or a draw) otherwise; V5 keeps it soft.
+  const PatternGateWeights pattern{pattern_embed_->weight, pattern_embed_->bias};
   if (training && !o_.SoftModes()) {
-    std::tie(out.log_p, out.chosen) = LogSoftmaxAndGumbelStraightThrough(scores, o_.tau, gen);
+    // Steps 2-6 with step 4's Gumbel straight-through draw, as one node.
+    auto head = EdgeHeadForTraining(features, embed, mode_score_->weight.view({r}), mode_score_->bias, pattern,
+                                    GumbelNoise(torch::empty({e, g}, features.options()), gen), o_.tau, row_of_edge,
+                                    rows);
+    out.log_p = head.log_p;
+    out.chosen = head.chosen;
+    out.slice = head.slice;
+    out.eta = head.eta;
+    return out;
+  }
+  auto scores = ModeScores(features, embed, mode_score_->weight.view({r}), g) + mode_score_->bias;
+  // Step 4: the mode: argmax (or a draw) outside training; V5 keeps it soft.
+  out.log_p = torch::log_softmax(scores, -1);
+  if (o_.SoftModes()) {
+    out.chosen = out.log_p.exp();
   } else {
-    out.log_p = torch::log_softmax(scores, -1);
-    if (o_.SoftModes()) {
-      out.chosen = out.log_p.exp();
-    } else {
-      torch::NoGradGuard no_grad;
-      auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
-                                            : out.log_p.argmax(-1);
-      out.chosen = OneHot(idx, out.log_p);
-    }
+    torch::NoGradGuard no_grad;
+    auto idx = pick == ModePick::kSample ? torch::multinomial(out.log_p.exp(), 1, true, gen).squeeze(-1)
+                                          : out.log_p.argmax(-1);
+    out.chosen = OneHot(idx, out.log_p);
   }
   // Step 6: G_hat = FC(G -> R)(mode); eta_i = sum_j G_hat_ij * E_hat_ij,g(ij).
-  auto slice_and_eta = ChosenSliceAndPatternEta(features, embed, out.chosen,
-                                                {pattern_embed_->weight, pattern_embed_->bias}, row_of_edge, rows);
+  auto slice_and_eta = ChosenSliceAndPatternEta(features, embed, out.chosen, pattern, row_of_edge, rows);
   out.slice = slice_and_eta.slice;
   out.eta = slice_and_eta.eta;
   return out;

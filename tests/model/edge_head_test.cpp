@@ -120,3 +120,50 @@ TEST_CASE("Edge head: float path (the training dtype's kernels) agrees with the 
   CHECK_THROWS(ChosenSliceAndPatternEta(c.x.narrow(0, 0, 2), {c.w, c.b}, torch::zeros({2, 3}), {c.pw, c.pb},
                                         torch::tensor(std::vector<int64_t>{0, 4}), 4));
 }
+
+TEST_CASE("Edge head: the training node equals scores, Gumbel draw and slice in a row, values and gradients", "[model]") {
+  const int64_t edges = 41, g = 3, r = 19;
+  for (const auto dtype : {torch::kDouble, torch::kFloat}) {
+    INFO((dtype == torch::kDouble ? "double" : "float"));
+    Case c = Draw(edges, g, r, dtype, 31);
+    auto score_bias0 = torch::full({1}, 0.3, torch::TensorOptions().dtype(dtype));
+    auto run = [&](bool fused) {
+      auto w = c.w.clone().requires_grad_(true), b = c.b.clone().requires_grad_(true);
+      auto ws = c.ws.clone().requires_grad_(true), sb = score_bias0.clone().requires_grad_(true);
+      auto pw = c.pw.clone().requires_grad_(true), pb = c.pb.clone().requires_grad_(true);
+      auto gen = MakeGenerator(8);
+      const auto rows = RowsOf(edges);
+      torch::Tensor log_p, chosen, slice, eta;
+      if (fused) {
+        auto noise = GumbelNoise(torch::empty({edges, g}, c.x.options()), gen);
+        auto out = EdgeHeadForTraining(c.x, {w, b}, ws, sb, {pw, pb}, noise, 0.5, rows, kRows);
+        std::tie(log_p, chosen, slice, eta) = std::make_tuple(out.log_p, out.chosen, out.slice, out.eta);
+      } else {
+        auto scores = ModeScores(c.x, {w, b}, ws, g) + sb;
+        std::tie(log_p, chosen) = LogSoftmaxAndGumbelStraightThrough(scores, 0.5, gen);
+        auto st = ChosenSliceAndPatternEta(c.x, {w, b}, chosen, {pw, pb}, rows, kRows);
+        std::tie(slice, eta) = std::make_tuple(st.slice, st.eta);
+      }
+      // Every output in the loss with its own weights, as the rate reduction uses chosen and slice.
+      auto weight = [&](int64_t n, int64_t m, double a, double z) {
+        return torch::linspace(a, z, n * m, c.x.options()).view({n, m});
+      };
+      ((log_p * weight(edges, g, -1, 1)).sum() + (chosen * weight(edges, g, 2, -1)).sum() +
+       (slice * weight(edges, r, 1, -2)).sum() + slice.pow(2).sum() + (eta * weight(kRows, r, -2, 1)).sum())
+          .backward();
+      return std::vector<torch::Tensor>{log_p.detach(), chosen.detach(), slice.detach(), eta.detach(), w.grad(),
+                                        b.grad(), ws.grad(), sb.grad(), pw.grad(), pb.grad()};
+    };
+    const auto fused = run(true), plain = run(false);
+    const char* names[] = {"log p", "chosen", "slice", "eta", "d weight", "d bias", "d score weight",
+                           "d score bias", "d pattern weight", "d pattern bias"};
+    for (size_t i = 0; i < fused.size(); ++i) {
+      INFO(names[i]);
+      REQUIRE(fused[i].sizes() == plain[i].sizes());
+      const double scale = plain[i].abs().max().item<double>(), tol = dtype == torch::kDouble ? 1e-10 : 1e-5;
+      CHECK((fused[i] - plain[i]).abs().max().item<double>() <= tol * scale + tol);
+    }
+    CHECK(plain[4].abs().sum().item<double>() > 0);
+    CHECK(plain[6].abs().sum().item<double>() > 0);
+  }
+}
