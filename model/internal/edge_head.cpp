@@ -105,14 +105,13 @@ template <typename T>
   }
 }
 
-template <typename T>
-[[gnu::always_inline]] inline void ScoresBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& ws,
-                    int64_t modes, const torch::Tensor& ds, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dws) {
-  const int64_t e = x.size(0), k = wt.size(1), r = k / modes;
-  const auto m = EmbedOf<T>(wt, b, k);
-  const T *px = x.data_ptr<T>(), *pw = ws.data_ptr<T>(), *pds = ds.data_ptr<T>();
-  T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdws = dws.data_ptr<T>();
-  std::vector<T> a(k), da(kEdgeBlock * k), xb(4 * kEdgeBlock);
+// The edges in blocks of kEdgeBlock: edge_grad(i, da_i) writes edge i's pre-activation
+// gradient da_i [K]; each block's weight gradient is then accumulated at once. The
+// callers' lambdas are always_inline: a lambda is not one of the target_clones, and out
+// of line it ran the baseline build (1.4x slower training, measured).
+template <typename T, typename F>
+[[gnu::always_inline]] inline void ForEdgeBlocks(int64_t e, int64_t k, const T* px, T* pdwt, T* pdb, F edge_grad) {
+  std::vector<T> da(kEdgeBlock * k), xb(4 * kEdgeBlock);
   for (int64_t begin = 0; begin < e; begin += kEdgeBlock) {
     const int64_t count = std::min<int64_t>(kEdgeBlock, e - begin);
     for (int64_t n = 0; n < kEdgeBlock; ++n) {
@@ -122,23 +121,35 @@ template <typename T>
         std::fill(xb.begin() + 4 * n, xb.begin() + 4 * n + 4, T(0));
         continue;
       }
-      const int64_t i = begin + n;
-      std::copy(px + 4 * i, px + 4 * i + 4, xb.begin() + 4 * n);
-      PreActivation(m, px + 4 * i, 0, k, a.data());
-      for (int64_t g = 0; g < modes; ++g) {
-        const T d = pds[i * modes + g];
-        const T* ag = a.data() + g * r;
-        T* dag = dan + g * r;
-#pragma omp simd
-        for (int64_t j = 0; j < r; ++j) {
-          const bool on = ag[j] > 0;
-          pdws[j] += on ? d * ag[j] : T(0);
-          dag[j] = on ? d * pw[j] : T(0);
-        }
-      }
+      std::copy(px + 4 * (begin + n), px + 4 * (begin + n) + 4, xb.begin() + 4 * n);
+      edge_grad(begin + n, dan);
     }
     AccumulateEmbedGradBlock(xb.data(), da.data(), k, pdwt, pdb);
   }
+}
+
+template <typename T>
+[[gnu::always_inline]] inline void ScoresBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& ws,
+                    int64_t modes, const torch::Tensor& ds, torch::Tensor& dwt, torch::Tensor& db, torch::Tensor& dws) {
+  const int64_t e = x.size(0), k = wt.size(1), r = k / modes;
+  const auto m = EmbedOf<T>(wt, b, k);
+  const T *px = x.data_ptr<T>(), *pw = ws.data_ptr<T>(), *pds = ds.data_ptr<T>();
+  T *pdwt = dwt.data_ptr<T>(), *pdb = db.data_ptr<T>(), *pdws = dws.data_ptr<T>();
+  std::vector<T> a(k);
+  ForEdgeBlocks(e, k, px, pdwt, pdb, [&](int64_t i, T* dan) __attribute__((always_inline)) {
+    PreActivation(m, px + 4 * i, 0, k, a.data());
+    for (int64_t g = 0; g < modes; ++g) {
+      const T d = pds[i * modes + g];
+      const T* ag = a.data() + g * r;
+      T* dag = dan + g * r;
+#pragma omp simd
+      for (int64_t j = 0; j < r; ++j) {
+        const bool on = ag[j] > 0;
+        pdws[j] += on ? d * ag[j] : T(0);
+        dag[j] = on ? d * pw[j] : T(0);
+      }
+    }
+  });
 }
 
 // The gate of step 6 for one edge: G_hat = FC(G -> R)(chosen) = bias + sum_g chosen_g W^T_g,
@@ -183,6 +194,42 @@ template <typename T>
   }
 }
 
+// One edge's share of step 6's backward: its slice s and gate recomputed from the
+// pre-activations a, then d_s = d_slice + d_eta * gate (the slice's whole gradient),
+// d_gate = d_eta * slice into the gate's weights, and d chosen_g = d_s . ReLU(a_g) + d_gate . W_g.
+template <typename T>
+[[gnu::always_inline]] inline void SliceAndGateBackward(const T* a, const T* ce, const T* dsi, const T* dti,
+                                                        const T* ppw, const T* ppb, int64_t modes, int64_t r, T* s,
+                                                        T* gate, T* d_s, T* d_gate, T* pdpw, T* pdpb, T* dchosen) {
+  std::fill(s, s + r, T(0));
+  for (int64_t g = 0; g < modes; ++g) {
+    const T w = ce[g];
+    if (w == 0) continue;
+    const T* ag = a + g * r;
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
+  }
+  PatternGate(ppw, ppb, ce, modes, r, gate);
+#pragma omp simd
+  for (int64_t j = 0; j < r; ++j) {
+    d_s[j] = dsi[j] + dti[j] * gate[j];
+    d_gate[j] = dti[j] * s[j];
+    pdpb[j] += d_gate[j];
+  }
+  for (int64_t g = 0; g < modes; ++g) {
+    const T* ag = a + g * r;
+    const T* pg = ppw + g * r;
+    T acc = 0;
+#pragma omp simd reduction(+ : acc)
+    for (int64_t j = 0; j < r; ++j) acc += d_s[j] * Relu(ag[j]) + d_gate[j] * pg[j];
+    dchosen[g] = acc;
+    if (ce[g] == 0) continue;
+    T* dpg = pdpw + g * r;
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) dpg[j] += ce[g] * d_gate[j];
+  }
+}
+
 // ds [E, R]: the slice's gradient; d_eta [rows, R]: eta's, of which row_of_edge gives each edge's term its row.
 template <typename T>
 [[gnu::always_inline]] inline void SliceBackward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
@@ -200,34 +247,12 @@ template <typename T>
     // Every mode's slice is needed: the straight-through gradient reaches all of chosen's entries.
     PreActivation(m, px + 4 * i, 0, k, a.data());
     const T *ce = pc + i * modes, *dsi = pds + i * r, *dti = pdt + row[i] * r;
-    std::fill(s.begin(), s.end(), T(0));
+    SliceAndGateBackward(a.data(), ce, dsi, dti, ppw, ppb, modes, r, s.data(), gate.data(), d_s.data(), d_gate.data(),
+                         pdpw, pdpb, pdc + i * modes);
     for (int64_t g = 0; g < modes; ++g) {
       const T w = ce[g];
       if (w == 0) continue;
       const T* ag = a.data() + g * r;
-#pragma omp simd
-      for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
-    }
-    PatternGate(ppw, ppb, ce, modes, r, gate.data());
-    // term = gate * slice: the slice's gradient gains dt * gate; the gate's is dt * slice.
-#pragma omp simd
-    for (int64_t j = 0; j < r; ++j) {
-      d_s[j] = dsi[j] + dti[j] * gate[j];
-      d_gate[j] = dti[j] * s[j];
-      pdpb[j] += d_gate[j];
-    }
-    for (int64_t g = 0; g < modes; ++g) {
-      const T* ag = a.data() + g * r;
-      const T* pg = ppw + g * r;
-      T acc = 0;
-#pragma omp simd reduction(+ : acc)
-      for (int64_t j = 0; j < r; ++j) acc += d_s[j] * Relu(ag[j]) + d_gate[j] * pg[j];
-      pdc[i * modes + g] = acc;
-      const T w = ce[g];
-      if (w == 0) continue;
-      T* dpg = pdpw + g * r;
-#pragma omp simd
-      for (int64_t j = 0; j < r; ++j) dpg[j] += w * d_gate[j];
       T* dag = da.data() + g * r;
 #pragma omp simd
       for (int64_t j = 0; j < r; ++j) dag[j] = ag[j] > 0 ? w * d_s[j] : T(0);
@@ -302,65 +327,29 @@ template <typename T>
   const T *pds = d_slice.data_ptr<T>(), *pdeta = d_eta.data_ptr<T>();
   T *pdwt = out.dwt.data_ptr<T>(), *pdb = out.db.data_ptr<T>(), *pdws = out.dws.data_ptr<T>();
   T *pdsb = out.dsb.data_ptr<T>(), *pdpw = out.dpwt.data_ptr<T>(), *pdpb = out.dpb.data_ptr<T>();
-  std::vector<T> a(k), da(kEdgeBlock * k), xb(4 * kEdgeBlock), s(r), gate(r), d_s(r), d_gate(r);
-  std::vector<T> dchosen(modes), dscores(modes);
-  for (int64_t begin = 0; begin < e; begin += kEdgeBlock) {
-    const int64_t count = std::min<int64_t>(kEdgeBlock, e - begin);
-    for (int64_t n = 0; n < kEdgeBlock; ++n) {
-      T* dan = da.data() + n * k;
-      if (n >= count) {  // the last block's missing edges add nothing
-        std::fill(dan, dan + k, T(0));
-        std::fill(xb.begin() + 4 * n, xb.begin() + 4 * n + 4, T(0));
-        continue;
-      }
-      const int64_t i = begin + n, o = i * modes;
-      std::copy(px + 4 * i, px + 4 * i + 4, xb.begin() + 4 * n);
-      PreActivation(m, px + 4 * i, 0, k, a.data());
-      const T *ce = pc + o, *dsi = pds + i * r, *dti = pdeta + row[i] * r;
-      std::fill(s.begin(), s.end(), T(0));
-      for (int64_t g = 0; g < modes; ++g) {
-        const T w = ce[g];
-        if (w == 0) continue;
-        const T* ag = a.data() + g * r;
-#pragma omp simd
-        for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
-      }
-      PatternGate(ppw, ppb, ce, modes, r, gate.data());
-      // eta = gate * slice: the slice's gradient gains d_eta * gate; the gate's is d_eta * slice.
+  std::vector<T> a(k), s(r), gate(r), d_s(r), d_gate(r), dchosen(modes), dscores(modes);
+  ForEdgeBlocks(e, k, px, pdwt, pdb, [&](int64_t i, T* dan) __attribute__((always_inline)) {
+    const int64_t o = i * modes;
+    PreActivation(m, px + 4 * i, 0, k, a.data());
+    const T *ce = pc + o, *dsi = pds + i * r, *dti = pdeta + row[i] * r;
+    SliceAndGateBackward(a.data(), ce, dsi, dti, ppw, ppb, modes, r, s.data(), gate.data(), d_s.data(), d_gate.data(),
+                         pdpw, pdpb, dchosen.data());
+    if (pdc)
+      for (int64_t g = 0; g < modes; ++g) dchosen[g] += pdc[o + g];
+    ChooseRowBackward(modes, tau, pp + o, pso + o, dchosen.data(), pdl ? pdl + o : nullptr, dscores.data());
+    for (int64_t g = 0; g < modes; ++g) {
+      const T d = dscores[g], w = ce[g];
+      pdsb[0] += d;
+      const T* ag = a.data() + g * r;
+      T* dag = dan + g * r;
 #pragma omp simd
       for (int64_t j = 0; j < r; ++j) {
-        d_s[j] = dsi[j] + dti[j] * gate[j];
-        d_gate[j] = dti[j] * s[j];
-        pdpb[j] += d_gate[j];
-      }
-      for (int64_t g = 0; g < modes; ++g) {
-        const T* ag = a.data() + g * r;
-        const T* pg = ppw + g * r;
-        T acc = 0;
-#pragma omp simd reduction(+ : acc)
-        for (int64_t j = 0; j < r; ++j) acc += d_s[j] * Relu(ag[j]) + d_gate[j] * pg[j];
-        dchosen[g] = acc + (pdc ? pdc[o + g] : T(0));
-        if (ce[g] == 0) continue;
-        T* dpg = pdpw + g * r;
-#pragma omp simd
-        for (int64_t j = 0; j < r; ++j) dpg[j] += ce[g] * d_gate[j];
-      }
-      ChooseRowBackward(modes, tau, pp + o, pso + o, dchosen.data(), pdl ? pdl + o : nullptr, dscores.data());
-      for (int64_t g = 0; g < modes; ++g) {
-        const T d = dscores[g], w = ce[g];
-        pdsb[0] += d;
-        const T* ag = a.data() + g * r;
-        T* dag = dan + g * r;
-#pragma omp simd
-        for (int64_t j = 0; j < r; ++j) {
-          const bool on = ag[j] > 0;
-          pdws[j] += on ? d * ag[j] : T(0);
-          dag[j] = on ? w * d_s[j] + d * pw[j] : T(0);
-        }
+        const bool on = ag[j] > 0;
+        pdws[j] += on ? d * ag[j] : T(0);
+        dag[j] = on ? w * d_s[j] + d * pw[j] : T(0);
       }
     }
-    AccumulateEmbedGradBlock(xb.data(), da.data(), k, pdwt, pdb);
-  }
+  });
 }
 
 // The float kernels (training's dtype) are built once per instruction set and
