@@ -58,6 +58,18 @@ template <typename T>
 
 // The four loops over edges. x [E, 4], wt [4, K], b [K]; K = G * R.
 
+// score_g = ws . ReLU(a_g) + bias for each mode of one edge, from its pre-activations a.
+template <typename T>
+[[gnu::always_inline]] inline void ModeScoresOf(const T* a, const T* ws, int64_t modes, int64_t r, T bias, T* scores) {
+  for (int64_t g = 0; g < modes; ++g) {
+    const T* ag = a + g * r;
+    T acc = 0;
+#pragma omp simd reduction(+ : acc)
+    for (int64_t j = 0; j < r; ++j) acc += Relu(ag[j]) * ws[j];
+    scores[g] = acc + bias;
+  }
+}
+
 template <typename T>
 [[gnu::always_inline]] inline void ScoresForward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& ws,
                    int64_t modes, torch::Tensor& scores) {
@@ -68,13 +80,7 @@ template <typename T>
   std::vector<T> a(k);
   for (int64_t i = 0; i < e; ++i) {
     PreActivation(m, px + 4 * i, 0, k, a.data());
-    for (int64_t g = 0; g < modes; ++g) {
-      const T* ag = a.data() + g * r;
-      T acc = 0;
-#pragma omp simd reduction(+ : acc)
-      for (int64_t j = 0; j < r; ++j) acc += Relu(ag[j]) * pw[j];
-      out[i * modes + g] = acc;
-    }
+    ModeScoresOf(a.data(), pw, modes, r, T(0), out + i * modes);
   }
 }
 
@@ -167,6 +173,29 @@ template <typename T>
   }
 }
 
+// s = sum_g c_g ReLU(a_g), the chosen slice of one edge from its pre-activations a
+// (only the modes with c_g != 0 are read).
+template <typename T>
+[[gnu::always_inline]] inline void ChosenSliceOf(const T* a, const T* c, int64_t modes, int64_t r, T* s) {
+  std::fill(s, s + r, T(0));
+  for (int64_t g = 0; g < modes; ++g) {
+    const T w = c[g];
+    if (w == 0) continue;  // one-hot modes: only the chosen slice
+    const T* ag = a + g * r;
+#pragma omp simd
+    for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
+  }
+}
+
+// eta_row += G_hat * s for one edge, G_hat the pattern gate of its chosen modes c.
+template <typename T>
+[[gnu::always_inline]] inline void AddGatedSlice(const T* pwt, const T* pb, const T* c, int64_t modes, int64_t r,
+                                                 const T* s, T* gate, T* eta_row) {
+  PatternGate(pwt, pb, c, modes, r, gate);
+#pragma omp simd
+  for (int64_t j = 0; j < r; ++j) eta_row[j] += gate[j] * s[j];
+}
+
 template <typename T>
 [[gnu::always_inline]] inline void SliceForward(const torch::Tensor& x, const torch::Tensor& wt, const torch::Tensor& b, const torch::Tensor& c,
                   const torch::Tensor& pwt, const torch::Tensor& pb, const torch::Tensor& row_of_edge,
@@ -178,19 +207,12 @@ template <typename T>
   T *out = slice.data_ptr<T>(), *peta = eta.data_ptr<T>();
   std::vector<T> a(k), gate(r);
   for (int64_t i = 0; i < e; ++i) {
-    T *s = out + i * r, *t = peta + row[i] * r;
-    std::fill(s, s + r, T(0));  // here, in cache, rather than a pass over all [E, R] before
-    for (int64_t g = 0; g < modes; ++g) {
-      const T w = pc[i * modes + g];
-      if (w == 0) continue;  // one-hot modes: only the chosen slice is computed
-      PreActivation(m, px + 4 * i, g * r, (g + 1) * r, a.data());
-      const T* ag = a.data() + g * r;
-#pragma omp simd
-      for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
-    }
-    PatternGate(ppw, ppb, pc + i * modes, modes, r, gate.data());
-#pragma omp simd
-    for (int64_t j = 0; j < r; ++j) t[j] += gate[j] * s[j];
+    const T* ce = pc + i * modes;
+    for (int64_t g = 0; g < modes; ++g)  // one-hot modes: only the chosen slice's pre-activations
+      if (ce[g] != 0) PreActivation(m, px + 4 * i, g * r, (g + 1) * r, a.data());
+    // The slice row is zeroed here, in cache, rather than by a pass over all [E, R] before.
+    ChosenSliceOf(a.data(), ce, modes, r, out + i * r);
+    AddGatedSlice(ppw, ppb, ce, modes, r, out + i * r, gate.data(), peta + row[i] * r);
   }
 }
 
@@ -201,14 +223,7 @@ template <typename T>
 [[gnu::always_inline]] inline void SliceAndGateBackward(const T* a, const T* ce, const T* dsi, const T* dti,
                                                         const T* ppw, const T* ppb, int64_t modes, int64_t r, T* s,
                                                         T* gate, T* d_s, T* d_gate, T* pdpw, T* pdpb, T* dchosen) {
-  std::fill(s, s + r, T(0));
-  for (int64_t g = 0; g < modes; ++g) {
-    const T w = ce[g];
-    if (w == 0) continue;
-    const T* ag = a + g * r;
-#pragma omp simd
-    for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
-  }
+  ChosenSliceOf(a, ce, modes, r, s);
   PatternGate(ppw, ppb, ce, modes, r, gate);
 #pragma omp simd
   for (int64_t j = 0; j < r; ++j) {
@@ -282,27 +297,11 @@ template <typename T>
   std::vector<T> a(k), scores(modes), gate(r);
   for (int64_t i = 0; i < e; ++i) {
     PreActivation(m, px + 4 * i, 0, k, a.data());
-    for (int64_t g = 0; g < modes; ++g) {
-      const T* ag = a.data() + g * r;
-      T acc = 0;
-#pragma omp simd reduction(+ : acc)
-      for (int64_t j = 0; j < r; ++j) acc += Relu(ag[j]) * pw[j];
-      scores[g] = acc + score_bias;
-    }
+    ModeScoresOf(a.data(), pw, modes, r, score_bias, scores.data());
     const int64_t o = i * modes;
     ChooseRow(modes, tau, scores.data(), pn + o, plp + o, pp + o, pso + o, pc + o);
-    T *s = out + i * r, *t = peta + row[i] * r;
-    std::fill(s, s + r, T(0));
-    for (int64_t g = 0; g < modes; ++g) {
-      const T w = pc[o + g];
-      if (w == 0) continue;
-      const T* ag = a.data() + g * r;
-#pragma omp simd
-      for (int64_t j = 0; j < r; ++j) s[j] += w * Relu(ag[j]);
-    }
-    PatternGate(ppw, ppb, pc + o, modes, r, gate.data());
-#pragma omp simd
-    for (int64_t j = 0; j < r; ++j) t[j] += gate[j] * s[j];
+    ChosenSliceOf(a.data(), pc + o, modes, r, out + i * r);
+    AddGatedSlice(ppw, ppb, pc + o, modes, r, out + i * r, gate.data(), peta + row[i] * r);
   }
 }
 
@@ -396,6 +395,23 @@ MODESCOPE_CLONES void HeadBackwardF(const HeadTensors& h, int64_t modes, float t
   HeadBackward<float>(h, modes, tau, p, soft, chosen, d_log_p, d_chosen, d_slice, d_eta, out);
 }
 
+// The pattern gate FC(G -> R): weight [R, G], bias [R].
+void CheckPatternGate(const torch::Tensor& weight, const torch::Tensor& bias, int64_t r, int64_t modes) {
+  TORCH_CHECK(weight.dim() == 2 && weight.size(0) == r && weight.size(1) == modes && bias.dim() == 1 &&
+                  bias.size(0) == r,
+              "the pattern gate must be FC(G -> R)");
+}
+
+// row_of_edge [E] of indices into eta's rows, contiguous; checked, since the kernels write eta by them.
+torch::Tensor CheckedRows(const torch::Tensor& row_of_edge, int64_t e, int64_t rows) {
+  TORCH_CHECK(row_of_edge.dim() == 1 && row_of_edge.size(0) == e && row_of_edge.scalar_type() == torch::kLong,
+              "row_of_edge must be [E] indices");
+  auto row = row_of_edge.contiguous();
+  const int64_t* pr = row.data_ptr<int64_t>();
+  TORCH_CHECK(std::all_of(pr, pr + e, [&](int64_t i) { return i >= 0 && i < rows; }), "row_of_edge out of range");
+  return row;
+}
+
 void CheckEmbed(const torch::Tensor& features, const torch::Tensor& weight, const torch::Tensor& bias) {
   TORCH_CHECK(features.dim() == 2 && features.size(1) == 4, "edge features must be [E, 4]");
   TORCH_CHECK(weight.dim() == 2 && weight.size(1) == 4 && bias.dim() == 1 && bias.size(0) == weight.size(0),
@@ -438,14 +454,8 @@ struct ChosenSliceFn : torch::autograd::Function<ChosenSliceFn> {
     CheckEmbed(features, weight, bias);
     const int64_t e = features.size(0), k = weight.size(0), modes = chosen.size(1), r = k / modes;
     TORCH_CHECK(chosen.dim() == 2 && chosen.size(0) == e && r * modes == k, "chosen must be [E, G] with G * R = K");
-    TORCH_CHECK(pattern_weight.dim() == 2 && pattern_weight.size(0) == r && pattern_weight.size(1) == modes &&
-                    pattern_bias.dim() == 1 && pattern_bias.size(0) == r,
-                "the pattern gate must be FC(G -> R)");
-    TORCH_CHECK(row_of_edge.dim() == 1 && row_of_edge.size(0) == e && row_of_edge.scalar_type() == torch::kLong,
-                "row_of_edge must be [E] indices");
-    auto row = row_of_edge.contiguous();
-    const int64_t* pr = row.data_ptr<int64_t>();
-    TORCH_CHECK(std::all_of(pr, pr + e, [&](int64_t i) { return i >= 0 && i < rows; }), "row_of_edge out of range");
+    CheckPatternGate(pattern_weight, pattern_bias, r, modes);
+    auto row = CheckedRows(row_of_edge, e, rows);
     auto x = features.contiguous(), wt = weight.t().contiguous(), b = bias.contiguous(), c = chosen.contiguous();
     auto pwt = pattern_weight.t().contiguous(), pb = pattern_bias.contiguous();
     ctx->save_for_backward({x, wt, b, c, pwt, pb, row});
@@ -488,16 +498,10 @@ struct EdgeHeadFn : torch::autograd::Function<EdgeHeadFn> {
     const int64_t e = features.size(0), k = weight.size(0), modes = pattern_weight.size(1), r = k / modes;
     TORCH_CHECK(r * modes == k && score_weight.dim() == 1 && score_weight.size(0) == r && score_bias.numel() == 1,
                 "the score must be FC(R -> 1) with G * R = K");
-    TORCH_CHECK(pattern_weight.dim() == 2 && pattern_weight.size(0) == r && pattern_bias.dim() == 1 &&
-                    pattern_bias.size(0) == r,
-                "the pattern gate must be FC(G -> R)");
+    CheckPatternGate(pattern_weight, pattern_bias, r, modes);
     TORCH_CHECK(noise.dim() == 2 && noise.size(0) == e && noise.size(1) == modes, "noise must be [E, G]");
-    TORCH_CHECK(row_of_edge.dim() == 1 && row_of_edge.size(0) == e && row_of_edge.scalar_type() == torch::kLong,
-                "row_of_edge must be [E] indices");
     HeadTensors h{features.contiguous(), weight.t().contiguous(), bias.contiguous(), score_weight.contiguous(),
-                  pattern_weight.t().contiguous(), pattern_bias.contiguous(), row_of_edge.contiguous()};
-    const int64_t* pr = h.row.data_ptr<int64_t>();
-    TORCH_CHECK(std::all_of(pr, pr + e, [&](int64_t i) { return i >= 0 && i < rows; }), "row_of_edge out of range");
+                  pattern_weight.t().contiguous(), pattern_bias.contiguous(), CheckedRows(row_of_edge, e, rows)};
     auto opt = h.x.options();
     auto log_p = torch::empty({e, modes}, opt), p = torch::empty({e, modes}, opt), soft = torch::empty({e, modes}, opt);
     auto chosen = torch::empty({e, modes}, opt), slice = torch::empty({e, r}, opt), eta = torch::zeros({rows, r}, opt);

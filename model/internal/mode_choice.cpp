@@ -2,10 +2,6 @@
 
 #include "model/internal/mode_choice_rows.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
 namespace modescope::internal {
 
 namespace {

@@ -6,7 +6,6 @@
 #include "model/internal/batch.h"
 #include "model/internal/edges.h"
 #include "model/internal/mdn.h"
-#include "model/internal/mode_choice.h"
 #include "model/model_options.h"
 
 namespace modescope::internal {

@@ -151,7 +151,7 @@ bool FastSampleForm(const torch::Tensor& zz) { return zz.scalar_type() == torch:
 // The step's Grams, and their log det C_k into logdets [G + 1] (0 for an empty Gram).
 SampleStep SampleGrams(const torch::Tensor& z_t, const torch::Tensor& pi_t, const std::vector<double>& a,
                        double* logdets) {
-  SampleStep step{MatMul(z_t, z_t.t()).contiguous(), std::vector<SampleGram>(a.size())};
+  SampleStep step{MatMul(z_t, z_t.t()), std::vector<SampleGram>(a.size())};
   const torch::Tensor& zz = step.zz;
   for (size_t k = 0; k < a.size(); ++k) {
     auto& s = step.grams[k];
@@ -222,9 +222,6 @@ std::vector<SampleStep> Unflatten(const std::vector<torch::Tensor>& flat, int64_
   }
   return out;
 }
-
-// w [M, G + 1] of one step's rows: the whole set's weights, then the modes'.
-torch::Tensor GramWeights(const torch::Tensor& pi) { return torch::cat({pi.sum(1, /*keepdim=*/true), pi}, 1); }
 
 // a_t,k of one step as doubles.
 std::vector<double> StepScales(const torch::Tensor& a, int64_t t) {
@@ -332,7 +329,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       trace_s[t].copy_(torch::diagonal(s, 0, -2, -1).sum(-1).narrow(0, 1, g));
     }
     // The other steps, from the forward's factors: the same forms by Woodbury;
-    // tr S_m = d - a_m tr(S_m Gram_m) = d - a_m sum_i w_im q_im.
+    // tr S_m = d - a_m tr(S_m Gram_m) = d - a_m sum_i pi_im q_im.
     const auto sample_steps = Unflatten(ctx->saved_data["sample_steps"].toTensorVector(), g + 1);
     for (int64_t t = 0, i = 0; t < steps; ++t) {
       const int64_t b = begin[t], n = rows_per_step[t];
@@ -340,8 +337,8 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       auto q_t = q.narrow(0, b, n);
       SampleFormsAndRowGradients(z.narrow(0, b, n), sample_steps[i++], StepScales(a, t), coef.narrow(0, b, n), q_t,
                                  d_z.narrow(0, b, n));
-      auto w = GramWeights(pi.narrow(0, b, n));
-      trace_s[t].copy_(static_cast<double>(d) - a[t].narrow(0, 1, g) * (w * q_t).sum(0).narrow(0, 1, g));
+      auto weighted = (pi.narrow(0, b, n) * q_t.narrow(1, 1, g)).sum(0);  // sum_i pi_im q_im [G]
+      trace_s[t].copy_(static_cast<double>(d) - a[t].narrow(0, 1, g) * weighted);
     }
     auto d_count = (logdets.narrow(1, 1, g) - (counts >= 1.0).to(z.dtype()) * (static_cast<double>(d) - trace_s)) /
                    (2.0 * m_t.unsqueeze(1));

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "model/internal/edge_head.h"
+#include "model/internal/mode_choice.h"
 #include "model/internal/mode_network.h"
 
 using namespace modescope::internal;

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "model/internal/mdn.h"
+#include "model/internal/mode_choice.h"
 #include "model/internal/predictor_impl.h"
 #include "model/predictor.h"
 #include "model/trainer.h"
