@@ -10,6 +10,12 @@ modescope_add_library(modescope_analysis
   relation.cpp
   mode_table.cpp
   mode_stats.cpp
+  mode_agreement.cpp
+  mode_order.cpp
+  track_bootstrap.cpp
+  interaction_types.cpp
+  shared_edges.cpp
+  mode_gallery.cpp
 )
 add_subdirectory(voronoi)
 target_link_libraries(modescope_analysis PUBLIC modescope_model modescope_voronoi Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

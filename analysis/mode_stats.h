@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/mode_table.h"
+#include "analysis/track_bootstrap.h"
 
 namespace modescope {
 
@@ -21,11 +22,28 @@ struct ModeShift {
   std::array<std::array<long, 4>, 4> position{};
 };
 
+struct StatsOptions {
+  BootstrapOptions bootstrap;  // intervals: resamples of whole agent-neighbour tracks
+  int permutations = 1000;     // of the association test
+  void Check() const;
+};
+
+// The rule of the labels, as printed with them.
+extern const char* const kLabelRule;
+
 struct ModeStats {
   int modes = 0;
   long edges = 0;
+  long tracks = 0;                             // agent-neighbour pairs (per scene): the bootstrap's unit
   std::vector<std::array<long, 5>> scenario;   // [mode][A, B, C, D, none] counts
-  std::vector<std::string> labels;             // per mode: aggressive, mild, none
+  std::vector<std::string> labels;             // per mode: aggressive, mild or unlabelled (kLabelRule)
+  TrackBootstrap scenario_ci;                  // share[mode][scenario], shift means [from][to]
+  Association scenario_association;
+  // The same for the TrajNet++ interaction types (edges with a full window only).
+  std::vector<std::vector<long>> interaction;  // [mode][InteractionType] counts
+  TrackBootstrap interaction_ci;
+  Association interaction_association;
+  StatsOptions options;
   std::vector<std::vector<long>> transitions;  // [from][to] counts of consecutive steps
   std::vector<std::vector<ModeShift>> shifts;  // [from][to], from != to
   std::vector<std::pair<int, std::vector<long>>> timeline;  // (frame, count per mode), per scene in order
@@ -34,7 +52,7 @@ struct ModeStats {
 
 class ModeStatsBuilder {
  public:
-  explicit ModeStatsBuilder(int modes);
+  explicit ModeStatsBuilder(int modes, const StatsOptions& options = {});
   // Rows must come scene by scene, steps in order (as ForEachModeRow gives them).
   void Add(const ModeRow& row);
   ModeStats Finish();
@@ -50,15 +68,17 @@ class ModeStatsBuilder {
   int step_ = -1;
   std::map<std::pair<int, int>, Last> last_;  // (agent, neighbour) -> previous step
   std::map<std::pair<int, int>, Last> current_;
+  std::map<std::pair<int, int>, size_t> track_of_;  // (agent, neighbour) -> index in tracks_, this scene
+  std::vector<EdgeTrack> tracks_, interaction_tracks_;
 };
 
-// Names the modes from the scenario table: the mode with the largest lift in A
-// (P(mode | A) / P(mode)) is "aggressive", of the rest the largest lift in B is
-// "mild", the others "none". Every mode gets a label.
-std::vector<std::string> LabelModes(const std::vector<std::array<long, 5>>& scenario);
+// Names the modes from the intervals of P(mode | scenario) (kLabelRule): a mode
+// whose share of A is above its share of every other scenario, the intervals
+// apart, is "aggressive"; the same for B is "mild"; any other is "unlabelled".
+std::vector<std::string> LabelModes(const std::vector<std::vector<Interval>>& share);
 
-// Writes scenario_modes.csv, transitions.csv, shifts.csv, timeline.csv and the
-// readable stats.md (all atomically) into `dir`.
+// Writes scenario_modes.csv, interaction_modes.csv, transitions.csv, shifts.csv,
+// timeline.csv, association.json and the readable stats.md (all atomically) into `dir`.
 void WriteModeStats(const ModeStats& s, const std::string& dir);
 
 }  // namespace modescope

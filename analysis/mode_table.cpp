@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "analysis/frame_modes.h"
+#include "analysis/interaction_types.h"
 #include "model/user_error.h"
 
 namespace modescope {
@@ -12,6 +13,7 @@ void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborho
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row) {
   ModeRow r;
   r.scene = scene.name;
+  InteractionClassifier interaction(scene);
   for (int step = 0; step < scene.num_steps; ++step) {
     if (scene.present[step].size() < 2) continue;
     const FrameModes fm = ModesAtStep(model, scene, step, rule);
@@ -24,6 +26,7 @@ void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborho
       r.mode = e.mode;
       r.rel = Relate(fm.pos_m[e.agent], fm.offset_m[e.agent], fm.pos_m[e.neighbor], fm.offset_m[e.neighbor],
                      scene.options.step_s, relation);
+      r.interaction = interaction.TypeAt(step, r.agent, r.neighbor);
       row(r);
     }
   }
@@ -32,7 +35,7 @@ void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborho
 std::string ModeCsvHeader(int modes) {
   std::string h = "scene,step,frame,agent,neighbor";
   for (int g = 1; g <= modes; ++g) h += ",p" + std::to_string(g);
-  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario\n";
+  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction\n";
 }
 
 std::string ToCsv(const ModeRow& r) {
@@ -45,7 +48,8 @@ std::string ToCsv(const ModeRow& r) {
   std::snprintf(buf, sizeof buf, ",%d,%.4f,%.4f,", r.mode + 1, r.rel.distance_m, r.rel.rel_speed_mps);
   s += buf;
   s += std::string(Name(r.rel.direction)) + "," + Name(r.rel.position) + "," +
-       (r.rel.approaching ? "approaching" : "receding") + "," + Name(r.rel.scenario) + "\n";
+       (r.rel.approaching ? "approaching" : "receding") + "," + Name(r.rel.scenario) + "," +
+       (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") + "\n";
   return s;
 }
 
@@ -57,7 +61,8 @@ std::string ToJsonLine(const ModeRow& r) {
   o << "],\"mode\":" << r.mode + 1 << ",\"distance_m\":" << r.rel.distance_m << ",\"rel_speed_mps\":" << r.rel.rel_speed_mps
     << ",\"direction\":\"" << Name(r.rel.direction) << "\",\"position\":\"" << Name(r.rel.position)
     << "\",\"approach\":\"" << (r.rel.approaching ? "approaching" : "receding") << "\",\"scenario\":\""
-    << Name(r.rel.scenario) << "\"}\n";
+    << Name(r.rel.scenario) << "\",\"interaction\":\""
+    << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") << "\"}\n";
   return o.str();
 }
 
@@ -65,8 +70,8 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
   std::vector<std::string> f;
   std::stringstream ss(line);
   for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
-  const size_t expected = 5 + modes + 7;
-  CheckUser(f.size() == expected, where + ": expected " + std::to_string(expected) + " columns, found " +
+  const size_t expected = 5 + modes + 8;
+  CheckUser(f.size() == expected || f.size() == expected - 1, where + ": expected " + std::to_string(expected) + " columns, found " +
                                       std::to_string(f.size()));
   ModeRow r;
   try {
@@ -95,6 +100,10 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
   r.rel.position = static_cast<Position>(pick(f[9 + modes], {"front", "back", "side", "unknown"}, "position"));
   r.rel.approaching = pick(f[10 + modes], {"receding", "approaching"}, "approach") == 1;
   r.rel.scenario = static_cast<Scenario>(pick(f[11 + modes], {"A", "B", "C", "D", "none"}, "scenario"));
+  if (f.size() == expected && f[12 + modes] != "-") {
+    r.interaction = pick(f[12 + modes],
+                         {"static", "linear", "leader-follower", "collision-avoidance", "group", "other"}, "interaction");
+  }
   return r;
 }
 

@@ -21,13 +21,14 @@ struct ModeRow {
   std::vector<float> probs;
   int mode = 0;      // 0-based; written 1-based
   Relation rel;
+  int interaction = -1;  // InteractionType of the edge's TrajNet++ window; -1: no full window at this step
 };
 
 // Calls `row` for every edge of every step of `scene`, steps in order.
 void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborhood* rule,
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row);
 
-std::string ModeCsvHeader(int modes);
+std::string ModeCsvHeader(int modes);  // the last column, interaction, is absent in tables before it existed
 std::string ToCsv(const ModeRow& r);
 std::string ToJsonLine(const ModeRow& r);
 

@@ -1,5 +1,6 @@
 #include "model/model_options.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "model/user_error.h"
@@ -40,6 +41,13 @@ void ModelOptions::Check() const {
   CheckUser(tau > 0, "--tau: expected a positive temperature");
   CheckUser(eps2 > 0, "--eps2: expected a positive distortion");
   CheckUser(sample_sigma_scale > 0, "--sample-sigma-scale: expected a positive factor");
+  if (!mode_order.empty()) {
+    std::vector<int> sorted = mode_order;
+    std::sort(sorted.begin(), sorted.end());
+    bool permutation = static_cast<int>(sorted.size()) == modes;
+    for (int k = 0; permutation && k < modes; ++k) permutation = sorted[k] == k;
+    CheckUser(permutation, "mode order: expected a permutation of the " + std::to_string(modes) + " modes");
+  }
   CheckUser(beta >= 0 && lambda >= 0, "--beta/--lambda: expected non-negative weights");
   window.Check();
 }
@@ -54,6 +62,7 @@ std::string ModelOptions::ToJson() const {
                       {"neighborhood", neighborhood.ToString()},
                       {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
                       {"min_agents", window.min_agents}};
+  if (!mode_order.empty()) j["mode_order"] = mode_order;
   return j.dump();
 }
 
@@ -73,6 +82,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.beta = j.at("beta");
     o.log_sigma_min = j.at("log_sigma_min");
     o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
+    o.mode_order = j.value("mode_order", std::vector<int>{});  // absent before mode orders existed
     o.neighborhood = NeighborhoodRule::Parse(j.at("neighborhood").get<std::string>(), source);
     o.window.obs_steps = j.at("obs_steps");
     o.window.pred_steps = j.at("pred_steps");

@@ -2,6 +2,7 @@
 // Every hyperparameter of the interaction-mode model (SPEC.md, "The model"),
 // with the defaults there. The same struct is stored in each checkpoint.
 #include <string>
+#include <vector>
 
 #include "model/window.h"
 
@@ -33,6 +34,10 @@ struct ModelOptions {
   // Inference only: each drawn offset's sigma is multiplied by this (1: the mixture as
   // learned). Best-of-K rewards a spread matched to the error; choose it on val.
   double sample_sigma_scale = 1.0;
+  // Inference only: the order in which modes are reported. Reported mode k is the
+  // network's mode mode_order[k]; empty means the network's own order. A pure
+  // relabelling (docs/MODEL.md, "Mode order"): futures and losses do not change.
+  std::vector<int> mode_order;
   NeighborhoodRule neighborhood;
   WindowOptions window;
 
@@ -41,6 +46,8 @@ struct ModelOptions {
   bool UsesEdges() const { return variant != "lstm"; }
   bool SoftModes() const { return variant == "v5"; }
   bool MseLoss() const { return variant == "v5"; }
+  // The network's mode reported as mode k (0-based).
+  int NetworkMode(int k) const { return mode_order.empty() ? k : mode_order[k]; }
   void Check() const;
   std::string ToJson() const;
   static ModelOptions FromJson(const std::string& json, const std::string& source);

@@ -44,6 +44,13 @@ void Predictor::SetSampleSigmaScale(double scale) {
   impl_->net->set_sample_sigma_scale(scale);
 }
 
+void Predictor::SetModeOrder(const std::vector<int>& order) {
+  ModelOptions checked = impl_->options;
+  checked.mode_order = order;
+  checked.Check();
+  impl_->options = checked;  // only reports read it: the network keeps its own order
+}
+
 void Predictor::Save(const std::string& path) const {
   torch::serialize::OutputArchive archive;
   archive.write(kMagicKey, c10::IValue(static_cast<int64_t>(kFormatVersion)));
@@ -149,7 +156,8 @@ std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelO
     EdgeMode m;
     m.agent = static_cast<int>(agent[k]);
     m.neighbor = static_cast<int>(neighbor[k]);
-    m.probs.assign(p + k * o.modes, p + (k + 1) * o.modes);
+    m.probs.resize(o.modes);
+    for (int g = 0; g < o.modes; ++g) m.probs[g] = p[k * o.modes + o.NetworkMode(g)];
     m.mode = static_cast<int>(std::max_element(m.probs.begin(), m.probs.end()) - m.probs.begin());
     result.push_back(std::move(m));
   }

@@ -65,13 +65,17 @@ class Predictor {
   void SetInfo(const CheckpointInfo& info);
   // Inference only (ModelOptions::sample_sigma_scale); throws UserError unless positive.
   void SetSampleSigmaScale(double scale);
+  // Inference only (ModelOptions::mode_order): reported mode k becomes the
+  // network's mode order[k]; throws UserError unless a permutation of the modes.
+  void SetModeOrder(const std::vector<int>& order);
 
   // Writes the checkpoint atomically (one file: weights, options, info, format version).
   void Save(const std::string& path) const;
 
   // Mode distribution of every edge of the neighbourhood rule among the given
   // agents at one step: positions and offsets (displacement since the
-  // previous step) in metres. Deterministic.
+  // previous step) in metres. Deterministic. Modes are reported in the
+  // checkpoint's mode order (ModelOptions::mode_order).
   // `rule` overrides the model's own neighbourhood rule when given.
   std::vector<EdgeMode> EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
                                   const std::vector<Eigen::Vector2d>& offset_m,

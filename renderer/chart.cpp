@@ -43,6 +43,8 @@ BarChartLayout DrawBarChart(Canvas& c, const BarChart& ch) {
       }
       if (ch.stacked) max = std::max(max, stack);
     }
+    for (const auto& row : ch.intervals)
+      for (const auto& iv : row) max = std::max(max, iv.second);
   }
   if (max <= 0) max = 1;
   const double step = NiceStep(max, 5);
@@ -73,6 +75,15 @@ BarChartLayout DrawBarChart(Canvas& c, const BarChart& ch) {
       L.bar_center_x[i][k] = left + bar * 0.5f;
       if (v > 0) c.FillRect({left, top}, {left + bar * 0.92f, bottom}, ch.colors[k]);
       base += v;
+      if (!ch.stacked && i < ch.intervals.size() && k < ch.intervals[i].size()) {
+        // The whisker in dark ink over the bar's middle, caps a third of the bar wide.
+        const float x = left + bar * 0.46f, cap = bar * 0.17f;
+        const float lo = L.YOf(ch.intervals[i][k].first), hi = L.YOf(ch.intervals[i][k].second);
+        const float width = std::max(1.0f, unit * 0.08f);
+        c.DrawPolyline({{x, lo}, {x, hi}}, width, ink);
+        c.DrawPolyline({{x - cap, lo}, {x + cap, lo}}, width, ink);
+        c.DrawPolyline({{x - cap, hi}, {x + cap, hi}}, width, ink);
+      }
     }
     const float label_w = c.TextWidth(ch.groups[i], text);
     c.DrawText(ch.groups[i], {L.plot_left + slot * (i + 0.5f) - label_w / 2, L.plot_bottom + unit * 1.3f}, text, ink);

@@ -1,6 +1,7 @@
 #pragma once
 // Grouped or stacked bar charts drawn with the canvas primitives: axes, ticks,
 // group labels, a legend and a title.
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct BarChart {
   std::vector<Color> colors;                // per series
   bool stacked = false;                     // stack the series of a group instead of side by side
   double y_max = 0;                         // 0: from the data
+  // Optional interval per bar, [group][series] = (low, high), drawn as a whisker
+  // with caps (side-by-side charts only); empty: none.
+  std::vector<std::vector<std::pair<double, double>>> intervals;
 };
 
 // Where the chart put things, so tests (and callers) can find them.

@@ -13,6 +13,9 @@ modescope_add_library(modescope_viewer
   command_modes.cpp
   stats_charts.cpp
   command_report.cpp
+  command_agree.cpp
+  command_order_modes.cpp
+  command_gallery.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

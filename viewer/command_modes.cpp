@@ -102,8 +102,14 @@ int RunStats(int argc, char** argv) {
                                            "transitions and what changes with them (Fig. 7), per-frame shares.");
   std::string modes_csv, data, model, out, neighborhood;
   RelationOptions rel;
+  StatsOptions so;
   opts.add_options()
       ("modes", "a table written by `modescope modes` (CSV)", cxxopts::value(modes_csv))
+      ("resamples", "bootstrap resamples of whole agent-neighbour tracks (intervals)",
+       cxxopts::value(so.bootstrap.resamples)->default_value("1000"))
+      ("level", "confidence level of the intervals", cxxopts::value(so.bootstrap.level)->default_value("0.95"))
+      ("permutations", "permutations of the association test (0: no test)", cxxopts::value(so.permutations)->default_value("1000"))
+      ("seed", "seed of the bootstrap and permutation draws", cxxopts::value(so.bootstrap.seed)->default_value("1"))
       ("data", "or: trajectory file or folder (with --model)", cxxopts::value(data))
       ("model", "checkpoint", cxxopts::value(model))
       ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)", cxxopts::value(neighborhood))
@@ -119,6 +125,7 @@ int RunStats(int argc, char** argv) {
   CheckUser(!out.empty(), "stats: --out DIR is required");
   CheckUser(modes_csv.empty() != data.empty(), "stats: give --modes FILE, or --data with --model");
   rel.Check();
+  so.Check();
   ModeStats stats;
   if (!modes_csv.empty()) {
     std::ifstream in(modes_csv);
@@ -128,7 +135,8 @@ int RunStats(int argc, char** argv) {
               modes_csv + ":1: expected the header of a `modescope modes` CSV");
     int modes = 0;
     while (line.find(",p" + std::to_string(modes + 1) + ",") != std::string::npos) ++modes;
-    ModeStatsBuilder b(modes);
+    CheckUser(modes >= 1, modes_csv + ":1: no probability columns p1, p2, ...");
+    ModeStatsBuilder b(modes, so);
     // Rows carry their step: transitions join an edge's rows at consecutive steps.
     int lineno = 1;
     while (std::getline(in, line)) {
@@ -142,7 +150,7 @@ int RunStats(int argc, char** argv) {
     std::unique_ptr<ModeStatsBuilder> b;
     int modes = 0;
     StreamModes(data, model, neighborhood, rel, &modes, [&](const ModeRow& r) {
-      if (!b) b = std::make_unique<ModeStatsBuilder>(modes);
+      if (!b) b = std::make_unique<ModeStatsBuilder>(modes, so);
       b->Add(r);
     });
     CheckUser(b != nullptr, data + ": no edges");

@@ -30,6 +30,9 @@ int RunModes(int argc, char** argv);
 int RunStats(int argc, char** argv);
 int RunNeighborhoods(int argc, char** argv);
 int RunReport(int argc, char** argv);
+int RunAgree(int argc, char** argv);
+int RunOrderModes(int argc, char** argv);
+int RunGallery(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

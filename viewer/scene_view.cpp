@@ -249,6 +249,10 @@ Image SceneViewer::Render(int frame, bool strict) {
     const Eigen::Vector2d v = fm.offset_m[i];
     if (v.norm() > 0.02) c.DrawArrow(p, camera_.ToPixel(V(fm.pos_m[i] + v * 2.5)), dot * 0.4f, dot * 1.2f, col.WithAlpha(0.8f));
   }
+  if (o_.highlight >= 0) {
+    const int h = fm.IndexOf(o_.highlight);
+    if (h >= 0) c.StrokeDisc(camera_.ToPixel(V(fm.pos_m[h])), dot * 2.4f, std::max(1.5f, unit * 0.12f), kText);
+  }
   DrawLegend(modes, fan);
   return c.Finish();
 }

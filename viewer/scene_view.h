@@ -22,6 +22,7 @@ struct ViewOptions {
   int trail_steps = 8;         // past steps drawn behind each pedestrian
   double follow_m = 0;         // > 0: the camera follows `agent`, this many metres across the smaller side
   bool cells = false;          // Voronoi cells of the pedestrians under the overlay
+  int highlight = -1;          // pedestrian id ringed in dark ink (e.g. the neighbour of a gallery edge); -1: none
   std::string neighborhood;    // edges drawn: radius:R, all, voronoi, voronoi+radius:R; empty: the model's rule
   std::vector<std::string> mode_names = {"mode 1", "mode 2", "mode 3"};
   // Parses "1280x720" into width and height; throws UserError naming --size.

@@ -1,5 +1,6 @@
 #include "viewer/stats_charts.h"
 
+#include "analysis/interaction_types.h"
 #include "renderer/chart.h"
 #include "renderer/image_sink.h"
 #include "viewer/scene_view.h"
@@ -25,7 +26,6 @@ void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
   Canvas canvas(1280, 720);
   const char* scen[] = {"A", "B", "C", "D", "none"};
   BarChart fig5;
-  fig5.title = "Mode distribution within each scenario (% of the scenario's edges)";
   fig5.y_label = "%";
   fig5.series = ModeNames(s);
   fig5.colors = ModeColors(s.modes);
@@ -34,12 +34,43 @@ void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
     for (int m = 0; m < s.modes; ++m) total += s.scenario[m][k];
     fig5.groups.push_back(std::string(scen[k]) + " (" + std::to_string(total) + ")");
     std::vector<double> row;
-    for (int m = 0; m < s.modes; ++m) row.push_back(total ? 100.0 * s.scenario[m][k] / total : 0.0);
+    std::vector<std::pair<double, double>> whiskers;
+    for (int m = 0; m < s.modes; ++m) {
+      row.push_back(total ? 100.0 * s.scenario[m][k] / total : 0.0);
+      const Interval& iv = s.scenario_ci.share[m][k];
+      whiskers.push_back(iv.valid ? std::make_pair(100 * iv.lo, 100 * iv.hi) : std::make_pair(row.back(), row.back()));
+    }
     fig5.values.push_back(row);
+    fig5.intervals.push_back(whiskers);
   }
+  fig5.title = "Mode distribution within each scenario (% of the scenario's edges, 95 % track-bootstrap intervals)";
   canvas.Clear({1, 1, 1, 1});
   DrawBarChart(canvas, fig5);
   WriteImage(dir + "/scenario_modes.png", canvas.Finish());
+
+  // The same against the TrajNet++ interaction types.
+  BarChart types;
+  types.title = "Mode distribution within each TrajNet++ interaction type (%, 95 % intervals)";
+  types.y_label = "%";
+  types.series = ModeNames(s);
+  types.colors = ModeColors(s.modes);
+  for (int t = 0; t < kInteractionTypes; ++t) {
+    long total = 0;
+    for (int m = 0; m < s.modes; ++m) total += s.interaction[m][t];
+    types.groups.push_back(std::string(Name(static_cast<InteractionType>(t))) + " (" + std::to_string(total) + ")");
+    std::vector<double> row;
+    std::vector<std::pair<double, double>> whiskers;
+    for (int m = 0; m < s.modes; ++m) {
+      row.push_back(total ? 100.0 * s.interaction[m][t] / total : 0.0);
+      const Interval& iv = s.interaction_ci.share[m][t];
+      whiskers.push_back(iv.valid ? std::make_pair(100 * iv.lo, 100 * iv.hi) : std::make_pair(row.back(), row.back()));
+    }
+    types.values.push_back(row);
+    types.intervals.push_back(whiskers);
+  }
+  canvas.Clear({1, 1, 1, 1});
+  DrawBarChart(canvas, types);
+  WriteImage(dir + "/interaction_modes.png", canvas.Finish());
 
   // Fig. 7: per transition type, the share of edges whose neighbour was in front / behind before and after.
   BarChart fig7;

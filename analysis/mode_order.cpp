@@ -1,0 +1,51 @@
+#include "analysis/mode_order.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace modescope {
+
+std::vector<int> CanonicalModeOrder(const std::vector<std::array<long, 5>>& scenario) {
+  const int g = static_cast<int>(scenario.size());
+  std::vector<double> per_mode(g, 0);
+  std::array<double, 5> per_scenario{};
+  double total = 0;
+  for (int m = 0; m < g; ++m) {
+    for (int s = 0; s < 5; ++s) {
+      per_mode[m] += scenario[m][s];
+      per_scenario[s] += scenario[m][s];
+      total += scenario[m][s];
+    }
+  }
+  auto lift = [&](int m, int s) {
+    if (per_scenario[s] == 0 || per_mode[m] == 0) return 0.0;
+    return (scenario[m][s] / per_scenario[s]) / (per_mode[m] / total);
+  };
+  std::vector<int> rest(g);
+  std::iota(rest.begin(), rest.end(), 0);
+  // Takes the mode of `rest` with the largest lift in scenario s (the lowest number on ties).
+  auto take_most_concentrated = [&](int s) {
+    auto best = rest.begin();
+    for (auto it = rest.begin(); it != rest.end(); ++it) {
+      if (lift(*it, s) > lift(*best, s)) best = it;
+    }
+    const int m = *best;
+    rest.erase(best);
+    return m;
+  };
+  std::vector<int> tail;  // filled from the last mode backwards
+  if (g >= 1) tail.push_back(take_most_concentrated(0));
+  if (g >= 2) tail.push_back(take_most_concentrated(1));
+  std::stable_sort(rest.begin(), rest.end(), [&](int a, int b) { return per_mode[a] > per_mode[b]; });
+  std::vector<int> order = rest;
+  order.insert(order.end(), tail.rbegin(), tail.rend());
+  return order;
+}
+
+std::vector<int> ComposeModeOrder(const std::vector<int>& stored, const std::vector<int>& new_to_old) {
+  std::vector<int> order(new_to_old.size());
+  for (size_t k = 0; k < new_to_old.size(); ++k) order[k] = stored.empty() ? new_to_old[k] : stored[new_to_old[k]];
+  return order;
+}
+
+}  // namespace modescope

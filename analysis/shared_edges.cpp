@@ -1,0 +1,40 @@
+#include "analysis/shared_edges.h"
+
+#include "analysis/frame_modes.h"
+#include "model/user_error.h"
+
+namespace modescope {
+
+SharedEdgeModes ModesOnSharedEdges(const std::vector<const Predictor*>& models, const std::vector<std::string>& names,
+                                   const std::vector<Scene>& scenes, const Neighborhood* rule,
+                                   const std::function<void(const std::string&, long)>& on_scene) {
+  for (size_t i = 0; i < models.size(); ++i) {
+    CheckUser(models[i]->Options().UsesModes(),
+              names[i] + ": variant " + models[i]->Options().variant + " has no interaction modes");
+  }
+  SharedEdgeModes out;
+  out.modes.resize(models.size());
+  for (const Scene& scene : scenes) {
+    long here = 0;
+    for (int step = 0; step < scene.num_steps; ++step) {
+      if (scene.present[step].size() < 2) continue;
+      const FrameModes fm = ModesAtStep(*models[0], scene, step, rule);
+      if (fm.edges.empty()) continue;
+      std::vector<std::pair<int, int>> pairs;
+      for (const EdgeMode& e : fm.edges) {
+        pairs.push_back({e.agent, e.neighbor});
+        out.modes[0].push_back(e.mode);
+      }
+      for (size_t i = 1; i < models.size(); ++i) {
+        const auto other = models[i]->EdgeModesOnPairs(fm.pos_m, fm.offset_m, pairs);
+        for (const EdgeMode& e : other) out.modes[i].push_back(e.mode);
+      }
+      here += static_cast<long>(pairs.size());
+    }
+    out.edges += here;
+    if (on_scene) on_scene(scene.name, here);
+  }
+  return out;
+}
+
+}  // namespace modescope

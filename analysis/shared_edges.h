@@ -1,0 +1,26 @@
+#pragma once
+// Several models' modes on the same edges: the first model's neighbourhood rule
+// (or the one given) picks the edges at every step, and every model labels
+// those same edges, so that their labellings can be compared edge by edge.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/neighborhood.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+
+namespace modescope {
+
+struct SharedEdgeModes {
+  long edges = 0;
+  std::vector<std::vector<int>> modes;  // [model][edge], 0-based, in each model's reported order
+};
+
+// Throws UserError when a model has no modes (variants v4 and lstm). `rule`
+// null: the first model's own rule. `on_scene` sees each scene's name and edge count (progress).
+SharedEdgeModes ModesOnSharedEdges(const std::vector<const Predictor*>& models, const std::vector<std::string>& names,
+                                   const std::vector<Scene>& scenes, const Neighborhood* rule,
+                                   const std::function<void(const std::string&, long)>& on_scene = {});
+
+}  // namespace modescope

@@ -1,0 +1,25 @@
+#pragma once
+// The mode gallery (paper Fig. 6 chosen by the data): one contact sheet per mode.
+#include <string>
+#include <vector>
+
+#include "analysis/mode_gallery.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+
+namespace modescope {
+
+struct GallerySheetOptions {
+  int tile_width = 480, tile_height = 320;
+  int cols = 4;
+  double span_m = 10;  // metres across the tile's smaller side, centred on the agent
+};
+
+// What is written under a tile: scenario, distance, relative speed, probability.
+std::string GalleryCaption(const GalleryEdge& e);
+
+// Writes DIR/modeN.png for every mode with edges and DIR/gallery.json; returns the sheets' paths.
+std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
+                                      const GalleryOptions& go, const GallerySheetOptions& so);
+
+}  // namespace modescope
