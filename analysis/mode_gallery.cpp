@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <tuple>
+#include <random>
 
 #include "model/user_error.h"
 
@@ -16,11 +16,10 @@ void GalleryOptions::Check() const {
 std::vector<std::vector<GalleryEdge>> SelectGallery(std::vector<GalleryEdge> candidates, int modes,
                                                     const GalleryOptions& o) {
   o.Check();
-  std::stable_sort(candidates.begin(), candidates.end(), [](const GalleryEdge& a, const GalleryEdge& b) {
-    if (a.confidence != b.confidence) return a.confidence > b.confidence;
-    return std::tie(a.row.scene, a.row.step, a.row.agent, a.row.neighbor) <
-           std::tie(b.row.scene, b.row.step, b.row.agent, b.row.neighbor);
-  });
+  std::mt19937_64 rng(o.seed);
+  std::shuffle(candidates.begin(), candidates.end(), rng);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const GalleryEdge& a, const GalleryEdge& b) { return a.confidence > b.confidence; });
   std::vector<std::vector<GalleryEdge>> kept(modes);
   for (const GalleryEdge& c : candidates) {
     const int m = c.row.mode;

@@ -21,7 +21,7 @@ namespace modescope {
 
 std::string GalleryCaption(const GalleryEdge& e) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "scenario %s  %.2f m  rel. %.2f m/s  p = %.2f", Name(e.row.rel.scenario),
+  std::snprintf(buf, sizeof buf, "scenario %s  %.2f m  rel. %.2f m/s  p = %.3f", Name(e.row.rel.scenario),
                 e.row.rel.distance_m, e.row.rel.rel_speed_mps, e.confidence);
   return buf;
 }
@@ -109,6 +109,7 @@ int RunGallery(int argc, char** argv) {
       ("out", "output folder (modeN.png, gallery.json)", cxxopts::value(out))
       ("per-mode", "edges per mode", cxxopts::value(go.per_mode)->default_value("12"))
       ("min-gap", "steps between two edges of one scene", cxxopts::value(go.min_gap_steps)->default_value("25"))
+      ("seed", "order among equally confident edges", cxxopts::value(go.seed)->default_value("1"))
       ("cols", "tiles per row", cxxopts::value(so.cols)->default_value("4"))
       ("size", "WIDTHxHEIGHT of a tile", cxxopts::value(size)->default_value("480x320"))
       ("span", "metres across the tile's smaller side", cxxopts::value(so.span_m)->default_value("10"))

@@ -75,7 +75,9 @@ TEST_CASE("Mode stats: forced modes give the expected transition matrix and labe
   CHECK(s.transitions == expected);
   CHECK(s.shifts[0][1].n == 1);
   CHECK(s.shifts[0][1].d_distance_m == Approx(-0.5));
-  CHECK(s.labels == std::vector<std::string>{"none", "mild", "aggressive"});
+  // Mode 3 is all of A and mode 2 all of B in every resample: intervals apart; mode 1 stands out nowhere.
+  CHECK(s.labels == std::vector<std::string>{"unlabelled", "mild", "aggressive"});
+  CHECK(s.tracks == 2);
   CHECK(s.timeline.size() == 6);
   CHECK(s.timeline[0].second == std::vector<long>{2, 0, 0});
 }
