@@ -1,99 +1,13 @@
-// `gallery`: per mode, a contact sheet of the edges the model is most sure of,
-// each drawn agent-centred as in the mode view, with what the edge is written under it.
-#include <cstdio>
+// `gallery`: per mode, a contact sheet of the edges the model is most sure of.
 #include <cxxopts.hpp>
-#include <filesystem>
 #include <iostream>
-#include <map>
-#include <memory>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "analysis/mode_gallery.h"
-#include "model/atomic_file.h"
 #include "model/user_error.h"
-#include "renderer/image_sink.h"
 #include "viewer/commands.h"
 #include "viewer/gallery.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {
-
-std::string GalleryCaption(const GalleryEdge& e) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "scenario %s  %.2f m  rel. %.2f m/s  p = %.3f", Name(e.row.rel.scenario),
-                e.row.rel.distance_m, e.row.rel.rel_speed_mps, e.confidence);
-  return buf;
-}
-
-std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
-                                      const GalleryOptions& go, const GallerySheetOptions& so) {
-  CheckUser(model.Options().UsesModes(), "gallery: variant " + model.Options().variant + " has no modes");
-  const int g = model.Options().modes;
-  std::vector<GalleryEdge> candidates;
-  for (const Scene& scene : scenes) {
-    ForEachModeRow(model, scene, nullptr, RelationOptions{}, [&](const ModeRow& r) {
-      candidates.push_back({r, r.probs[r.mode]});
-    });
-  }
-  CheckUser(!candidates.empty(), "gallery: no edges in the data");
-  const auto chosen = SelectGallery(std::move(candidates), g, go);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  CheckUser(std::filesystem::is_directory(dir), dir + ": cannot create output folder");
-  std::map<std::string, const Scene*> by_name;
-  for (const Scene& s : scenes) by_name[s.name] = &s;
-
-  const int tw = so.tile_width, th = so.tile_height, caption_h = std::max(24, th / 9);
-  std::unique_ptr<Canvas> caption;
-  try {
-    caption = std::make_unique<Canvas>(tw, caption_h);
-  } catch (const std::runtime_error& e) {
-    throw UserError(e.what());
-  }
-  std::vector<std::string> written;
-  nlohmann::json index = nlohmann::json::array();
-  for (int m = 0; m < g; ++m) {
-    const int n = static_cast<int>(chosen[m].size());
-    const std::string path = dir + "/mode" + std::to_string(m + 1) + ".png";
-    if (n == 0) {
-      std::fprintf(stderr, "gallery: mode %d has no edges; no sheet\n", m + 1);
-      continue;
-    }
-    const int cols = std::min(so.cols, n), rows = (n + cols - 1) / cols;
-    Image sheet(tw * cols, (th + caption_h) * rows);
-    std::fill(sheet.rgba.begin(), sheet.rgba.end(), 255);
-    for (int i = 0; i < n; ++i) {
-      const GalleryEdge& e = chosen[m][i];
-      ViewOptions vo;
-      vo.view = "modes";
-      vo.width = tw;
-      vo.height = th;
-      vo.agent = e.row.agent;
-      vo.highlight = e.row.neighbor;
-      vo.follow_m = so.span_m;
-      const Scene& scene = *by_name.at(e.row.scene);
-      SceneViewer viewer(scene, model, vo);
-      const Image tile = viewer.Render(e.row.frame);
-      caption->Clear({1, 1, 1, 1});
-      const float size = caption_h * 0.5f;
-      caption->DrawText(GalleryCaption(e), {caption_h * 0.3f, caption_h * 0.68f}, size, Color::Rgb(30, 30, 30));
-      const Image text = caption->Finish();
-      const int x0 = (i % cols) * tw, y0 = (i / cols) * (th + caption_h);
-      for (int y = 0; y < th; ++y) std::copy_n(tile.Pixel(0, y), tw * 4, sheet.Pixel(x0, y0 + y));
-      for (int y = 0; y < caption_h; ++y) std::copy_n(text.Pixel(0, y), tw * 4, sheet.Pixel(x0, y0 + th + y));
-      index.push_back({{"mode", m + 1}, {"rank", i + 1}, {"scene", e.row.scene}, {"frame", e.row.frame},
-                       {"agent", e.row.agent}, {"neighbor", e.row.neighbor}, {"probability", e.confidence},
-                       {"scenario", Name(e.row.rel.scenario)}, {"distance_m", e.row.rel.distance_m},
-                       {"rel_speed_mps", e.row.rel.rel_speed_mps}});
-    }
-    WriteImage(path, sheet);
-    written.push_back(path);
-    std::fprintf(stderr, "gallery: mode %d: %d edges -> %s\n", m + 1, n, path.c_str());
-  }
-  WriteFileAtomically(dir + "/gallery.json", index.dump(2) + "\n");
-  return written;
-}
 
 int RunGallery(int argc, char** argv) {
   cxxopts::Options opts("modescope gallery",

@@ -22,6 +22,7 @@
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/commands.h"
+#include "viewer/gallery.h"
 #include "viewer/scene_view.h"
 #include "viewer/stats_charts.h"
 
@@ -157,10 +158,33 @@ int RunReport(int argc, char** argv) {
   WriteModeStats(stats, out);
   WriteStatsCharts(stats, out);
   html << "<h2>What the modes mean and when they shift</h2>\n"
+       << "<p>Whiskers and ranges: 95 % intervals from a bootstrap over whole agent-neighbour tracks; labels only "
+          "where those intervals support them (rule under the first table).</p>\n"
        << "<img src=\"scenario_modes.png\" alt=\"mode distribution per scenario\">\n"
+       << "<img src=\"interaction_modes.png\" alt=\"mode distribution per TrajNet++ interaction type\">\n"
        << (std::filesystem::exists(out + "/shifts.png") ? "<img src=\"shifts.png\" alt=\"mode shifts\">\n" : "")
        << "<img src=\"timeline.png\" alt=\"mode shares over time\">\n"
        << MarkdownTablesToHtml(ReadText(out + "/stats.md"));
+
+  // 3b. The mode gallery: per mode, the edges the model is most sure of.
+  std::cerr << "report: gallery\n";
+  {
+    GalleryOptions go;
+    go.per_mode = 6;
+    GallerySheetOptions so;
+    so.tile_width = 360;
+    so.tile_height = 240;
+    so.cols = 3;
+    const auto sheets = WriteGallery(model, scenes, out + "/gallery", go, so);
+    html << "<h2>Mode gallery</h2>\n<p>For each mode, the " << go.per_mode
+         << " edges the model is most sure of (at least " << go.min_gap_steps
+         << " steps apart within a scene), agent-centred: the agent red, the edge's neighbour ringed "
+            "(<a href=\"gallery/gallery.json\">gallery.json</a> lists them).</p>\n";
+    for (const std::string& sheet : sheets) {
+      const std::string name = std::filesystem::path(sheet).filename().string();
+      html << "<p>" << Escape(name.substr(0, name.find('.'))) << "</p><img src=\"gallery/" << name << "\">\n";
+    }
+  }
 
   // 4. Views of the busiest frames that have a window (fans need 12 future steps).
   std::cerr << "report: views\n";

@@ -1,0 +1,133 @@
+// End-to-end runs of agree, order-modes, stats (intervals, association) and gallery on the shipped zara1 model.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "renderer/image_sink.h"
+#include "tests/cli/run_modescope.h"
+#include "tests/test_util.h"
+
+using namespace modescope;
+
+namespace {
+
+std::string ZaraModel() { return std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt"; }
+std::string ZaraTest() { return test::EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("CLI: order-modes relabels only, agree sees the relabelling", "[cli]") {
+  test::TempDir dir;
+  const std::string ordered = dir.Path("ordered.pt"), twice = dir.Path("twice.pt");
+  Run r = Modescope("order-modes --model " + ZaraModel() + " --json --out " + ordered, dir);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const std::vector<int> order = j["stored_network_order"];
+  REQUIRE(order.size() == 3);
+  // The rule applied to its own output changes nothing.
+  r = Modescope("order-modes --model " + ordered + " --json --out " + twice, dir);
+  REQUIRE(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out)["new_mode_is_old_mode"] == nlohmann::json({1, 2, 3}));
+  CHECK(nlohmann::json::parse(r.out)["stored_network_order"] == nlohmann::json(order));
+
+  // Same futures, so the same ADE/FDE in every convention.
+  const Run e1 = Modescope("eval --model " + ZaraModel() + " --set zara1 --k 3 --json", dir);
+  const Run e2 = Modescope("eval --model " + ordered + " --set zara1 --k 3 --json", dir);
+  REQUIRE(e1.code == 0);
+  REQUIRE(e2.code == 0);
+  auto a = nlohmann::json::parse(e1.out), b = nlohmann::json::parse(e2.out);
+  for (auto* x : {&a, &b}) (*x).erase("model");
+  CHECK(a == b);
+
+  // agree: the reordered copy is the same partition; its modes map back through the order.
+  r = Modescope("agree --model " + ZaraModel() + " --model " + ordered + " --data " + ZaraTest() + " --json", dir);
+  REQUIRE(r.code == 0);
+  const auto g = nlohmann::json::parse(r.out);
+  REQUIRE(g["pairs"].size() == 1);
+  CHECK(g["edges"] == 15300);
+  CHECK(g["pairs"][0]["ari"].get<double>() == Approx(1.0));
+  CHECK(g["pairs"][0]["agreement_after_relabelling"].get<double>() == Approx(1.0));
+  // The copy's mode k is the original's reported mode new_mode_is_old_mode[k].
+  for (int k = 0; k < 3; ++k) CHECK(g["pairs"][0]["b_mode_to_a_mode"][k] == j["new_mode_is_old_mode"][k]);
+
+  // Bad input: one model, a missing data file.
+  r = Modescope("agree --model " + ZaraModel() + " --data " + ZaraTest(), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("two or more --model") != std::string::npos);
+  CHECK(Lines(r.err) == 1);
+  r = Modescope("agree --model " + ZaraModel() + " --model " + ordered + " --data " + dir.Path("none.txt"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("none.txt") != std::string::npos);
+  r = Modescope("order-modes --model " + ZaraModel(), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--out") != std::string::npos);
+}
+
+TEST_CASE("CLI: stats gives intervals, the association and the TrajNet++ types", "[cli]") {
+  test::TempDir dir;
+  const std::string out = dir.Path("stats");
+  Run r = Modescope("stats --data " + ZaraTest() + " --model " + ZaraModel() + " --resamples 200 --permutations 50 --out " + out, dir);
+  REQUIRE(r.code == 0);
+  const auto assoc = nlohmann::json::parse(Slurp(out + "/association.json"));
+  CHECK(assoc["scenario"]["edges"] == 15300);
+  CHECK(assoc["scenario"]["permutations"] == 50);
+  CHECK(assoc["scenario"]["p_value"].get<double>() > 0);
+  CHECK(assoc["bootstrap"]["resamples"] == 200);
+  // Every share lies inside its interval.
+  std::ifstream csv(out + "/scenario_modes.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "mode,label,scenario,count,percent_of_scenario,ci_low_percent,ci_high_percent");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    REQUIRE(f.size() == 7);
+    CHECK(std::stod(f[5]) <= std::stod(f[4]) + 1e-9);
+    CHECK(std::stod(f[4]) <= std::stod(f[6]) + 1e-9);
+    ++rows;
+  }
+  CHECK(rows == 15);
+  CHECK(std::filesystem::exists(out + "/interaction_modes.csv"));
+  CHECK(std::filesystem::exists(out + "/interaction_modes.png"));
+  CHECK(Slurp(out + "/stats.md").find("Labels: a mode is") != std::string::npos);
+  // The same seed gives the same tables.
+  r = Modescope("stats --data " + ZaraTest() + " --model " + ZaraModel() + " --resamples 200 --permutations 50 --out " +
+                    dir.Path("again"),
+                dir);
+  REQUIRE(r.code == 0);
+  CHECK(Slurp(dir.Path("again/scenario_modes.csv")) == Slurp(out + "/scenario_modes.csv"));
+  r = Modescope("stats --data " + ZaraTest() + " --model " + ZaraModel() + " --resamples 0 --out " + dir.Path("bad"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--resamples") != std::string::npos);
+}
+
+TEST_CASE("CLI: gallery writes one sheet per mode of the most confident edges", "[cli]") {
+  test::TempDir dir;
+  const std::string out = dir.Path("gallery");
+  Run r = Modescope("gallery --model " + ZaraModel() + " --data " + ZaraTest() + " --per-mode 3 --cols 3 --size 240x160 --out " + out, dir);
+  REQUIRE(r.code == 0);
+  const auto index = nlohmann::json::parse(Slurp(out + "/gallery.json"));
+  REQUIRE(index.size() == 9);
+  for (int m = 1; m <= 3; ++m) {
+    const Image sheet = ReadImage(out + "/mode" + std::to_string(m) + ".png");
+    CHECK(sheet.width == 3 * 240);
+    CHECK(sheet.height == 160 + 24);  // one row of tiles and its caption strip
+  }
+  for (size_t i = 1; i < index.size(); ++i) {
+    if (index[i]["mode"] == index[i - 1]["mode"]) CHECK(index[i]["probability"] <= index[i - 1]["probability"]);
+  }
+  r = Modescope("gallery --model " + ZaraModel() + " --data " + ZaraTest() + " --per-mode 0 --out " + out, dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--per-mode") != std::string::npos);
+}
