@@ -34,6 +34,7 @@ $ms sample --model "$model" --data "$zara1" --frame 800 --k 20 --out "$out/sampl
 echo "main: per-edge modes and their statistics on zara1/test"
 $ms modes --data assets/data/eth_ucy/zara1/test --model "$model" --out "$out/modes-zara1.csv"
 $ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
+$ms gallery --model "$model" --data assets/data/eth_ucy/zara1/test --out "$out/gallery"
 
 echo "main: the HTML report"
 $ms report --model "$model" --set zara1 --out "$out/report"

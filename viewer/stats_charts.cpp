@@ -43,14 +43,14 @@ void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
     fig5.values.push_back(row);
     fig5.intervals.push_back(whiskers);
   }
-  fig5.title = "Mode distribution within each scenario (% of the scenario's edges, 95 % track-bootstrap intervals)";
+  fig5.title = "Mode share within each scenario, % (95 % intervals)";
   canvas.Clear({1, 1, 1, 1});
   DrawBarChart(canvas, fig5);
   WriteImage(dir + "/scenario_modes.png", canvas.Finish());
 
   // The same against the TrajNet++ interaction types.
   BarChart types;
-  types.title = "Mode distribution within each TrajNet++ interaction type (%, 95 % intervals)";
+  types.title = "Mode share within each TrajNet++ type, % (95 % intervals)";
   types.y_label = "%";
   types.series = ModeNames(s);
   types.colors = ModeColors(s.modes);

@@ -162,3 +162,25 @@ TEST_CASE("Charts: grouped and stacked bars have their colour and height where t
     }
   }
 }
+
+TEST_CASE("Charts: an interval is a dark whisker from its low to its high value over the bar", "[renderer]") {
+  Canvas canvas(800, 480);
+  BarChart ch;
+  ch.groups = {"A", "B"};
+  ch.series = {"mode 1", "mode 2"};
+  ch.values = {{60, 40}, {20, 50}};
+  ch.colors = {Color{0, 0.6f, 0, 1}, Color{0.8f, 0, 0.8f, 1}};
+  ch.intervals = {{{50, 70}, {35, 45}}, {{10, 30}, {40, 90}}};
+  canvas.Clear(kWhite);
+  const BarChartLayout L = DrawBarChart(canvas, ch);
+  const Image img = canvas.Finish();
+  CHECK(L.y_max >= 90);  // the highest whisker fits
+  // Group B, mode 2: above the bar's top (50) and below the whisker's end (90) the whisker is dark;
+  // beyond 90 it is background again. Beside the whisker inside that range is background.
+  const int x = static_cast<int>(L.bar_center_x[1][1] - 0.04f * (L.bar_center_x[1][1] - L.bar_center_x[1][0]));
+  CHECK(At(img, x, static_cast<int>(L.YOf(70)))[0] < 80);
+  CHECK(At(img, x, static_cast<int>(L.YOf(95)))[0] > 200);
+  CHECK(At(img, x + 12, static_cast<int>(L.YOf(70)))[0] > 200);
+  // Inside the bar below its low end (40) the bar's colour shows, not the whisker.
+  CHECK(std::abs(At(img, x + 6, static_cast<int>(L.YOf(20)))[0] - 0.8f * 255) < 3);
+}

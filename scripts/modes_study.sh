@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The modes study of docs/MODES.md: seed stability, the social term's weight,
+# and their accuracy. Trains what is missing under runs/study/ (long: about
+# 17 minutes a run on one core of the CI machine; run two at a time, and rerun
+# this script after an interruption, training resumes), then measures every
+# finished run. Every number of docs/MODES.md comes from the files this writes
+# into docs/results/study/.
+#   scripts/modes_study.sh            measure the finished runs
+#   scripts/modes_study.sh --train    also train the missing ones (one after another)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh
+export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
+ms=build/viewer/modescope
+data=assets/data/eth_ucy
+out=docs/results/study
+mkdir -p "$out" runs/study
+
+# NAME SET SEED BETA: the shipped recipe (rotation, 40 epochs, calibrated on val) with that seed and beta.
+runs=(
+  "zara1-b0.1-s2 zara1 2 0.1" "zara1-b0.1-s3 zara1 3 0.1"
+  "zara1-b1-s1 zara1 1 1" "zara1-b1-s2 zara1 2 1"
+  "zara1-b10-s1 zara1 1 10" "zara1-b10-s2 zara1 2 10"
+  "eth-b0.1-s2 eth 2 0.1" "eth-b0.1-s3 eth 3 0.1"
+  "univ-b0.1-s2 univ 2 0.1" "univ-b0.1-s3 univ 3 0.1"
+  "zara2-b0.1-s2 zara2 2 0.1" "zara2-b0.1-s3 zara2 3 0.1"
+  "hotel-b0.1-s2 hotel 2 0.1" "hotel-b0.1-s3 hotel 3 0.1"
+)
+
+if [ "${1:-}" = --train ]; then
+  for r in "${runs[@]}"; do
+    read -r name set seed beta <<< "$r"
+    dir=runs/study/$name
+    [ -f "$dir/calibrated.pt" ] && continue
+    resume=""; [ -f "$dir/last.pt" ] && resume=--resume
+    $ms train --set "$set" --epochs 40 --seed "$seed" --beta "$beta" --rotate --out "$dir" $resume
+    $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
+  done
+fi
+
+# Every finished run, numbered by the stated mode order, measured on val (where settings are chosen) and test.
+measure() {  # measure NAME SET CHECKPOINT
+  local name=$1 set=$2 ckpt=$3
+  $ms eval --model "$ckpt" --set "$set" --k 20 --out "$out/$name.test.json" > /dev/null
+  $ms eval --model "$ckpt" --set "$set" --split val --k 20 --out "$out/$name.val.json" > /dev/null
+  for split in val test; do
+    $ms stats --data "$data/$set/$split" --model "$ckpt" --out "runs/study/stats-$name-$split" 2> /dev/null
+    cp "runs/study/stats-$name-$split/association.json" "$out/$name.$split-association.json"
+    cp "runs/study/stats-$name-$split/scenario_modes.csv" "$out/$name.$split-scenario_modes.csv"
+  done
+}
+for set in eth hotel univ zara1 zara2; do
+  measure "$set-shipped" "$set" "assets/models/$set-v1.pt"
+done
+for r in "${runs[@]}"; do
+  read -r name set seed beta <<< "$r"
+  dir=runs/study/$name
+  [ -f "$dir/calibrated.pt" ] || continue
+  $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" 2> /dev/null > "$out/$name.order.json"
+  cp "$dir/train.log" "$out/$name.train.log"
+  measure "$name" "$set" "$dir/ordered.pt"
+done
+
+# Seed agreement of each setting: the seeds of one (set, beta), the shipped model counting as seed 1 of beta 0.1.
+for set in eth hotel univ zara1 zara2; do
+  for beta in 0.1 1 10; do
+    models=()
+    [ "$beta" = 0.1 ] && models+=(--model "assets/models/$set-v1.pt")
+    for seed in 1 2 3; do
+      f=runs/study/$set-b$beta-s$seed/ordered.pt
+      [ -f "$f" ] && models+=(--model "$f")
+    done
+    [ ${#models[@]} -ge 4 ] || continue  # two or more models
+    for split in val test; do
+      $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$out/agree-$set-b$beta-$split.json" > /dev/null 2>&1
+    done
+  done
+done
+echo "modes study: -> $out/"
