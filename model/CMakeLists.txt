@@ -3,6 +3,7 @@
 # headers under internal/ include it and are for model/ and its tests only.
 modescope_add_library(modescope_model
   atomic_file.cpp
+  digest.cpp
   scene.cpp
   window.cpp
   model_options.cpp
@@ -25,7 +26,7 @@ modescope_add_library(modescope_model
   internal/mode_choice.cpp
   internal/mode_network.cpp
 )
-target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json)
+target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
 # The fused edge head's and the rate reduction's loops are written to vectorise; -fopenmp-simd lets the
 # compiler honour their `omp simd` reductions (no OpenMP runtime is linked).

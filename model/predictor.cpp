@@ -4,7 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <map>
+#include <sstream>
+
 #include "model/atomic_file.h"
+#include "model/digest.h"
 #include "model/internal/predictor_impl.h"
 #include "model/user_error.h"
 
@@ -13,6 +17,7 @@ namespace modescope {
 namespace {
 constexpr int kFormatVersion = 1;
 constexpr const char* kMagicKey = "modescope_format";
+constexpr const char* kDigestKey = "payload_sha256";
 }  // namespace
 
 Predictor::Predictor(const ModelOptions& options, uint64_t seed) : impl_(std::make_unique<Impl>()) {
@@ -51,6 +56,32 @@ void Predictor::SetModeOrder(const std::vector<int>& order) {
   impl_->options = checked;  // only reports read it: the network keeps its own order
 }
 
+namespace {
+
+// The digest of what a checkpoint means: its options, its info and every
+// parameter and buffer (name, type, shape, bytes), so that a damaged byte of the
+// payload shows wherever the archive keeps it. torch's zip reader checks no CRC.
+std::string PayloadDigest(internal::ModeNetwork& net, const ModelOptions& o, const CheckpointInfo& info) {
+  Sha256 h;
+  h.Update(std::string("modescope checkpoint payload 1\n"));
+  h.Update(o.ToJson() + "\n" + info.train_set + "\n" + info.train_checksum + "\n" + std::to_string(info.epoch) + "\n" +
+           info.command + "\n");
+  h.Update(&info.val_ade, sizeof info.val_ade);
+  std::map<std::string, torch::Tensor> named;
+  for (const auto& p : net->named_parameters(true)) named[p.key()] = p.value();
+  for (const auto& b : net->named_buffers(true)) named["buffer " + b.key()] = b.value();
+  for (const auto& [name, t] : named) {
+    const torch::Tensor c = t.detach().contiguous();
+    std::string head = name + "\n" + std::string(c10::toString(c.scalar_type()));
+    for (int64_t d : c.sizes()) head += "," + std::to_string(d);
+    h.Update(head + "\n");
+    h.Update(c.data_ptr(), c.numel() * c.element_size());
+  }
+  return h.HexDigest();
+}
+
+}  // namespace
+
 void Predictor::Save(const std::string& path) const {
   torch::serialize::OutputArchive archive;
   archive.write(kMagicKey, c10::IValue(static_cast<int64_t>(kFormatVersion)));
@@ -60,60 +91,86 @@ void Predictor::Save(const std::string& path) const {
   archive.write("epoch", c10::IValue(static_cast<int64_t>(impl_->info.epoch)));
   archive.write("val_ade", c10::IValue(impl_->info.val_ade));
   archive.write("command", c10::IValue(impl_->info.command));
+  archive.write(kDigestKey, c10::IValue(PayloadDigest(impl_->net, impl_->options, impl_->info)));
   torch::serialize::OutputArchive weights;
   impl_->net->save(weights);
   archive.write("weights", weights);
-  const std::string tmp = TemporaryPathFor(path);
+  // Serialised to memory, not to the file name: torch names the archive's
+  // folder after the file, which would put the temporary name inside it.
+  std::ostringstream bytes;
   try {
-    archive.save_to(tmp);
+    archive.save_to(bytes);
   } catch (const c10::Error&) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw UserError(path + ": cannot write checkpoint");
+    throw UserError(path + ": cannot serialise the checkpoint");
   }
-  CommitTemporary(tmp, path);
+  WriteFileAtomically(path, bytes.str());
 }
 
 Predictor Predictor::Load(const std::string& path) {
   std::error_code ec;
   CheckUser(std::filesystem::is_regular_file(path, ec), path + ": no such checkpoint file");
+  std::string bytes;
   {
     std::ifstream in(path, std::ios::binary);
-    char magic[2] = {0, 0};
-    in.read(magic, 2);
-    CheckUser(in && magic[0] == 'P' && magic[1] == 'K', path + ": not a modescope checkpoint (not a zip archive)");
+    CheckUser(static_cast<bool>(in), path + ": cannot open for reading");
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    CheckUser(!in.bad(), path + ": read error");
   }
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path);
-  } catch (const c10::Error&) {
-    throw UserError(path + ": not a readable modescope checkpoint (truncated or corrupt)");
-  }
-  c10::IValue v;
-  CheckUser(archive.try_read(kMagicKey, v) && v.isInt(), path + ": not a modescope checkpoint (no format version)");
-  CheckUser(v.toInt() == kFormatVersion, path + ": checkpoint format version " + std::to_string(v.toInt()) +
-                                             ", this modescope reads version " + std::to_string(kFormatVersion));
-  auto read_string = [&](const char* key) {
-    c10::IValue s;
-    CheckUser(archive.try_read(key, s) && s.isString(), path + ": checkpoint lacks \"" + std::string(key) + "\"");
-    return s.toStringRef();
-  };
+  CheckUser(bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == 'K', path + ": not a modescope checkpoint (not a zip archive)");
+  const std::string damaged = path + ": damaged checkpoint (truncated or corrupt; it cannot be trusted)";
   auto impl = std::make_unique<Impl>();
-  impl->options = ModelOptions::FromJson(read_string("options"), path);
-  impl->info.format_version = kFormatVersion;
-  impl->info.train_set = read_string("train_set");
-  impl->info.train_checksum = read_string("train_checksum");
-  impl->info.command = read_string("command");
-  c10::IValue epoch, val;
-  if (archive.try_read("epoch", epoch) && epoch.isInt()) impl->info.epoch = static_cast<int>(epoch.toInt());
-  if (archive.try_read("val_ade", val) && val.isDouble()) impl->info.val_ade = val.toDouble();
-  impl->net = internal::ModeNetwork(impl->options);
+  std::string stored_digest;
   try {
-    torch::serialize::InputArchive weights;
-    CheckUser(archive.try_read("weights", weights), path + ": checkpoint lacks weights");
-    impl->net->load(weights);
-  } catch (const c10::Error&) {
-    throw UserError(path + ": checkpoint weights do not match its options (corrupt file)");
+    torch::serialize::InputArchive archive;
+    try {
+      archive.load_from(bytes.data(), bytes.size());
+    } catch (const c10::Error&) {
+      throw UserError(path + ": not a readable modescope checkpoint (truncated or corrupt)");
+    }
+    c10::IValue v;
+    CheckUser(archive.try_read(kMagicKey, v) && v.isInt(), path + ": not a modescope checkpoint (no format version)");
+    CheckUser(v.toInt() == kFormatVersion, path + ": checkpoint format version " + std::to_string(v.toInt()) +
+                                               ", this modescope reads version " + std::to_string(kFormatVersion));
+    auto read_string = [&](const char* key) {
+      c10::IValue s;
+      CheckUser(archive.try_read(key, s) && s.isString(), path + ": checkpoint lacks \"" + std::string(key) + "\"");
+      return s.toStringRef();
+    };
+    impl->options = ModelOptions::FromJson(read_string("options"), path);
+    impl->info.format_version = kFormatVersion;
+    impl->info.train_set = read_string("train_set");
+    impl->info.train_checksum = read_string("train_checksum");
+    impl->info.command = read_string("command");
+    c10::IValue epoch, val, digest;
+    if (archive.try_read("epoch", epoch) && epoch.isInt()) impl->info.epoch = static_cast<int>(epoch.toInt());
+    if (archive.try_read("val_ade", val) && val.isDouble()) impl->info.val_ade = val.toDouble();
+    if (archive.try_read(kDigestKey, digest)) {
+      CheckUser(digest.isString(), damaged);
+      stored_digest = digest.toStringRef();
+    }
+    impl->net = internal::ModeNetwork(impl->options);
+    try {
+      torch::serialize::InputArchive weights;
+      CheckUser(archive.try_read("weights", weights), path + ": checkpoint lacks weights");
+      impl->net->load(weights);
+    } catch (const c10::Error&) {
+      throw UserError(path + ": checkpoint weights do not match its options (corrupt file)");
+    }
+  } catch (const UserError&) {
+    throw;
+  } catch (const std::exception&) {
+    // torch's readers throw c10::Error, TorchScript's its own errors, and a damaged
+    // size in the options can ask for more memory than there is: all mean damage.
+    throw UserError(damaged);
+  }
+  if (stored_digest.empty()) {
+    // Saved before checkpoints carried a digest: loaded, but nothing vouches for it.
+    std::fprintf(stderr, "modescope: warning: %s: unverified checkpoint (no payload digest; re-save it with "
+                         "`modescope order-modes` or `calibrate --out` to add one)\n", path.c_str());
+  } else {
+    CheckUser(stored_digest == PayloadDigest(impl->net, impl->options, impl->info),
+              path + ": damaged checkpoint (its SHA-256 payload digest does not match: altered or corrupt)");
+    impl->info.verified = true;
   }
   impl->net->eval();
   return Predictor(std::move(impl));
@@ -265,23 +322,14 @@ std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows
 }
 
 std::string ChecksumFiles(const std::vector<std::string>& files) {
-  // Written by hand: no hashing library is among our dependencies, and this
-  // only has to tell training sets apart, not resist attacks.
-  uint64_t h = 1469598103934665603ull;
+  Sha256 h;
   for (const std::string& f : files) {
     std::ifstream in(f, std::ios::binary);
     CheckUser(static_cast<bool>(in), f + ": cannot open for reading");
     char buf[65536];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-      for (std::streamsize i = 0; i < in.gcount(); ++i) {
-        h ^= static_cast<unsigned char>(buf[i]);
-        h *= 1099511628211ull;
-      }
-    }
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) h.Update(buf, static_cast<size_t>(in.gcount()));
   }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return h.HexDigest();
 }
 
 }  // namespace modescope

@@ -18,10 +18,11 @@ namespace modescope {
 struct CheckpointInfo {
   int format_version = 0;
   std::string train_set;       // e.g. "zara1"
-  std::string train_checksum;  // FNV-1a 64 of the training files, hex
+  std::string train_checksum;  // SHA-256 of the training files, in order, hex (16-digit FNV-1a before)
   int epoch = 0;
   double val_ade = 0;          // the model-selection metric at that epoch
   std::string command;         // the command line that trained it
+  bool verified = false;       // loaded and its payload digest matched (false: saved without one)
 };
 
 // One agent-neighbour edge at one step and its mode distribution.
@@ -54,7 +55,9 @@ class Predictor {
  public:
   // A freshly initialised network (weights drawn from `seed`).
   Predictor(const ModelOptions& options, uint64_t seed);
-  // Loads a checkpoint; throws UserError for a missing, truncated, foreign or wrong-version file.
+  // Loads a checkpoint; throws UserError for a missing, truncated, foreign,
+  // wrong-version or damaged file (its SHA-256 payload digest does not match).
+  // A checkpoint saved before digests existed loads with a warning on stderr.
   static Predictor Load(const std::string& path);
   ~Predictor();
   Predictor(Predictor&&) noexcept;
@@ -69,7 +72,8 @@ class Predictor {
   // network's mode order[k]; throws UserError unless a permutation of the modes.
   void SetModeOrder(const std::vector<int>& order);
 
-  // Writes the checkpoint atomically (one file: weights, options, info, format version).
+  // Writes the checkpoint atomically (one file: weights, options, info, format
+  // version, and the SHA-256 digest of them all).
   void Save(const std::string& path) const;
 
   // Mode distribution of every edge of the neighbourhood rule among the given
@@ -101,7 +105,7 @@ class Predictor {
   std::unique_ptr<Impl> impl_;
 };
 
-// FNV-1a 64-bit hash of the bytes of the files, in order, as 16 hex digits.
+// SHA-256 of the bytes of the files, in order, as 64 hex digits.
 std::string ChecksumFiles(const std::vector<std::string>& files);
 
 }  // namespace modescope
