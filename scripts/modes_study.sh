@@ -18,7 +18,7 @@ mkdir -p "$out" runs/study
 
 # NAME SET SEED BETA: the shipped recipe (rotation, 40 epochs, calibrated on val) with that seed and beta.
 runs=(
-  "zara1-b0.1-s2 zara1 2 0.1" "zara1-b0.1-s3 zara1 3 0.1"
+  "zara1-b0.1-s1 zara1 1 0.1" "zara1-b0.1-s2 zara1 2 0.1" "zara1-b0.1-s3 zara1 3 0.1"
   "zara1-b1-s1 zara1 1 1" "zara1-b1-s2 zara1 2 1"
   "zara1-b10-s1 zara1 1 10" "zara1-b10-s2 zara1 2 10"
   "eth-b0.1-s2 eth 2 0.1" "eth-b0.1-s3 eth 3 0.1"
@@ -41,6 +41,7 @@ fi
 # Every finished run, numbered by the stated mode order, measured on val (where settings are chosen) and test.
 measure() {  # measure NAME SET CHECKPOINT
   local name=$1 set=$2 ckpt=$3
+  [ "$out/$name.test-scenario_modes.csv" -nt "$ckpt" ] && return 0  # measured since the checkpoint was written
   $ms eval --model "$ckpt" --set "$set" --k 20 --out "$out/$name.test.json" > /dev/null
   $ms eval --model "$ckpt" --set "$set" --split val --k 20 --out "$out/$name.val.json" > /dev/null
   for split in val test; do
@@ -56,7 +57,8 @@ for r in "${runs[@]}"; do
   read -r name set seed beta <<< "$r"
   dir=runs/study/$name
   [ -f "$dir/calibrated.pt" ] || continue
-  $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" 2> /dev/null > "$out/$name.order.json"
+  [ "$dir/ordered.pt" -nt "$dir/calibrated.pt" ] ||
+    $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" 2> /dev/null > "$out/$name.order.json"
   cp "$dir/train.log" "$out/$name.train.log"
   measure "$name" "$set" "$dir/ordered.pt"
 done
@@ -65,7 +67,8 @@ done
 for set in eth hotel univ zara1 zara2; do
   for beta in 0.1 1 10; do
     models=()
-    [ "$beta" = 0.1 ] && models+=(--model "assets/models/$set-v1.pt")
+    # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
+    [ "$beta" = 0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "assets/models/$set-v1.pt")
     for seed in 1 2 3; do
       f=runs/study/$set-b$beta-s$seed/ordered.pt
       [ -f "$f" ] && models+=(--model "$f")
