@@ -94,7 +94,10 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
       if (v == n) return k;
       ++k;
     }
-    throw UserError(where + ": unknown " + std::string(what) + " \"" + v + "\"");
+    // A damaged field can be very long or binary: quote at most 40 printable characters of it.
+    std::string shown;
+    for (char c : v.substr(0, 40)) shown += (c >= 32 && c < 127) ? c : '?';
+    throw UserError(where + ": unknown " + std::string(what) + " \"" + shown + (v.size() > 40 ? "...\"" : "\""));
   };
   r.rel.direction = static_cast<Direction>(pick(f[8 + modes], {"same", "opposite", "crossing", "standing"}, "direction"));
   r.rel.position = static_cast<Position>(pick(f[9 + modes], {"front", "back", "side", "unknown"}, "position"));

@@ -79,4 +79,16 @@ for set in eth hotel univ zara1 zara2; do
     done
   done
 done
+# The shipped model against every beta-0.1 seed of its set.
+for set in eth hotel univ zara1 zara2; do
+  models=(--model "assets/models/$set-v1.pt")
+  for seed in 1 2 3; do
+    f=runs/study/$set-b0.1-s$seed/ordered.pt
+    [ -f "$f" ] && models+=(--model "$f")
+  done
+  [ ${#models[@]} -ge 4 ] || continue
+  for split in val test; do
+    $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$out/agree-$set-shipped-$split.json" > /dev/null 2>&1
+  done
+done
 echo "modes study: -> $out/"

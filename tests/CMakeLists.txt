@@ -17,6 +17,13 @@ modescope_add_test(test_analysis
           analysis/interaction_types_test.cpp analysis/mode_order_test.cpp
   LIBS modescope_analysis)
 
+# Seeded mutations of real files through every reader (tests/fuzz/mutate.h); the checkpoint reader's are in
+# tests/model/checkpoint_test.cpp.
+modescope_add_test(test_fuzz
+  TAGS fuzz
+  SOURCES fuzz/readers_fuzz_test.cpp
+  LIBS modescope_analysis)
+
 modescope_add_test(test_renderer
   TAGS renderer
   SOURCES renderer/canvas_test.cpp

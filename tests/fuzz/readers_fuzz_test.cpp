@@ -1,0 +1,96 @@
+// The readers under fuzzing: thousands of seeded mutations of real files. Every
+// parse ends with a result or one UserError line naming the file, within a time
+// bound; no crash, no hang, no other exception.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/mode_table.h"
+#include "model/scene.h"
+#include "model/user_error.h"
+#include "tests/fuzz/mutate.h"
+#include "tests/test_util.h"
+
+using namespace modescope;
+
+namespace {
+
+std::string Head(const std::string& path, int lines) {
+  std::ifstream in(path);
+  std::string s, line;
+  for (int i = 0; i < lines && std::getline(in, line); ++i) s += line + "\n";
+  return s;
+}
+
+struct Tally {
+  int ok = 0, refused = 0;
+  double slowest_s = 0;
+};
+
+// Runs `parse` on `mutations` mutated copies of `text`; a refusal must be one line starting with `name`.
+template <typename Parse>
+Tally Fuzz(const std::string& text, const std::string& name, int mutations, uint64_t seed, Parse parse) {
+  test::Mutator m(seed);
+  Tally t;
+  for (int i = 0; i < mutations; ++i) {
+    std::string kind;
+    const std::string input = m.Mutate(text, &kind);
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      parse(input);
+      ++t.ok;
+    } catch (const UserError& e) {
+      const std::string msg = e.what();
+      INFO("mutation " << i << " (" << kind << "): " << msg.substr(0, 200));
+      CHECK(msg.rfind(name, 0) == 0);
+      CHECK(msg.find('\n') == std::string::npos);
+      CHECK(msg.size() < 400);
+      ++t.refused;
+    }
+    t.slowest_s = std::max(t.slowest_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("Fuzz: the trajectory reader survives 3000 mutations of a real file", "[fuzz]") {
+  const std::string text = Head(test::EthUcyDir() + "/zara1/test/crowds_zara01.txt", 300);
+  REQUIRE(!text.empty());
+  const Tally t = Fuzz(text, "crowds_zara01.txt", 3000, 1, [](const std::string& s) {
+    const Scene scene = ParseScene(s, "crowds_zara01.txt");
+    // What parses is usable: every presence points at a real track entry.
+    for (const auto& step : scene.present)
+      for (const Presence& p : step) REQUIRE(p.index < static_cast<int>(scene.tracks[p.track].steps.size()));
+  });
+  CHECK(t.ok > 0);
+  CHECK(t.refused > 0);
+  CHECK(t.slowest_s < 2.0);
+}
+
+TEST_CASE("Fuzz: the modes-table row reader survives 5000 mutations of real rows", "[fuzz]") {
+  ModeRow r;
+  r.scene = "crowds_zara01.txt";
+  r.step = 80;
+  r.frame = 800;
+  r.agent = 17;
+  r.neighbor = 18;
+  r.probs = {0.1f, 0.2f, 0.7f};
+  r.mode = 2;
+  r.rel.distance_m = 1.25;
+  r.rel.rel_speed_mps = 0.4;
+  r.rel.scenario = Scenario::kB;
+  r.interaction = 2;
+  std::string line = ToCsv(r);
+  line.pop_back();  // the reader takes a line without its newline
+  const Tally t = Fuzz(line, "modes.csv:2", 5000, 2, [](const std::string& s) {
+    const ModeRow back = ParseModeCsv(s, 3, "modes.csv:2");
+    REQUIRE(back.mode >= 0);
+    REQUIRE(back.mode < 3);
+    REQUIRE(back.interaction >= -1);
+    REQUIRE(back.interaction < 6);
+  });
+  CHECK(t.refused > 0);
+  CHECK(t.slowest_s < 1.0);
+}
