@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <csignal>
+#include <cstdlib>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +21,26 @@ std::string TemporaryPathFor(const std::string& path) {
   return tmp.string();
 }
 
+namespace {
+
+// Fault injection for the kill-and-resume tests: MODESCOPE_TEST_KILL_BEFORE_COMMIT=NAME:N
+// kills the process (SIGKILL) just before the Nth rename onto a file named NAME, its
+// temporary written whole. The count lives in this function: one process, one test.
+void MaybeKillForTest(const std::string& path) {
+  const char* spec = std::getenv("MODESCOPE_TEST_KILL_BEFORE_COMMIT");
+  if (!spec) return;
+  const std::string s = spec;
+  const size_t colon = s.rfind(':');
+  const std::string name = s.substr(0, colon);
+  const int nth = colon == std::string::npos ? 1 : std::atoi(s.c_str() + colon + 1);
+  static int seen = 0;
+  if (fs::path(path).filename() == name && ++seen == nth) ::raise(SIGKILL);
+}
+
+}  // namespace
+
 void CommitTemporary(const std::string& tmp, const std::string& path) {
+  MaybeKillForTest(path);
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 #include "model/atomic_file.h"
 #include "model/evaluate.h"
@@ -26,12 +27,46 @@ std::vector<Window> LoadWindows(const std::string& folder, const WindowOptions& 
   return windows;
 }
 
-void AppendLog(const std::string& path, const EpochReport& r) {
-  const bool fresh = !fs::exists(path);
-  std::ofstream log(path, std::ios::app);
-  if (fresh) log << "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best\n";
-  log << r.epoch << "," << r.mdn << "," << r.social << "," << r.grad_norm << "," << r.val_ade << "," << r.val_fde
-      << "," << r.seconds << "," << (r.best ? 1 : 0) << "\n";
+const char* const kLogHeader = "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best\n";
+
+// The log's complete lines of epochs up to `last_epoch` (a killed run may have
+// logged an epoch whose checkpoint never landed, or left a torn line).
+std::string LogUpTo(const std::string& path, int last_epoch) {
+  std::ifstream in(path);
+  std::string kept = kLogHeader, line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // no newline after it: torn
+    size_t used = 0;
+    int epoch = 0;
+    try {
+      epoch = std::stoi(line, &used);
+    } catch (const std::exception&) {
+      break;
+    }
+    if (used == 0 || line[used] != ',' || epoch > last_epoch || std::count(line.begin(), line.end(), ',') != 7) break;
+    kept += line + "\n";
+  }
+  return kept;
+}
+
+std::string LogLine(const EpochReport& r) {
+  std::ostringstream o;
+  o << r.epoch << "," << r.mdn << "," << r.social << "," << r.grad_norm << "," << r.val_ade << "," << r.val_fde << ","
+    << r.seconds << "," << (r.best ? 1 : 0) << "\n";
+  return o.str();
+}
+
+std::string OptimizerPath(const std::string& out_dir, int epoch) {
+  return out_dir + "/optimizer-" + std::to_string(epoch) + ".pt";
+}
+
+// Temporary files a killed run left behind (the checkpoints under their final names are complete).
+void RemoveStaleTemporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
+  }
 }
 
 }  // namespace
@@ -63,7 +98,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   CheckUser(!train.empty(), set_dir + "/train: no training windows");
   fs::create_directories(o.out_dir);
   const std::string last_path = o.out_dir + "/last.pt", best_path = o.out_dir + "/best.pt";
-  const std::string opt_path = o.out_dir + "/optimizer.pt", log_path = o.out_dir + "/train.log";
+  const std::string old_opt_path = o.out_dir + "/optimizer.pt", log_path = o.out_dir + "/train.log";
 
   Predictor model(o.model, o.seed);
   CheckpointInfo info;
@@ -72,19 +107,30 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   info.command = o.command;
   int start_epoch = 1;
   double best_ade = std::numeric_limits<double>::infinity();
+  RemoveStaleTemporaries(o.out_dir);
+  std::string log = kLogHeader;
   if (o.resume && fs::exists(last_path)) {
     model = Predictor::Load(last_path);
     CheckUser(model.Info().train_set == o.set, last_path + ": trained on " + model.Info().train_set + ", not " + o.set);
     start_epoch = model.Info().epoch + 1;
-    if (fs::exists(best_path)) best_ade = Predictor::Load(best_path).Info().val_ade;
+    if (fs::exists(best_path)) {
+      const CheckpointInfo best = Predictor::Load(best_path).Info();
+      // A best.pt newer than last.pt comes from the epoch the kill interrupted: replayed
+      // exactly, that epoch beats the best before it again, so only an older best.pt sets the bar.
+      if (best.epoch < start_epoch) best_ade = best.val_ade;
+    }
     info.command = model.Info().command;
-  } else if (!o.resume) {
-    std::error_code ec;
-    fs::remove(log_path, ec);
+    log = LogUpTo(log_path, start_epoch - 1);
   }
+  // Every epoch's files: best.pt, the optimizer's state, the log, and last.pt last, each
+  // written whole and renamed; last.pt's epoch is the last complete one (docs/RELIABILITY.md).
   auto& net = model.impl().net;
   torch::optim::RMSprop optimizer(net->parameters(), torch::optim::RMSpropOptions(o.lr));
-  if (o.resume && start_epoch > 1 && fs::exists(opt_path)) torch::load(optimizer, opt_path);
+  if (o.resume && start_epoch > 1) {
+    const std::string opt = OptimizerPath(o.out_dir, start_epoch - 1);
+    if (fs::exists(opt)) torch::load(optimizer, opt);
+    else if (fs::exists(old_opt_path)) torch::load(optimizer, old_opt_path);  // runs from before per-epoch states
+  }
 
   EpochReport report;
   std::vector<size_t> order(train.size());
@@ -102,6 +148,9 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     double sum_mdn = 0, sum_social = 0, sum_norm = 0;
     int batches = 0;
     for (size_t i = 0; i < order.size(); i += o.batch) {
+      CheckUser(!o.stop_requested || !o.stop_requested(),
+                "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
+                    std::to_string(epoch - 1) + " (continue with --resume)");
       std::vector<const Window*> chunk;
       for (size_t j = i; j < std::min(order.size(), i + o.batch); ++j) chunk.push_back(&train[order[j]]);
       internal::Batch b = internal::MakeBatch(chunk);
@@ -137,16 +186,21 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     info.epoch = epoch;
     info.val_ade = report.val_ade;
     model.SetInfo(info);
-    model.Save(last_path);
-    torch::save(optimizer, TemporaryPathFor(opt_path));
-    CommitTemporary(TemporaryPathFor(opt_path), opt_path);
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.eta_s = report.seconds * (o.epochs - epoch);
     if (report.best) {
       best_ade = report.val_ade;
       model.Save(best_path);
     }
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    report.eta_s = report.seconds * (o.epochs - epoch);
-    AppendLog(log_path, report);
+    const std::string opt_path = OptimizerPath(o.out_dir, epoch);
+    torch::save(optimizer, TemporaryPathFor(opt_path));
+    CommitTemporary(TemporaryPathFor(opt_path), opt_path);
+    log += LogLine(report);
+    WriteFileAtomically(log_path, log);
+    model.Save(last_path);  // the commit point of the epoch
+    std::error_code ec;
+    fs::remove(OptimizerPath(o.out_dir, epoch - 1), ec);
+    fs::remove(old_opt_path, ec);
     if (on_epoch) on_epoch(report);
   }
   return report;

@@ -31,6 +31,9 @@ struct TrainOptions {
   long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
   bool resume = false;
   std::string command;          // stored in checkpoints
+  // Checked before every batch; when it returns true training stops with a UserError,
+  // leaving the files of the last complete epoch (Ctrl-C in `modescope train`).
+  std::function<bool()> stop_requested;
   ModelOptions model;
   void Check() const;
 };

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <cstring>
@@ -22,18 +24,32 @@ void WriteImage(const std::string& path, const Image& image) {
   cv::Mat rgba(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
   cv::Mat bgra;
   cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
-  const std::string tmp = TemporaryPathBeside(path);
-  bool ok = false;
+  // Encoded in memory and written by us, so that a full disk is reported as such
+  // (libpng would print its own line and OpenCV say only "false").
+  std::vector<uchar> bytes;
+  bool encoded = false;
   try {
-    ok = cv::imwrite(tmp, bgra);
-  } catch (const cv::Exception& e) {
-    ok = false;
+    encoded = cv::imencode(fs::path(path).extension().string(), bgra, bytes);
+  } catch (const cv::Exception&) {
+    encoded = false;
   }
+  if (!encoded) throw std::runtime_error(path + ": cannot write image (unknown image extension)");
+  const std::string tmp = TemporaryPathBeside(path);
   std::error_code ec;
-  if (ok) fs::rename(tmp, path, ec);
-  if (!ok || ec) {
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot write image (cannot create a file in its folder)");
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      throw std::runtime_error(path + ": cannot write image (write failed: disk full?)");
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
     fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write image (unknown extension or unwritable folder)");
+    throw std::runtime_error(path + ": cannot write image (" + ec.message() + ")");
   }
 }
 

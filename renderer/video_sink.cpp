@@ -55,12 +55,22 @@ void VideoSink::Write(const Image& frame) {
 
 void VideoSink::Close() {
   impl_->writer.release();
-  std::error_code ec;
-  fs::rename(impl_->tmp, impl_->path, ec);
   impl_->closed = true;
+  std::error_code ec;
+  // VideoWriter reports no write error: read the file back, so that a full disk's
+  // truncated video never lands under the final name.
+  {
+    cv::VideoCapture check(impl_->tmp, cv::CAP_FFMPEG);
+    const double count = check.isOpened() ? check.get(cv::CAP_PROP_FRAME_COUNT) : -1;
+    if (!check.isOpened() || static_cast<long>(count + 0.5) != frames_) {
+      fs::remove(impl_->tmp, ec);
+      throw std::runtime_error(impl_->path + ": cannot write video (it came out incomplete: disk full?)");
+    }
+  }
+  fs::rename(impl_->tmp, impl_->path, ec);
   if (ec) {
     fs::remove(impl_->tmp, ec);
-    throw std::runtime_error(impl_->path + ": cannot write video");
+    throw std::runtime_error(impl_->path + ": cannot write video (" + ec.message() + ")");
   }
 }
 

@@ -17,6 +17,7 @@ modescope_add_library(modescope_viewer
   command_order_modes.cpp
   command_gallery.cpp
   gallery.cpp
+  interrupt.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

@@ -11,6 +11,7 @@
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/commands.h"
+#include "viewer/interrupt.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {
@@ -123,7 +124,11 @@ int RunVideo(int argc, char** argv) {
       throw UserError(e.what());
     }
   }();
+  CatchInterrupts();
   for (size_t i = 0; i < frames.size(); ++i) {
+    // The sink's destructor removes the unfinished file.
+    CheckUser(!Interrupted(), "video: interrupted at frame " + std::to_string(i + 1) + " of " +
+                                  std::to_string(frames.size()) + "; nothing written");
     sink.Write(viewer.Render(frames[i], /*strict=*/false));
     ProgressBar("video", static_cast<int>(i + 1), static_cast<int>(frames.size()));
   }

@@ -6,6 +6,7 @@
 #include "model/trainer.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/interrupt.h"
 #include "viewer/model_flags.h"
 
 namespace modescope {
@@ -51,6 +52,8 @@ int RunTrain(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
   o.command = command;
   SetComputeThreads(1);
+  CatchInterrupts();
+  o.stop_requested = Interrupted;
   Train(o, [](const EpochReport& r) {
     std::fprintf(stderr, "epoch %4d  mdn %8.4f  social %8.4f  |grad| %7.2f  val ADE %.3f FDE %.3f  %5.1fs  ETA %s%s\n",
                  r.epoch, r.mdn, r.social, r.grad_norm, r.val_ade, r.val_fde, r.seconds,

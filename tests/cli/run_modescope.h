@@ -17,10 +17,10 @@ struct Run {
   std::string out, err;
 };
 
-// Runs `modescope ARGS` with stdout and stderr captured in `dir`.
-inline Run Modescope(const std::string& args, const test::TempDir& dir) {
+// Runs a shell command line with stdout and stderr captured in `dir`.
+inline Run Shell(const std::string& command, const test::TempDir& dir) {
   const std::string out = dir.Path("stdout.txt"), err = dir.Path("stderr.txt");
-  const std::string cmd = std::string(MODESCOPE_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const std::string cmd = "( " + command + " ) >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   Run r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -33,6 +33,11 @@ inline Run Modescope(const std::string& args, const test::TempDir& dir) {
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+// Runs `modescope ARGS` with stdout and stderr captured in `dir`.
+inline Run Modescope(const std::string& args, const test::TempDir& dir) {
+  return Shell(std::string(MODESCOPE_BINARY) + " " + args, dir);
 }
 
 inline size_t Lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
