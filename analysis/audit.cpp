@@ -189,7 +189,16 @@ AuditReport Audit(const std::vector<std::string>& paths, const AuditOptions& opt
   std::map<std::string, std::pair<AuditSummary, AuditSamples>> splits;
   AuditSamples all;
   for (const std::string& f : files) {
-    FileAudit fa = AuditScene(LoadScene(f, options.scene), options);
+    Scene scene;
+    try {
+      scene = LoadScene(f, options.scene);
+    } catch (const UserError& e) {
+      if (!options.keep_going) throw;
+      report.skipped.push_back({f, e.what()});
+      continue;
+    }
+    FileAudit fa = AuditScene(scene, options);
+    fa.summary.frame_step = scene.options.frame_step;
     const std::string split = std::filesystem::path(f).parent_path().string();
     auto& [ss, sx] = splits[split];
     ss.name = split;

@@ -17,7 +17,14 @@ struct AuditOptions {
   int max_warnings = 20;         // warnings listed per file (all are counted)
   SceneOptions scene;
   WindowOptions window;
+  bool keep_going = false;       // a file that cannot be read is listed as skipped, not fatal
   void Check() const;
+};
+
+// A file the audit could not read (keep_going): the reader's one line, naming file and line.
+struct SkippedFile {
+  std::string file;
+  std::string reason;
 };
 
 // min / mean / median / p95 / max of a sample.
@@ -50,6 +57,7 @@ struct AuditSamples {
 // The audit of one file, one split or the total.
 struct AuditSummary {
   std::string name;   // file path, split folder or "total"
+  int frame_step = 0; // files only: frame ids per step, as given or found
   int files = 0;
   long rows = 0;
   long steps = 0;         // steps on the grid with somebody in view
@@ -69,6 +77,7 @@ struct AuditReport {
   AuditOptions options;
   std::vector<AuditSummary> files, splits;
   AuditSummary total;
+  std::vector<SkippedFile> skipped;  // keep_going only
 };
 
 // Audits every trajectory file under each path (files, split folders or trees).

@@ -1,5 +1,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "analysis/audit.h"
@@ -100,7 +102,8 @@ std::string FormatAuditMarkdown(const AuditReport& r) {
   std::ostringstream out;
   const AuditOptions& o = r.options;
   out << "# modescope audit\n\n"
-      << "Step " << o.scene.frame_step << " frame ids = " << o.scene.step_s << " s. Windows " << o.window.obs_steps
+      << "Step " << (o.scene.frame_step > 0 ? std::to_string(o.scene.frame_step) : std::string("found per file (the common step of its frame ids)"))
+      << " frame ids = " << o.scene.step_s << " s. Windows " << o.window.obs_steps
       << " + " << o.window.pred_steps << " steps; A = agent-windows, B = those in windows with >= "
       << o.window.min_agents << " agents. Teleport > " << o.teleport_mps << " m/s, near-collision < " << o.collision_m
       << " m, never moves = stays within " << o.still_m << " m.\n\n";
@@ -120,6 +123,22 @@ std::string FormatAuditMarkdown(const AuditReport& r) {
   CountsTable(out, files);
   out << "\n";
   MotionTable(out, files);
+  out << "\n## Frame steps\n\n";
+  std::map<int, std::vector<std::string>> by_step;
+  for (const auto& f : r.files) by_step[f.frame_step].push_back(std::filesystem::path(f.name).filename().string());
+  for (const auto& [step, names] : by_step) {
+    out << "- " << step << " frame ids per step: " << names.size() << " file(s)";
+    if (names.size() <= 8) {
+      out << " (";
+      for (size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
+      out << ")";
+    }
+    out << "\n";
+  }
+  if (!r.skipped.empty()) {
+    out << "\n## Files that could not be read (skipped)\n\n";
+    for (const SkippedFile& f : r.skipped) out << "- " << f.reason << "\n";
+  }
   out << "\n## Frame-grid gaps\n\n";
   bool any_gap = false;
   for (const auto& f : r.files) {
@@ -155,7 +174,12 @@ std::string FormatAuditJson(const AuditReport& r) {
   j["splits"] = nlohmann::json::array();
   for (const auto& s : r.splits) j["splits"].push_back(SummaryJson(s));
   j["files"] = nlohmann::json::array();
-  for (const auto& s : r.files) j["files"].push_back(SummaryJson(s));
+  for (const auto& s : r.files) {
+    j["files"].push_back(SummaryJson(s));
+    j["files"].back()["frame_step"] = s.frame_step;
+  }
+  j["skipped"] = nlohmann::json::array();
+  for (const SkippedFile& f : r.skipped) j["skipped"].push_back({{"file", f.file}, {"reason", f.reason}});
   return j.dump(2) + "\n";
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <numeric>
 #include <sstream>
 #include <unordered_map>
 
@@ -131,7 +133,8 @@ std::vector<Row> ParseRows(const std::string& text, const std::string& path, con
 }  // namespace
 
 void SceneOptions::Check() const {
-  CheckUser(frame_step > 0, "--frame-step: expected a positive integer, got " + std::to_string(frame_step));
+  CheckUser(frame_step >= 0, "--frame-step: expected a positive integer (or 0: found from the data), got " +
+                                 std::to_string(frame_step));
   CheckUser(step_s > 0 && std::isfinite(step_s), "--step-s: expected a positive number of seconds");
   CheckUser(max_abs_coord_m > 0, "--max-coord: expected a positive number of metres");
 }
@@ -149,10 +152,16 @@ Scene ParseScene(const std::string& text, const std::string& path, const SceneOp
   long first_frame = rows[0].frame;
   for (const Row& r : rows) first_frame = std::min(first_frame, r.frame);
   scene.first_frame = static_cast<int>(first_frame);
+  if (options.frame_step == 0) {
+    long step = 0;
+    for (const Row& r : rows) step = std::gcd(step, r.frame - first_frame);
+    scene.options.frame_step = step > 0 && step <= std::numeric_limits<int>::max() ? static_cast<int>(step) : 10;  // one frame only: ETH/UCY's
+  }
+  const SceneOptions& grid = scene.options;
   for (const Row& r : rows) {
-    if ((r.frame - first_frame) % options.frame_step != 0) {
+    if ((r.frame - first_frame) % grid.frame_step != 0) {
       throw UserError(Where(path, r.line) + "frame id " + std::to_string(r.frame) + " is off the " +
-                      std::to_string(options.frame_step) + "-frame step grid (first frame " +
+                      std::to_string(grid.frame_step) + "-frame step grid (first frame " +
                       std::to_string(first_frame) + ")");
     }
   }
@@ -164,7 +173,10 @@ Scene ParseScene(const std::string& text, const std::string& path, const SceneOp
   long last_step = 0;
   for (size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    const int step = static_cast<int>((r.frame - first_frame) / options.frame_step);
+    const long step_long = (r.frame - first_frame) / grid.frame_step;
+    CheckUser(step_long < 10000000, Where(path, r.line) + "frame id " + std::to_string(r.frame) +
+                                        " is more than 10 million steps after the first frame");
+    const int step = static_cast<int>(step_long);
     last_step = std::max<long>(last_step, step);
     if (scene.tracks.empty() || scene.tracks.back().ped_id != r.ped) {
       scene.tracks.push_back(Track{});

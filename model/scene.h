@@ -9,7 +9,9 @@ namespace modescope {
 
 // How to read a scene file; the defaults are the ETH/UCY convention.
 struct SceneOptions {
-  int frame_step = 10;             // frame ids per step
+  // Frame ids per step; 0: found from the data, the common step (greatest common
+  // divisor) of the file's frame ids from its first (ETH/UCY 10, TrajNet's Stanford 12, PETS 2).
+  int frame_step = 0;
   double step_s = 0.4;             // seconds per step
   double max_abs_coord_m = 1.0e4;  // |x| or |y| beyond this is "out of range"
   void Check() const;
@@ -47,7 +49,8 @@ struct Scene {
 // Reads and validates one file. Throws UserError naming file and line for:
 // a missing or unreadable file, binary data, an empty file, a wrong column
 // count, a non-numeric, NaN/Inf or out-of-range value, a duplicate
-// (frame, pedestrian), a frame id off the step grid.
+// (frame, pedestrian), a frame id off the step grid (only with an explicit
+// frame_step). The scene's options carry the frame step used.
 Scene LoadScene(const std::string& path, const SceneOptions& options = {});
 
 // Parses scene text already in memory; `path` names it in error messages.

@@ -20,7 +20,9 @@ int RunAudit(int argc, char** argv) {
       ("collision-m", "two people closer than this (m) in one frame", cxxopts::value(o.collision_m)->default_value("0.2"))
       ("still-m", "a track that stays within this radius (m) never moves", cxxopts::value(o.still_m)->default_value("0.1"))
       ("max-warnings", "warnings listed per file", cxxopts::value(o.max_warnings)->default_value("20"))
-      ("frame-step", "frame ids per step", cxxopts::value(o.scene.frame_step)->default_value("10"))
+      ("frame-step", "frame ids per step (0: found from each file, the common step of its frame ids)",
+       cxxopts::value(o.scene.frame_step)->default_value("0"))
+      ("keep-going", "report a file that cannot be read as one anomaly line and audit the rest (exit code 3 then)")
       ("step-s", "seconds per step", cxxopts::value(o.scene.step_s)->default_value("0.4"))
       ("paths", "files or folders", cxxopts::value<std::vector<std::string>>())
       ("h,help", "show this help");
@@ -33,6 +35,7 @@ int RunAudit(int argc, char** argv) {
   }
   CheckUser(args.count("paths") > 0, "audit: expected at least one PATH (see modescope audit --help)");
   CheckUser(format == "md" || format == "json", "--format: expected md or json, got \"" + format + "\"");
+  o.keep_going = args.count("keep-going") > 0;
   const AuditReport report = Audit(args["paths"].as<std::vector<std::string>>(), o);
   const std::string text = format == "json" ? FormatAuditJson(report) : FormatAuditMarkdown(report);
   if (out.empty()) {
@@ -41,7 +44,9 @@ int RunAudit(int argc, char** argv) {
     WriteFileAtomically(out, text);
     std::cerr << "audit: " << report.total.files << " files, " << report.total.rows << " rows -> " << out << "\n";
   }
-  return 0;
+  for (const SkippedFile& f : report.skipped) std::cerr << "audit: skipped " << f.reason << "\n";
+  // 3: the audit is complete but for the files it could not read.
+  return report.skipped.empty() ? 0 : 3;
 }
 
 }  // namespace modescope

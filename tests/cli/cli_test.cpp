@@ -73,3 +73,25 @@ TEST_CASE("CLI: bad input gives one line naming file and line, non-zero exit, no
   CHECK(r.code == 1);
   CHECK(Lines(r.err) == 1);
 }
+
+TEST_CASE("CLI: audit --keep-going lists an unreadable file and audits the rest; steps found per file", "[cli]") {
+  test::TempDir dir;
+  test::WriteText(dir.Path("tree/a/good.txt"), "0 1 0 0\n12 1 0.5 0\n24 1 1.0 0\n");  // a 12-frame grid, as Stanford's
+  test::WriteText(dir.Path("tree/a/bad.txt"), "0 1 0 0\n10 1 x 0\n");
+  Run r = Modescope("audit " + dir.Path("tree") + " --format json", dir);
+  CHECK(r.code == 1);  // without --keep-going the first unreadable file ends the audit
+  CHECK(r.err.find("bad.txt:2:") != std::string::npos);
+  r = Modescope("audit " + dir.Path("tree") + " --format json --keep-going", dir);
+  CHECK(r.code == 3);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["skipped"].size() == 1);
+  CHECK(j["skipped"][0]["reason"].get<std::string>().find("bad.txt:2:") != std::string::npos);
+  REQUIRE(j["files"].size() == 1);
+  CHECK(j["files"][0]["frame_step"] == 12);
+  CHECK(j["total"]["rows"] == 3);
+  CHECK(r.err.find("audit: skipped") != std::string::npos);
+  // Given explicitly, the step is the user's: the 12-frame file is off a 10-frame grid.
+  r = Modescope("audit " + dir.Path("tree/a/good.txt") + " --frame-step 10", dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("off the 10-frame step grid") != std::string::npos);
+}

@@ -9,9 +9,11 @@ using namespace modescope;
 namespace {
 
 // The message of the UserError that parsing `text` as "bad.txt" throws.
-std::string ParseError(const std::string& text) {
+std::string ParseError(const std::string& text, int frame_step = 0) {
   try {
-    ParseScene(text, "bad.txt");
+    SceneOptions o;
+    o.frame_step = frame_step;
+    ParseScene(text, "bad.txt", o);
   } catch (const UserError& e) {
     return e.what();
   }
@@ -67,7 +69,7 @@ TEST_CASE("Scene: each kind of bad input names file and line", "[data]") {
   CHECK(ParseError("0 1.5 2 3\n") == "bad.txt:1: column 2: expected an integer pedestrian id, found \"1.5\"");
   CHECK(ParseError("0 1 2 3\n10 1 2 3\n0 1 5 5\n") ==
         "bad.txt:3: duplicate (frame 0, pedestrian 1), first at line 1");
-  CHECK(ParseError("0 1 2 3\n15 2 2 3\n") == "bad.txt:2: frame id 15 is off the 10-frame step grid (first frame 0)");
+  CHECK(ParseError("0 1 2 3\n15 2 2 3\n", 10) == "bad.txt:2: frame id 15 is off the 10-frame step grid (first frame 0)");
   CHECK(ParseError(std::string("0 1 2 3\n\x89PNG\x00\x01", 14)) ==
         "bad.txt:2: binary data (byte 0x89), expected text rows `frame ped x y`");
   CHECK(ParseError(std::string("0 1 2\x00 3\n", 10)) ==
@@ -101,4 +103,22 @@ TEST_CASE("Scene: a shipped file matches the data README's statistics", "[data]"
   }
   CHECK(busy == 876);  // distinct frame ids
   CHECK(most == 27);   // max per frame
+}
+
+TEST_CASE("Scene: the frame step is found from the data unless given", "[data]") {
+  // Stanford Drone in TrajNet steps by 12 frames, PETS by 2, ETH/UCY by 10.
+  CHECK(ParseScene("0 1 0 0\n12 1 1 0\n36 1 2 0\n", "sdd.txt").options.frame_step == 12);
+  CHECK(ParseScene("4 1 0 0\n6 1 1 0\n", "pets.txt").options.frame_step == 2);
+  const Scene s = ParseScene("780 1 0 0\n790 1 1 0\n800 2 1 1\n", "eth.txt");
+  CHECK(s.options.frame_step == 10);
+  CHECK(s.num_steps == 3);
+  CHECK(s.FrameOfStep(2) == 800);
+  // A gap of 24 frames in a 12-frame file is two steps, not a new grid.
+  CHECK(ParseScene("0 1 0 0\n12 1 1 0\n36 1 2 0\n", "sdd.txt").tracks[0].steps == std::vector<int>{0, 1, 3});
+  // One frame only: ETH/UCY's step.
+  CHECK(ParseScene("5 1 0 0\n5 2 1 0\n", "one.txt").options.frame_step == 10);
+  // Given explicitly, a frame off that grid is an error naming the line.
+  CHECK(ParseError("0 1 0 0\n12 1 1 0\n", 10) == "bad.txt:2: frame id 12 is off the 10-frame step grid (first frame 0)");
+  // A far frame on a 1-frame grid would need billions of steps: refused, naming the line.
+  CHECK(ParseError("0 1 0 0\n1 1 1 0\n2000000000 1 1 0\n").find("bad.txt:3: frame id 2000000000 is more than") == 0);
 }
