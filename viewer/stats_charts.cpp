@@ -20,56 +20,49 @@ std::vector<Color> ModeColors(int modes) {
   return c;
 }
 
+// P(mode | category) per category with its bootstrap whiskers (paper Fig. 5 and the TrajNet++ table).
+BarChart ShareChart(const ModeStats& s, const std::string& title, const std::vector<std::string>& categories,
+                    const std::vector<std::vector<long>>& counts, const TrackBootstrap& ci) {
+  BarChart chart;
+  chart.title = title;
+  chart.y_label = "%";
+  chart.series = ModeNames(s);
+  chart.colors = ModeColors(s.modes);
+  for (size_t k = 0; k < categories.size(); ++k) {
+    long total = 0;
+    for (int m = 0; m < s.modes; ++m) total += counts[m][k];
+    chart.groups.push_back(categories[k] + " (" + std::to_string(total) + ")");
+    std::vector<double> row;
+    std::vector<std::pair<double, double>> whiskers;
+    for (int m = 0; m < s.modes; ++m) {
+      row.push_back(total ? 100.0 * counts[m][k] / total : 0.0);
+      const Interval& iv = ci.share[m][k];
+      whiskers.push_back(iv.valid ? std::make_pair(100 * iv.lo, 100 * iv.hi) : std::make_pair(row.back(), row.back()));
+    }
+    chart.values.push_back(row);
+    chart.intervals.push_back(whiskers);
+  }
+  return chart;
+}
+
 }  // namespace
 
 void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
   Canvas canvas(1280, 720);
   const char* scen[] = {"A", "B", "C", "D", "none"};
-  BarChart fig5;
-  fig5.y_label = "%";
-  fig5.series = ModeNames(s);
-  fig5.colors = ModeColors(s.modes);
-  for (int k = 0; k < 5; ++k) {
-    long total = 0;
-    for (int m = 0; m < s.modes; ++m) total += s.scenario[m][k];
-    fig5.groups.push_back(std::string(scen[k]) + " (" + std::to_string(total) + ")");
-    std::vector<double> row;
-    std::vector<std::pair<double, double>> whiskers;
-    for (int m = 0; m < s.modes; ++m) {
-      row.push_back(total ? 100.0 * s.scenario[m][k] / total : 0.0);
-      const Interval& iv = s.scenario_ci.share[m][k];
-      whiskers.push_back(iv.valid ? std::make_pair(100 * iv.lo, 100 * iv.hi) : std::make_pair(row.back(), row.back()));
-    }
-    fig5.values.push_back(row);
-    fig5.intervals.push_back(whiskers);
-  }
-  fig5.title = "Mode share within each scenario, % (95 % intervals)";
+  std::vector<std::vector<long>> scenario(s.modes);
+  for (int m = 0; m < s.modes; ++m) scenario[m].assign(s.scenario[m].begin(), s.scenario[m].end());
   canvas.Clear({1, 1, 1, 1});
-  DrawBarChart(canvas, fig5);
+  DrawBarChart(canvas, ShareChart(s, "Mode share within each scenario, % (95 % intervals)",
+                                  std::vector<std::string>(scen, scen + 5), scenario, s.scenario_ci));
   WriteImage(dir + "/scenario_modes.png", canvas.Finish());
 
   // The same against the TrajNet++ interaction types.
-  BarChart types;
-  types.title = "Mode share within each TrajNet++ type, % (95 % intervals)";
-  types.y_label = "%";
-  types.series = ModeNames(s);
-  types.colors = ModeColors(s.modes);
-  for (int t = 0; t < kInteractionTypes; ++t) {
-    long total = 0;
-    for (int m = 0; m < s.modes; ++m) total += s.interaction[m][t];
-    types.groups.push_back(std::string(Name(static_cast<InteractionType>(t))) + " (" + std::to_string(total) + ")");
-    std::vector<double> row;
-    std::vector<std::pair<double, double>> whiskers;
-    for (int m = 0; m < s.modes; ++m) {
-      row.push_back(total ? 100.0 * s.interaction[m][t] / total : 0.0);
-      const Interval& iv = s.interaction_ci.share[m][t];
-      whiskers.push_back(iv.valid ? std::make_pair(100 * iv.lo, 100 * iv.hi) : std::make_pair(row.back(), row.back()));
-    }
-    types.values.push_back(row);
-    types.intervals.push_back(whiskers);
-  }
+  // Short names: the full ones overlap under the bars (kInteractionTypes of them, in InteractionType order).
+  const std::vector<std::string> types = {"static", "linear", "leader", "avoid", "group", "other"};
   canvas.Clear({1, 1, 1, 1});
-  DrawBarChart(canvas, types);
+  DrawBarChart(canvas, ShareChart(s, "Mode share per TrajNet++ type, % (leader-follower, collision avoidance; 95 % intervals)",
+                                  types, s.interaction, s.interaction_ci));
   WriteImage(dir + "/interaction_modes.png", canvas.Finish());
 
   // Fig. 7: per transition type, the share of edges whose neighbour was in front / behind before and after.
