@@ -5,6 +5,12 @@ modescope_add_library(modescope_model
   atomic_file.cpp
   digest.cpp
   scene.cpp
+  formats/fields.cpp
+  formats/trajectory_file.cpp
+  formats/text_format.cpp
+  formats/obsmat_format.cpp
+  formats/csv_format.cpp
+  formats/ndjson_format.cpp
   window.cpp
   model_options.cpp
   predictor.cpp

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "model/formats/trajectory_file.h"
 #include "model/user_error.h"
 
 namespace modescope {
@@ -17,118 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Row {
-  long frame;
-  int ped;
-  double x, y;
-  int line;
-};
+using Row = TrajectoryRow;
 
-std::string Where(const std::string& path, int line) {
-  return path + ":" + std::to_string(line) + ": ";
-}
-
-std::string Shorten(std::string_view token) {
-  std::string s(token.substr(0, 24));
-  if (token.size() > 24) s += "...";
-  return s;
-}
-
-// Parses one whitespace-free token as a finite double; the column names it.
-double ParseNumber(std::string_view token, int column, const std::string& where) {
-  double value = 0.0;
-  const char* begin = token.data();
-  const char* end = begin + token.size();
-  if (!token.empty() && *begin == '+') ++begin;  // from_chars rejects a leading '+'
-  auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) {
-    throw UserError(where + "column " + std::to_string(column) + ": value out of range, found \"" +
-                    Shorten(token) + "\"");
-  }
-  if (ec != std::errc() || ptr != end) {
-    throw UserError(where + "column " + std::to_string(column) + ": expected a number, found \"" +
-                    Shorten(token) + "\"");
-  }
-  if (!std::isfinite(value)) {
-    throw UserError(where + "column " + std::to_string(column) + ": expected a finite number, found \"" +
-                    Shorten(token) + "\"");
-  }
-  return value;
-}
-
-// A frame or pedestrian id: a non-negative integer, possibly written "780.0".
-long ParseId(std::string_view token, int column, const char* what, const std::string& where) {
-  double v = ParseNumber(token, column, where);
-  if (v != std::floor(v)) {
-    throw UserError(where + "column " + std::to_string(column) + ": expected an integer " + what +
-                    ", found \"" + Shorten(token) + "\"");
-  }
-  if (v < 0 || v > 2.0e9) {
-    throw UserError(where + "column " + std::to_string(column) + ": " + what +
-                    " out of range [0, 2e9], found \"" + Shorten(token) + "\"");
-  }
-  return static_cast<long>(v);
-}
-
-std::vector<Row> ParseRows(const std::string& text, const std::string& path, const SceneOptions& options) {
-  std::vector<Row> rows;
-  rows.reserve(text.size() / 30);
-  int line = 0;
-  size_t pos = 0;
-  std::string_view tokens[5];
-  while (pos < text.size()) {
-    ++line;
-    size_t eol = text.find('\n', pos);
-    if (eol == std::string::npos) eol = text.size();
-    std::string_view s(text.data() + pos, eol - pos);
-    pos = eol + 1;
-    if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
-    // Control bytes anywhere, or non-ASCII outside a comment, mean this is not a text trajectory file.
-    const size_t first = s.find_first_not_of(" \t");
-    const bool comment = first != std::string_view::npos && s[first] == '#';
-    for (unsigned char c : s) {
-      if (c == 0 || (c < 0x20 && c != '\t') || c == 0x7f || (c >= 0x80 && !comment)) {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02x", c);
-        throw UserError(Where(path, line) + "binary data (byte " + hex + "), expected text rows `frame ped x y`");
-      }
-    }
-    int n = 0;
-    size_t i = 0;
-    while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-      if (i >= s.size()) break;
-      size_t j = i;
-      while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
-      if (n < 5) tokens[n] = s.substr(i, j - i);
-      ++n;
-      i = j;
-    }
-    if (n == 0 || tokens[0][0] == '#') continue;  // blank line or comment
-    if (n != 4) {
-      throw UserError(Where(path, line) + "expected 4 columns (frame ped x y), found " + std::to_string(n));
-    }
-    const std::string where = Where(path, line);
-    Row r;
-    r.frame = ParseId(tokens[0], 1, "frame id", where);
-    r.ped = static_cast<int>(ParseId(tokens[1], 2, "pedestrian id", where));
-    r.x = ParseNumber(tokens[2], 3, where);
-    r.y = ParseNumber(tokens[3], 4, where);
-    for (int c = 0; c < 2; ++c) {
-      double v = c == 0 ? r.x : r.y;
-      if (std::abs(v) > options.max_abs_coord_m) {
-        std::ostringstream m;
-        m << where << "column " << (3 + c) << ": coordinate out of range (|v| <= " << options.max_abs_coord_m
-          << " m), found " << v;
-        throw UserError(m.str());
-      }
-    }
-    r.line = line;
-    rows.push_back(r);
-  }
-  if (rows.empty()) throw UserError(path + ":1: empty file, expected rows `frame ped x y`");
-  return rows;
-}
+std::string Where(const std::string& path, int line) { return path + ":" + std::to_string(line) + ": "; }
 
 }  // namespace
 
@@ -141,7 +33,14 @@ void SceneOptions::Check() const {
 
 Scene ParseScene(const std::string& text, const std::string& path, const SceneOptions& options) {
   options.Check();
-  std::vector<Row> rows = ParseRows(text, path, options);
+  const TrajectoryFile file = ReadTrajectory(text, path, FormatOf(path, options.format), options.max_abs_coord_m);
+  // Rows to be predicted (unknown positions) are not part of the scene.
+  std::vector<Row> rows;
+  rows.reserve(file.rows.size());
+  for (const Row& r : file.rows) {
+    if (r.known) rows.push_back(r);
+  }
+  CheckUser(!rows.empty(), path + ":1: every position is unknown (\"?\"): nothing to read");
 
   Scene scene;
   scene.path = path;
@@ -229,11 +128,12 @@ std::vector<std::string> ListSceneFiles(const std::string& path) {
       if (it->is_directory()) it.disable_recursion_pending();
       continue;
     }
-    if (it->is_regular_file() && it->path().extension() == ".txt") files.push_back(it->path().string());
+    const std::string ext = it->path().extension().string();
+    if (it->is_regular_file() && (ext == ".txt" || ext == ".ndjson" || ext == ".csv")) files.push_back(it->path().string());
   }
   if (ec) throw UserError(path + ": cannot list folder: " + ec.message());
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw UserError(path + ": folder holds no .txt trajectory file");
+  if (files.empty()) throw UserError(path + ": folder holds no trajectory file (.txt, .ndjson or .csv)");
   return files;
 }
 

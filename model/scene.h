@@ -14,6 +14,7 @@ struct SceneOptions {
   int frame_step = 0;
   double step_s = 0.4;             // seconds per step
   double max_abs_coord_m = 1.0e4;  // |x| or |y| beyond this is "out of range"
+  std::string format;              // text, obsmat, csv or ndjson; empty: by file name (model/formats/)
   void Check() const;
 };
 
@@ -57,8 +58,8 @@ Scene LoadScene(const std::string& path, const SceneOptions& options = {});
 Scene ParseScene(const std::string& text, const std::string& path,
                  const SceneOptions& options = {});
 
-// Every regular file under `path` (itself if a file), sorted, skipping hidden
-// files; throws UserError if `path` does not exist or holds no file.
+// Every trajectory file (.txt, .ndjson, .csv) under `path` (itself if a file),
+// sorted, skipping hidden files; throws UserError if `path` does not exist or holds no file.
 std::vector<std::string> ListSceneFiles(const std::string& path);
 
 // Loads every file of ListSceneFiles(path).

@@ -18,6 +18,7 @@ modescope_add_library(modescope_viewer
   command_gallery.cpp
   gallery.cpp
   interrupt.cpp
+  command_convert.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

@@ -7,6 +7,7 @@ namespace modescope {
 const std::vector<Command>& Commands() {
   static const std::vector<Command> table = {
       {"audit", RunAudit, "statistics and anomalies of trajectory files, splits or trees"},
+      {"convert", RunConvert, "convert trajectory files between text, obsmat, csv and TrajNet++ ndjson"},
       {"train", RunTrain, "train the interaction-mode model on an ETH/UCY set"},
       {"eval", RunEval, "ADE/FDE of a model or baseline, best-of-K in both conventions"},
       {"calibrate", RunCalibrate, "choose the spread of sampled futures (sigma scale) on a set's val split"},

@@ -57,7 +57,8 @@ TEST_CASE("CLI: bad input gives one line naming file and line, non-zero exit, no
     INFO(name);
     const std::string file = test::WriteText(dir.Path("in/" + name), text);
     const std::string out = dir.Path("report.md");
-    Run r = Modescope("audit " + file + " --out " + out, dir);
+    // An explicit step: found from the data, 0 and 13 would make a 13-frame grid.
+    Run r = Modescope("audit " + file + " --frame-step 10 --out " + out, dir);
     CHECK(r.code == 1);
     CHECK(Lines(r.err) == 1);
     CHECK(r.err.find(file + ":") != std::string::npos);

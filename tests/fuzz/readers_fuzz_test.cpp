@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analysis/mode_table.h"
+#include "model/formats/trajectory_file.h"
 #include "model/scene.h"
 #include "model/user_error.h"
 #include "tests/fuzz/mutate.h"
@@ -94,3 +95,21 @@ TEST_CASE("Fuzz: the modes-table row reader survives 5000 mutations of real rows
   CHECK(t.refused > 0);
   CHECK(t.slowest_s < 1.0);
 }
+
+TEST_CASE("Fuzz: the obsmat, CSV and ndjson readers survive 2000 mutations each of a real file", "[fuzz]") {
+  const TrajectoryFile real =
+      ReadTrajectory(Head(test::EthUcyDir() + "/zara1/test/crowds_zara01.txt", 200), "zara.txt", TrajectoryFormat::kText);
+  uint64_t seed = 10;
+  for (TrajectoryFormat f : {TrajectoryFormat::kObsmat, TrajectoryFormat::kCsv, TrajectoryFormat::kNdjson}) {
+    const std::string name = std::string("zara.") + Name(f);
+    INFO(name);
+    const Tally t = Fuzz(WriteTrajectory(real, f), name, 2000, ++seed, [&](const std::string& s) {
+      const TrajectoryFile back = ReadTrajectory(s, name, f);
+      REQUIRE(!back.rows.empty());
+    });
+    CHECK(t.ok > 0);
+    CHECK(t.refused > 0);
+    CHECK(t.slowest_s < 2.0);
+  }
+}
+

@@ -81,7 +81,7 @@ TEST_CASE("Scene: missing file and folder errors", "[data]") {
   CHECK_THROWS_WITH(LoadScene(dir.Path("nope.txt")), dir.Path("nope.txt") + ": no such file");
   CHECK_THROWS_WITH(LoadScene(dir.Path()), dir.Path() + ": is a folder, expected a trajectory file");
   CHECK_THROWS_WITH(ListSceneFiles(dir.Path("missing")), dir.Path("missing") + ": no such file or folder");
-  CHECK_THROWS_WITH(ListSceneFiles(dir.Path()), dir.Path() + ": folder holds no .txt trajectory file");
+  CHECK_THROWS_WITH(ListSceneFiles(dir.Path()), dir.Path() + ": folder holds no trajectory file (.txt, .ndjson or .csv)");
   test::WriteText(dir.Path("b/one.txt"), "0 1 0 0\n");
   test::WriteText(dir.Path("a/two.txt"), "0 1 0 0\n");
   test::WriteText(dir.Path(".hidden/three.txt"), "garbage\n");

@@ -1,0 +1,54 @@
+// ETH's obsmat.txt (BIWI): 8 columns per row, `frame ped pos_x pos_z pos_y v_x v_z v_y`,
+// metres and metres per second in the ground plane x-y (z is height, unused).
+#include "model/formats/fields.h"
+#include "model/user_error.h"
+
+namespace modescope::formats {
+
+TrajectoryFile ReadObsmat(const std::string& text, const std::string& path, double max_abs) {
+  TrajectoryFile file;
+  ForEachLine(text, [&](int line, std::string_view s) {
+    const std::string where = Where(path, line);
+    CheckText(s, where, "obsmat rows of 8 numbers");
+    std::string_view tokens[9];
+    int n = 0;
+    size_t i = 0;
+    while (i < s.size()) {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+      if (i >= s.size()) break;
+      size_t j = i;
+      while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+      if (n < 9) tokens[n] = s.substr(i, j - i);
+      ++n;
+      i = j;
+    }
+    if (n == 0 || tokens[0][0] == '#') return;
+    if (n != 8) {
+      throw UserError(where + "expected 8 columns (frame ped pos_x pos_z pos_y v_x v_z v_y), found " + std::to_string(n));
+    }
+    TrajectoryRow r;
+    r.line = line;
+    r.frame = ParseId(tokens[0], "1", "frame id", where);
+    r.ped = static_cast<int>(ParseId(tokens[1], "2", "pedestrian id", where));
+    r.x = ParseNumber(tokens[2], "3 (pos_x)", where);
+    ParseNumber(tokens[3], "4 (pos_z)", where);
+    r.y = ParseNumber(tokens[4], "5 (pos_y)", where);
+    for (int c = 5; c < 8; ++c) ParseNumber(tokens[c], std::to_string(c + 1), where);
+    CheckCoordinates(r, max_abs, "3 (pos_x)", "5 (pos_y)", where);
+    file.rows.push_back(r);
+  });
+  if (file.rows.empty()) throw UserError(path + ":1: empty file, expected obsmat rows of 8 numbers");
+  return file;
+}
+
+std::string WriteObsmat(const TrajectoryFile& f) {
+  std::string out;
+  for (const TrajectoryRow& r : f.rows) {
+    if (!r.known) throw UserError("obsmat: has no way to write an unknown position (frame " + std::to_string(r.frame) +
+                                  ", pedestrian " + std::to_string(r.ped) + ")");
+    out += std::to_string(r.frame) + " " + std::to_string(r.ped) + " " + Number(r.x) + " 0 " + Number(r.y) + " 0 0 0\n";
+  }
+  return out;
+}
+
+}  // namespace modescope::formats

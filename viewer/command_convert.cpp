@@ -1,0 +1,55 @@
+// `convert IN OUT`: a trajectory file from one format into another (model/formats/).
+#include <cxxopts.hpp>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "model/atomic_file.h"
+#include "model/formats/trajectory_file.h"
+#include "model/user_error.h"
+#include "viewer/commands.h"
+
+namespace modescope {
+
+int RunConvert(int argc, char** argv) {
+  cxxopts::Options opts("modescope convert",
+                        "Convert a trajectory file between our four columns (`frame ped x y`, `?` for unknown), ETH's "
+                        "obsmat.txt, CSV with a header and TrajNet++ .ndjson. Frames, ids, positions and unknowns "
+                        "survive every round trip; TrajNet++ scene records survive ndjson to ndjson only.");
+  std::string from, to;
+  opts.add_options()
+      ("from", "format of IN: text, obsmat, csv or ndjson (default: by its name)", cxxopts::value(from))
+      ("to", "format of OUT (default: by its name)", cxxopts::value(to))
+      ("files", "IN OUT", cxxopts::value<std::vector<std::string>>())
+      ("h,help", "show this help");
+  opts.parse_positional({"files"});
+  opts.positional_help("IN OUT");
+  auto args = opts.parse(argc, argv);
+  if (args.count("help")) {
+    std::cout << opts.help() << "\nExample: modescope convert crowds_zara01.txt crowds_zara01.ndjson\n";
+    return 0;
+  }
+  CheckUser(args.count("files") && args["files"].as<std::vector<std::string>>().size() == 2,
+            "convert: expected IN and OUT (modescope convert --help)");
+  const auto files = args["files"].as<std::vector<std::string>>();
+  const std::string& in_path = files[0];
+  const std::string& out_path = files[1];
+  std::ifstream in(in_path, std::ios::binary);
+  CheckUser(static_cast<bool>(in), in_path + ": cannot open for reading");
+  std::stringstream text;
+  text << in.rdbuf();
+  const TrajectoryFile file = ReadTrajectory(text.str(), in_path, FormatOf(in_path, from, "--from"));
+  const TrajectoryFormat out_format = FormatOf(out_path, to, "--to");
+  WriteFileAtomically(out_path, WriteTrajectory(file, out_format));
+  long unknown = 0;
+  for (const TrajectoryRow& r : file.rows) unknown += !r.known;
+  std::cerr << "convert: " << file.rows.size() << " rows (" << unknown << " unknown) -> " << out_path << " ("
+            << Name(out_format) << ")";
+  if (!file.scenes.empty() && out_format != TrajectoryFormat::kNdjson) {
+    std::cerr << "; its " << file.scenes.size() << " TrajNet++ scene records have no place there and are left out";
+  }
+  std::cerr << "\n";
+  return 0;
+}
+
+}  // namespace modescope
