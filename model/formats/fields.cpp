@@ -73,6 +73,20 @@ void CheckText(std::string_view s, const std::string& where, const char* expecte
   }
 }
 
+std::vector<std::string_view> SplitFields(std::string_view s) {
+  std::vector<std::string_view> fields;
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    if (i >= s.size()) break;
+    size_t j = i;
+    while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+    fields.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return fields;
+}
+
 std::string Number(double v) {
   char buf[64];
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);

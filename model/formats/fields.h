@@ -38,6 +38,9 @@ void ForEachLine(const std::string& text, F f) {
   }
 }
 
+// The fields of a line separated by spaces or tabs.
+std::vector<std::string_view> SplitFields(std::string_view s);
+
 // The shortest text that reads back as the same double.
 std::string Number(double v);
 

@@ -10,18 +10,8 @@ TrajectoryFile ReadObsmat(const std::string& text, const std::string& path, doub
   ForEachLine(text, [&](int line, std::string_view s) {
     const std::string where = Where(path, line);
     CheckText(s, where, "obsmat rows of 8 numbers");
-    std::string_view tokens[9];
-    int n = 0;
-    size_t i = 0;
-    while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-      if (i >= s.size()) break;
-      size_t j = i;
-      while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
-      if (n < 9) tokens[n] = s.substr(i, j - i);
-      ++n;
-      i = j;
-    }
+    const std::vector<std::string_view> tokens = SplitFields(s);
+    const int n = static_cast<int>(tokens.size());
     if (n == 0 || tokens[0][0] == '#') return;
     if (n != 8) {
       throw UserError(where + "expected 8 columns (frame ped pos_x pos_z pos_y v_x v_z v_y), found " + std::to_string(n));

@@ -13,18 +13,8 @@ TrajectoryFile ReadText(const std::string& text, const std::string& path, double
   ForEachLine(text, [&](int line, std::string_view s) {
     const std::string where = Where(path, line);
     CheckText(s, where, "text rows `frame ped x y`");
-    std::string_view tokens[5];
-    int n = 0;
-    size_t i = 0;
-    while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-      if (i >= s.size()) break;
-      size_t j = i;
-      while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
-      if (n < 5) tokens[n] = s.substr(i, j - i);
-      ++n;
-      i = j;
-    }
+    const std::vector<std::string_view> tokens = SplitFields(s);
+    const int n = static_cast<int>(tokens.size());
     if (n == 0 || tokens[0][0] == '#') return;  // blank line or comment
     if (n != 4) throw UserError(where + "expected 4 columns (frame ped x y), found " + std::to_string(n));
     TrajectoryRow r;
