@@ -16,6 +16,7 @@ modescope_add_library(modescope_analysis
   interaction_types.cpp
   shared_edges.cpp
   mode_gallery.cpp
+  scene_calibration.cpp
 )
 add_subdirectory(voronoi)
-target_link_libraries(modescope_analysis PUBLIC modescope_model modescope_voronoi Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(modescope_analysis PUBLIC modescope_model modescope_voronoi Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})

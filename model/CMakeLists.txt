@@ -11,6 +11,7 @@ modescope_add_library(modescope_model
   formats/obsmat_format.cpp
   formats/csv_format.cpp
   formats/ndjson_format.cpp
+  formats/vsp_format.cpp
   window.cpp
   model_options.cpp
   predictor.cpp

@@ -20,8 +20,8 @@ struct GlContext::State {
 GlContext::GlContext(int width, int height, int samples)
     : s_(std::make_unique<State>()), width_(width), height_(height), samples_(samples) {
   if (width < 1 || height < 1 || width > kMaxWidth || height > kMaxHeight) {
-    throw std::runtime_error("--size: " + std::to_string(width) + "x" + std::to_string(height) +
-                             " is outside 1x1 .. " + std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight));
+    throw std::runtime_error("--size/--scale: " + std::to_string(width) + "x" + std::to_string(height) +
+                             " pixels is outside 1x1 .. " + std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight));
   }
   const int attribs[] = {OSMESA_FORMAT,      OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,  OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};

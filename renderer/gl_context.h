@@ -10,7 +10,7 @@ namespace modescope {
 
 class GlContext {
  public:
-  static constexpr int kMaxWidth = 3840, kMaxHeight = 2160;
+  static constexpr int kMaxWidth = 8192, kMaxHeight = 8192;  // pixels, after --scale;
 
   // Throws std::runtime_error naming the size when it is out of range or
   // when no context can be had.

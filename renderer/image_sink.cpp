@@ -34,22 +34,26 @@ void WriteImage(const std::string& path, const Image& image) {
     encoded = false;
   }
   if (!encoded) throw std::runtime_error(path + ": cannot write image (unknown image extension)");
+  WriteOutputFile(path, std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+void WriteOutputFile(const std::string& path, const std::string& bytes) {
   const std::string tmp = TemporaryPathBeside(path);
   std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write image (cannot create a file in its folder)");
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw std::runtime_error(path + ": cannot write (cannot create a file in its folder)");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) {
       fs::remove(tmp, ec);
-      throw std::runtime_error(path + ": cannot write image (write failed: disk full?)");
+      throw std::runtime_error(path + ": cannot write (write failed: disk full?)");
     }
   }
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write image (" + ec.message() + ")");
+    throw std::runtime_error(path + ": cannot write (" + ec.message() + ")");
   }
 }
 

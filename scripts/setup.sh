@@ -9,7 +9,8 @@ packages=(
   libopencv-dev libeigen3-dev
   libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libcgal-dev libgmp-dev libmpfr-dev
-  libcxxopts-dev catch2 nlohmann-json3-dev libssl-dev
+  libcxxopts-dev catch2 nlohmann-json3-dev libssl-dev libcairo2-dev
+  poppler-utils
   ffmpeg
 )
 

@@ -9,6 +9,7 @@ modescope_add_library(modescope_viewer
   command_bench.cpp
   model_flags.cpp
   scene_view.cpp
+  scene_backdrop.cpp
   command_render.cpp
   command_modes.cpp
   stats_charts.cpp

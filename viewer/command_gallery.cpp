@@ -27,6 +27,10 @@ int RunGallery(int argc, char** argv) {
       ("cols", "tiles per row", cxxopts::value(so.cols)->default_value("4"))
       ("size", "WIDTHxHEIGHT of a tile", cxxopts::value(size)->default_value("480x320"))
       ("span", "metres across the tile's smaller side", cxxopts::value(so.span_m)->default_value("10"))
+      ("background", "tiles on the camera image: scene (the shipped camera of each data file) or an IMAGE "
+       "(with --homography)", cxxopts::value(so.background))
+      ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(so.homography))
+      ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(so.dim)->default_value("0.3"))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
@@ -37,6 +41,9 @@ int RunGallery(int argc, char** argv) {
   CheckUser(!model_path.empty() && !data.empty() && !out.empty(), "gallery: --model, --data and --out are required");
   ViewOptions sized;
   sized.ParseSize(size);
+  sized.dim = so.dim;
+  sized.background = so.background;
+  sized.homography = so.homography;
   sized.Check();
   so.tile_width = sized.width;
   so.tile_height = sized.height;

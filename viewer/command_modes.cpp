@@ -100,7 +100,7 @@ int RunModes(int argc, char** argv) {
 int RunStats(int argc, char** argv) {
   cxxopts::Options opts("modescope stats", "Mode distribution per scenario A-D (paper Fig. 5), mode labels, mode "
                                            "transitions and what changes with them (Fig. 7), per-frame shares.");
-  std::string modes_csv, data, model, out, neighborhood;
+  std::string modes_csv, data, model, out, neighborhood, format = "png";
   RelationOptions rel;
   StatsOptions so;
   opts.add_options()
@@ -114,6 +114,7 @@ int RunStats(int argc, char** argv) {
       ("model", "checkpoint", cxxopts::value(model))
       ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)", cxxopts::value(neighborhood))
       ("out", "output folder", cxxopts::value(out))
+      ("format", "charts as png, svg or pdf (vector graphics, text as text)", cxxopts::value(format)->default_value("png"))
       ("h,help", "show this help");
   AddRelationFlags(opts, rel);
   auto args = opts.parse(argc, argv);
@@ -123,6 +124,7 @@ int RunStats(int argc, char** argv) {
     return 0;
   }
   CheckUser(!out.empty(), "stats: --out DIR is required");
+  CheckUser(format == "png" || format == "svg" || format == "pdf", "--format: expected png, svg or pdf, got \"" + format + "\"");
   CheckUser(modes_csv.empty() != data.empty(), "stats: give --modes FILE, or --data with --model");
   rel.Check();
   so.Check();
@@ -157,7 +159,7 @@ int RunStats(int argc, char** argv) {
     stats = b->Finish();
   }
   WriteModeStats(stats, out);
-  WriteStatsCharts(stats, out);
+  WriteStatsCharts(stats, out, format);
   std::cerr << "stats: " << stats.edges << " edges -> " << out << "/stats.md\n";
   return 0;
 }

@@ -2,12 +2,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cxxopts.hpp>
 #include <iostream>
 #include <sstream>
 
 #include "model/user_error.h"
+#include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/commands.h"
@@ -19,6 +21,7 @@ namespace {
 
 struct ViewArgs {
   std::string data, model, out, agent = "all", size = "1280x720";
+  float dpi = 0;
   ViewOptions view;
 };
 
@@ -35,16 +38,30 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("cells", "draw the Voronoi cells of the pedestrians under the overlay", cxxopts::value(a.view.cells))
       ("neighborhood", "edges drawn: radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)",
        cxxopts::value(a.view.neighborhood))
+      ("background", "camera image under the view: scene (the shipped camera of --data) or an IMAGE file "
+       "(with --homography)", cxxopts::value(a.view.background))
+      ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(a.view.homography))
+      ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(a.view.dim)->default_value("0.3"))
+      ("scale", "raster output at this many pixels per view pixel (print resolution)",
+       cxxopts::value(a.view.scale)->default_value("1"))
+      ("dpi", "raster output at DPI for a view pixel of one point (same as --scale DPI/72)", cxxopts::value(a.dpi))
       ("out", "output file", cxxopts::value(a.out))
       ("h,help", "show this help");
 }
 
 // Checks and completes the view arguments; returns the loaded scene and model.
-std::pair<Scene, Predictor> Prepare(ViewArgs& a) {
+std::pair<Scene, Predictor> Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
   CheckUser(!a.data.empty(), "--data FILE is required");
   CheckUser(!a.model.empty(), "--model CKPT is required");
   CheckUser(!a.out.empty(), "--out FILE is required");
   a.view.ParseSize(a.size);
+  // On a photo the view keeps the photo's aspect unless --size says otherwise.
+  a.view.size_from_image = !a.view.background.empty() && args.count("size") == 0;
+  if (args.count("dpi")) {
+    CheckUser(args.count("scale") == 0, "--dpi: give --dpi or --scale, not both");
+    CheckUser(a.dpi >= 18 && a.dpi <= 576, "--dpi: expected 18 .. 576");
+    a.view.scale = a.dpi / 72.0f;
+  }
   if (a.agent != "all") {
     try {
       size_t used = 0;
@@ -74,7 +91,7 @@ void ProgressBar(const char* what, int done, int total) {
 }  // namespace
 
 int RunRender(int argc, char** argv) {
-  cxxopts::Options opts("modescope render", "One view of a scene at a frame, as PNG: modes (paper Fig. 6: one agent's "
+  cxxopts::Options opts("modescope render", "One view of a scene at a frame, as PNG, SVG or PDF (by --out's extension): modes (paper Fig. 6: one agent's "
                                             "edges by mode), edges (every agent's), fan (sampled futures) or both.");
   ViewArgs a;
   int frame = 0;
@@ -83,13 +100,14 @@ int RunRender(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << "\nExample: modescope render --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
-                 "--model assets/models/zara1-v1.pt --frame 800 --agent 12 --view both --out fig.png\n";
+                 "--model assets/models/zara1-v1.pt --frame 800 --agent 17 --view both --out fig.png\n"
+                 "         modescope render ... --background scene --out fig.pdf   (on the camera image, vector)\n";
     return 0;
   }
   CheckUser(args.count("frame") > 0, "--frame F is required");
-  auto [scene, model] = Prepare(a);
+  auto [scene, model] = Prepare(a, args);
   SceneViewer viewer(scene, model, a.view);
-  WriteImage(a.out, viewer.Render(frame));
+  viewer.Write(frame, a.out);
   std::cerr << "render: " << a.out << "\n";
   return 0;
 }
@@ -110,8 +128,11 @@ int RunVideo(int argc, char** argv) {
                  "--model assets/models/zara1-v1.pt --from 0 --to 2000 --out zara1.mp4\n";
     return 0;
   }
-  auto [scene, model] = Prepare(a);
+  CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster, "--out: a video is .mp4 or .avi, got " + a.out);
+  auto [scene, model] = Prepare(a, args);
   SceneViewer viewer(scene, model, a.view);
+  const ViewOptions& vo = viewer.options();
+  const int width = static_cast<int>(std::lround(vo.width * vo.scale)), height = static_cast<int>(std::lround(vo.height * vo.scale));
   std::vector<int> frames;
   for (int f : viewer.BusyFrames()) {
     if ((from < 0 || f >= from) && (to < 0 || f <= to)) frames.push_back(f);
@@ -119,7 +140,7 @@ int RunVideo(int argc, char** argv) {
   CheckUser(!frames.empty(), "--from/--to: no frame with pedestrians in that range of " + scene.name);
   VideoSink sink = [&]() {
     try {
-      return VideoSink(a.out, fps, a.view.width, a.view.height);
+      return VideoSink(a.out, fps, width, height);
     } catch (const std::runtime_error& e) {
       throw UserError(e.what());
     }
@@ -154,7 +175,9 @@ int RunSheet(int argc, char** argv) {
     return 0;
   }
   CheckUser(cols >= 1 && count >= 1, "--cols/--count: expected positive numbers");
-  auto [scene, model] = Prepare(a);
+  CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster,
+            "--out: a contact sheet is an image (.png); for SVG or PDF write single views with `modescope render`");
+  auto [scene, model] = Prepare(a, args);
   SceneViewer viewer(scene, model, a.view);
   std::vector<int> frames;
   if (!frames_text.empty()) {
@@ -171,7 +194,8 @@ int RunSheet(int argc, char** argv) {
     for (int i = 0; i < count; ++i) frames.push_back(busy[(2 * i + 1) * busy.size() / (2 * count)]);
   }
   const int rows = (static_cast<int>(frames.size()) + cols - 1) / cols;
-  const int tw = a.view.width, th = a.view.height;
+  const int tw = static_cast<int>(std::lround(viewer.options().width * viewer.options().scale));
+  const int th = static_cast<int>(std::lround(viewer.options().height * viewer.options().scale));
   CheckUser(static_cast<long>(tw) * cols <= 3840 * 4 && static_cast<long>(th) * rows <= 2160 * 8,
             "--size/--cols: the sheet would be too large");
   Image sheet(tw * cols, th * rows);

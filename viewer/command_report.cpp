@@ -77,6 +77,8 @@ std::string ReadText(const std::string& path) {
 int RunReport(int argc, char** argv) {
   cxxopts::Options opts("modescope report", "A self-contained HTML report of a model on a set's test split.");
   std::string model_path, set = "zara1", out, data_root = AssetsDir() + "/data/eth_ucy";
+  std::string background;
+  float dim = 0.3f;
   int k = 20, views = 4;
   uint64_t seed = 1;
   opts.add_options()
@@ -87,6 +89,8 @@ int RunReport(int argc, char** argv) {
       ("views", "high-interaction frames to show", cxxopts::value(views)->default_value("4"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
+      ("background", "scene: views, gallery and video on the set's shipped camera image", cxxopts::value(background))
+      ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(dim)->default_value("0.3"))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
@@ -94,6 +98,8 @@ int RunReport(int argc, char** argv) {
     return 0;
   }
   CheckUser(!model_path.empty() && !out.empty(), "report: --model and --out are required");
+  CheckUser(background.empty() || background == "scene", "--background: the report takes scene (the set's shipped camera)");
+  CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
   SetComputeThreads(1);
   const Predictor model = Predictor::Load(model_path);
   const std::string test_dir = data_root + "/" + set + "/test";
@@ -175,6 +181,8 @@ int RunReport(int argc, char** argv) {
     so.tile_width = 360;
     so.tile_height = 240;
     so.cols = 3;
+    so.background = background;
+    so.dim = dim;
     const auto sheets = WriteGallery(model, scenes, out + "/gallery", go, so);
     html << "<h2>Mode gallery</h2>\n<p>For each mode, the " << go.per_mode
          << " edges the model is most sure of (at least " << go.min_gap_steps
@@ -193,6 +201,9 @@ int RunReport(int argc, char** argv) {
   vo.view = "both";
   vo.k = k;
   vo.seed = seed;
+  vo.background = background;
+  vo.dim = dim;
+  vo.size_from_image = !background.empty();
   vo.mode_names.clear();
   for (int g = 0; g < model.Options().modes; ++g) vo.mode_names.push_back("mode " + std::to_string(g + 1) + " (" + stats.labels[g] + ")");
   html << "<h2>High-interaction frames</h2>\n";
@@ -265,7 +276,7 @@ int RunReport(int argc, char** argv) {
     v2.height = 540;
     SceneViewer viewer(scenes[0], model, v2);
     const auto frames = viewer.BusyFrames();
-    VideoSink sink(out + "/edges.mp4", 10, v2.width, v2.height);
+    VideoSink sink(out + "/edges.mp4", 10, viewer.options().width, viewer.options().height);
     for (size_t i = 0; i < std::min<size_t>(frames.size(), 150); ++i) sink.Write(viewer.Render(frames[i], false));
     sink.Close();
   }

@@ -41,9 +41,9 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
   for (const Scene& s : scenes) by_name[s.name] = &s;
 
   const int tw = so.tile_width, th = so.tile_height, caption_h = std::max(24, th / 9);
-  std::unique_ptr<Canvas> caption;
+  std::unique_ptr<RasterCanvas> caption;
   try {
-    caption = std::make_unique<Canvas>(tw, caption_h);
+    caption = std::make_unique<RasterCanvas>(tw, caption_h);
   } catch (const std::runtime_error& e) {
     throw UserError(e.what());
   }
@@ -68,6 +68,9 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
       vo.agent = e.row.agent;
       vo.highlight = e.row.neighbor;
       vo.follow_m = so.span_m;
+      vo.background = so.background;
+      vo.homography = so.homography;
+      vo.dim = so.dim;
       const Scene& scene = *by_name.at(e.row.scene);
       SceneViewer viewer(scene, model, vo);
       const Image tile = viewer.Render(e.row.frame);

@@ -13,6 +13,8 @@ struct GallerySheetOptions {
   int tile_width = 480, tile_height = 320;
   int cols = 4;
   double span_m = 10;  // metres across the tile's smaller side, centred on the agent
+  std::string background, homography;  // as ViewOptions: tiles on the camera image
+  float dim = 0.3f;
 };
 
 // What is written under a tile: scenario, distance, relative speed, probability.

@@ -1,11 +1,14 @@
 #include "viewer/scene_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "analysis/frame_modes.h"
 #include "analysis/voronoi/voronoi.h"
 #include "model/user_error.h"
+#include "renderer/figure_file.h"
+#include "viewer/commands.h"
 
 namespace modescope {
 namespace {
@@ -17,6 +20,8 @@ const Color kAgent = Color::Rgb(220, 30, 30);
 const Color kOther = Color::Rgb(150, 150, 150);
 const Color kFan = Color::Rgb(40, 90, 200);
 const Color kCell = Color::Rgb(90, 110, 150);
+
+const Color kBacking = Color{1, 1, 1, 0.85f};  // under text, so it reads on a photograph
 
 Vec2 V(const Eigen::Vector2d& p) { return p.cast<float>(); }
 
@@ -46,22 +51,37 @@ void ViewOptions::Check() const {
   CheckUser(k >= 1, "--k: expected at least 1 sample");
   CheckUser(follow_m >= 0, "--follow: expected a span in metres >= 0");
   CheckUser(follow_m == 0 || agent >= 0, "--follow: needs --agent ID (whom to follow)");
+  CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
+  CheckUser(scale >= 0.25f && scale <= 8, "--scale: expected 0.25 .. 8");
+  CheckUser(!homography.empty() <= !background.empty(), "--homography: needs --background IMAGE");
 }
 
 SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options)
     : scene_(scene), model_(model), o_(options) {
   o_.Check();
   if (!o_.neighborhood.empty()) rule_ = std::make_unique<Neighborhood>(Neighborhood::Parse(o_.neighborhood));
-  Eigen::Vector2f lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+  lo_m_ = Eigen::Vector2f(1e9f, 1e9f);
+  hi_m_ = Eigen::Vector2f(-1e9f, -1e9f);
   for (const Track& t : scene.tracks) {
     for (const auto& p : t.pos_m) {
-      lo = lo.cwiseMin(V(p));
-      hi = hi.cwiseMax(V(p));
+      lo_m_ = lo_m_.cwiseMin(V(p));
+      hi_m_ = hi_m_.cwiseMax(V(p));
     }
   }
-  camera_ = Camera::Fit(lo, hi, o_.width, o_.height, /*margin_px=*/std::min(o_.width, o_.height) * 0.08f);
+  if (!o_.background.empty()) {
+    backdrop_ = std::make_unique<Backdrop>(LoadBackdrop(o_.background, o_.homography, scene, AssetsDir() + "/scenes"));
+    if (o_.size_from_image) {
+      o_.width = std::clamp(static_cast<int>(std::lround(o_.height * static_cast<double>(backdrop_->image.width) /
+                                                          backdrop_->image.height)), 16, 3840);
+    }
+    base_camera_ = Camera::OnImage(backdrop_->world_to_image, backdrop_->image.width, backdrop_->image.height, o_.width,
+                                   o_.height);
+  } else {
+    base_camera_ = Camera::Fit(lo_m_, hi_m_, o_.width, o_.height, /*margin_px=*/std::min(o_.width, o_.height) * 0.08f);
+  }
+  camera_ = base_camera_;
   try {
-    canvas_ = std::make_unique<Canvas>(o_.width, o_.height);
+    canvas_ = std::make_unique<RasterCanvas>(o_.width, o_.height, o_.scale);
   } catch (const std::runtime_error& e) {
     throw UserError(e.what());
   }
@@ -77,85 +97,163 @@ std::vector<int> SceneViewer::BusyFrames() const {
   return frames;
 }
 
-void SceneViewer::DrawCells(const std::vector<Eigen::Vector2d>& pos_m) {
-  // The visible world, so cells of pedestrians near the border end at the image edge.
-  const Eigen::Vector2f a = camera_.ToWorld({0, static_cast<float>(o_.height)});
-  const Eigen::Vector2f b = camera_.ToWorld({static_cast<float>(o_.width), 0});
+std::vector<Vec2> SceneViewer::Path(const std::vector<Eigen::Vector2f>& world_m) const {
+  std::vector<Vec2> px;
+  for (const auto& w : world_m) {
+    if (!camera_.InFront(w)) break;
+    px.push_back(camera_.ToPixel(w));
+  }
+  return px;
+}
+
+void SceneViewer::DrawCells(Canvas& c, const std::vector<Eigen::Vector2d>& pos_m) {
+  // The visible world, so cells of pedestrians near the border end at the image edge;
+  // on a photo, the scene's extent and a margin (the image corners may lie past the horizon).
+  Eigen::Vector2f a = lo_m_ - Eigen::Vector2f(2, 2), b = hi_m_ + Eigen::Vector2f(2, 2);
+  if (camera_.IsTopView()) {
+    a = camera_.ToWorld({0, static_cast<float>(o_.height)});
+    b = camera_.ToWorld({static_cast<float>(o_.width), 0});
+  }
   const float unit = o_.height / 40.0f;
   for (const auto& cell : VoronoiCells(pos_m, a.cast<double>(), b.cast<double>())) {
     if (cell.empty()) continue;
-    std::vector<Vec2> ring;
-    for (const auto& v : cell) ring.push_back(camera_.ToPixel(V(v)));
-    canvas_->FillPolygon(ring, kCell.WithAlpha(0.06f));
+    std::vector<Eigen::Vector2f> world;
+    for (const auto& v : cell) world.push_back(V(v));
+    std::vector<Vec2> ring = Path(world);
+    if (ring.size() != world.size()) continue;  // part of it past the horizon
+    c.FillPolygon(ring, kCell.WithAlpha(0.06f));
     ring.push_back(ring.front());
-    canvas_->DrawPolyline(ring, unit * 0.06f, kCell.WithAlpha(0.6f));
+    c.DrawPolyline(ring, unit * 0.06f, kCell.WithAlpha(0.6f));
   }
 }
 
-void SceneViewer::DrawBackground(int frame) {
-  Canvas& c = *canvas_;
+void SceneViewer::DrawBackground(Canvas& c, int frame) {
   c.Clear(kBackground);
-  // A 1 m grid over the visible area.
-  const Eigen::Vector2f w0 = camera_.ToWorld({0, static_cast<float>(o_.height)});
-  const Eigen::Vector2f w1 = camera_.ToWorld({static_cast<float>(o_.width), 0});
-  for (float x = std::floor(w0.x()); x <= w1.x(); x += 1.0f) {
-    c.DrawPolyline({camera_.ToPixel({x, w0.y()}), camera_.ToPixel({x, w1.y()})}, 1.0f, kGrid);
+  c.BeginLayer("background");
+  if (backdrop_) {
+    c.DrawImage(backdrop_->image, camera_.image_top_left, camera_.image_size, 1.0f);
+    if (o_.dim > 0) c.FillRect(camera_.image_top_left, camera_.image_top_left + camera_.image_size, Color{1, 1, 1, o_.dim});
+  } else {
+    // A 1 m grid over the visible area.
+    const Eigen::Vector2f w0 = camera_.ToWorld({0, static_cast<float>(o_.height)});
+    const Eigen::Vector2f w1 = camera_.ToWorld({static_cast<float>(o_.width), 0});
+    for (float x = std::floor(w0.x()); x <= w1.x(); x += 1.0f) {
+      c.DrawPolyline({camera_.ToPixel({x, w0.y()}), camera_.ToPixel({x, w1.y()})}, 1.0f, kGrid);
+    }
+    for (float y = std::floor(w0.y()); y <= w1.y(); y += 1.0f) {
+      c.DrawPolyline({camera_.ToPixel({w0.x(), y}), camera_.ToPixel({w1.x(), y})}, 1.0f, kGrid);
+    }
   }
-  for (float y = std::floor(w0.y()); y <= w1.y(); y += 1.0f) {
-    c.DrawPolyline({camera_.ToPixel({w0.x(), y}), camera_.ToPixel({w1.x(), y})}, 1.0f, kGrid);
-  }
-  // Scale bar: the largest of 1, 2, 5, 10 m that fits in a fifth of the width.
-  const float unit = o_.height / 40.0f;
-  float bar_m = 1;
-  for (float m : {2.0f, 5.0f, 10.0f}) {
-    if (m * camera_.px_per_m < o_.width / 5.0f) bar_m = m;
-  }
-  const Vec2 b0(unit * 1.5f, o_.height - unit * 1.5f), b1 = b0 + Vec2(bar_m * camera_.px_per_m, 0);
-  c.DrawPolyline({b0, b1}, unit * 0.25f, kText);
-  c.DrawPolyline({b0 - Vec2(0, unit * 0.4f), b0 + Vec2(0, unit * 0.4f)}, unit * 0.15f, kText);
-  c.DrawPolyline({b1 - Vec2(0, unit * 0.4f), b1 + Vec2(0, unit * 0.4f)}, unit * 0.15f, kText);
-  char label[32];
-  std::snprintf(label, sizeof label, "%g m", bar_m);
-  c.DrawText(label, b0 + Vec2(0, -unit * 0.7f), unit * 0.9f, kText);
+  DrawScaleBar(c);
   // Title: scene, frame and time.
+  const float unit = o_.height / 40.0f;
   const int step = (frame - scene_.first_frame) / scene_.options.frame_step;
   char title[256];
   std::snprintf(title, sizeof title, "%s   frame %d   t = %.1f s   view: %s", scene_.name.c_str(), frame,
                 scene_.TimeOfStep_s(step), o_.view.c_str());
-  c.FillRect({0, 0}, {static_cast<float>(o_.width), unit * 2.0f}, Color{1, 1, 1, 0.85f});
+  c.BeginLayer("title");
+  c.FillRect({0, 0}, {static_cast<float>(o_.width), unit * 2.0f}, kBacking);
   c.DrawText(title, {unit * 0.8f, unit * 1.4f}, unit * 1.0f, kText);
 }
 
-void SceneViewer::DrawLegend(bool modes, bool fan) {
-  Canvas& c = *canvas_;
+void SceneViewer::DrawScaleBar(Canvas& c) {
+  const float unit = o_.height / 40.0f;
+  c.BeginLayer("scale");
+  // The bar is true where it stands: in a top view anywhere; on a photo it is drawn
+  // on the ground at the scene's bottom-left position in view, along world x.
+  Vec2 b0(unit * 1.5f, o_.height - unit * 1.5f);
+  Eigen::Vector2f at_m = camera_.ToWorld(b0);
+  if (!camera_.IsTopView()) {
+    float best = 1e30f;
+    for (const Track& t : scene_.tracks) {
+      for (const auto& p : t.pos_m) {
+        const Vec2 q = camera_.ToPixel(V(p));
+        const float d = (q - Vec2(0, static_cast<float>(o_.height))).norm();
+        if (q.x() >= 0 && q.y() <= o_.height && q.x() <= o_.width && q.y() >= 0 && d < best) best = d, at_m = V(p);
+      }
+    }
+    if (best == 1e30f) return;  // nothing of the scene in view
+    b0 = camera_.ToPixel(at_m);
+  }
+  const float px_per_m = camera_.PxPerM(at_m);
+  // The largest of 1, 2, 5, 10 m that fits in a fifth of the width.
+  float bar_m = 1;
+  for (float m : {2.0f, 5.0f, 10.0f}) {
+    if (m * px_per_m < o_.width / 5.0f) bar_m = m;
+  }
+  const Vec2 b1 = camera_.IsTopView() ? Vec2(b0 + Vec2(bar_m * px_per_m, 0)) : camera_.ToPixel(at_m + Eigen::Vector2f(bar_m, 0));
+  const Vec2 d = (b1 - b0).normalized(), n(-d.y() * unit * 0.4f, d.x() * unit * 0.4f);
+  char label[48];
+  std::snprintf(label, sizeof label, camera_.IsTopView() ? "%g m" : "%g m here", bar_m);
+  const float size = unit * 0.9f, w = c.TextWidth(label, size);
+  const Vec2 text_at = b0 + Vec2(0, -unit * 0.7f);
+  if (backdrop_) c.FillRect(text_at + Vec2(-unit * 0.2f, -size), text_at + Vec2(w + unit * 0.2f, unit * 0.3f), kBacking);
+  c.DrawPolyline({b0, b1}, unit * 0.25f, kText);
+  c.DrawPolyline({b0 - n, b0 + n}, unit * 0.15f, kText);
+  c.DrawPolyline({b1 - n, b1 + n}, unit * 0.15f, kText);
+  c.DrawText(label, text_at, size, kText);
+}
+
+void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
   const float unit = o_.height / 40.0f, size = unit * 0.9f;
   // With every agent shown, all pedestrians are drawn alike (dark), none red.
-  std::vector<std::pair<std::string, Color>> items;
-  if (o_.agent >= 0) items = {{"agent", kAgent}, {"other pedestrians", kOther}};
-  else items = {{"pedestrians", kText}};
-  if (o_.cells) items.push_back({"Voronoi cells", kCell});
+  enum class Mark { kDisc, kLine, kThinLine, kDashed };
+  struct Item {
+    std::string name;
+    Color color;
+    Mark mark;
+  };
+  std::vector<Item> items;
+  if (o_.agent >= 0) items = {{"agent", kAgent, Mark::kDisc}, {"other pedestrians", kOther, Mark::kDisc}};
+  else items = {{"pedestrians", kText, Mark::kDisc}};
+  if (o_.cells) items.push_back({"Voronoi cells", kCell, Mark::kDisc});
   if (modes) {
     for (int m = 0; m < model_.Options().modes; ++m) {
       const std::string name = m < static_cast<int>(o_.mode_names.size()) ? o_.mode_names[m] : "mode " + std::to_string(m + 1);
-      items.push_back({name, ModeColor(m)});
+      items.push_back({name, ModeColor(m), Mark::kDisc});
     }
   }
-  if (fan) items.push_back({std::to_string(o_.k) + " sampled futures", kFan});
+  if (fan) {
+    items.push_back({std::to_string(o_.k) + " sampled futures", kFan.WithAlpha(0.6f), Mark::kThinLine});
+    items.push_back({"most likely (K = 1)", kFan, Mark::kLine});
+    items.push_back({"ground truth", kText, Mark::kDashed});
+  }
   float w = 0;
-  for (const auto& it : items) w = std::max(w, c.TextWidth(it.first, size));
-  const float box_w = w + unit * 2.6f, box_h = unit * (0.6f + 1.3f * items.size());
+  for (const auto& it : items) w = std::max(w, c.TextWidth(it.name, size));
+  const float box_w = w + unit * 3.2f, box_h = unit * (0.6f + 1.3f * items.size());
   const Vec2 tl(o_.width - box_w - unit, unit * 2.8f);
+  c.BeginLayer("legend");
   c.FillRect(tl, tl + Vec2(box_w, box_h), Color{1, 1, 1, 0.9f});
   c.StrokeRect(tl, tl + Vec2(box_w, box_h), 1.0f, kOther);
   for (size_t i = 0; i < items.size(); ++i) {
-    const Vec2 row = tl + Vec2(unit * 0.9f, unit * (1.2f + 1.3f * i));
-    c.FillDisc(row - Vec2(0, unit * 0.3f), unit * 0.4f, items[i].second);
-    c.DrawText(items[i].first, row + Vec2(unit * 0.8f, 0), size, kText);
+    const Vec2 row = tl + Vec2(unit * 0.9f, unit * (1.2f + 1.3f * i)), mid = row - Vec2(0, unit * 0.3f);
+    const Item& it = items[i];
+    const std::vector<Vec2> sample = {mid - Vec2(unit * 0.5f, 0), mid + Vec2(unit * 0.9f, 0)};
+    switch (it.mark) {
+      case Mark::kDisc: c.FillDisc(mid, unit * 0.4f, it.color); break;
+      case Mark::kLine: c.DrawPolyline(sample, unit * 0.22f, it.color); break;
+      case Mark::kThinLine: c.DrawPolyline(sample, unit * 0.1f, it.color); break;
+      case Mark::kDashed: c.DrawDashedPolyline(sample, unit * 0.14f, unit * 0.5f, unit * 0.35f, it.color); break;
+    }
+    c.DrawText(it.name, row + Vec2(unit * 1.4f, 0), size, kText);
   }
 }
 
 Image SceneViewer::Render(int frame, bool strict) {
-  Canvas& c = *canvas_;
+  Draw(frame, *canvas_, strict);
+  return canvas_->Finish();
+}
+
+void SceneViewer::Write(int frame, const std::string& path) {
+  try {
+    WriteFigure(path, o_.width, o_.height, o_.scale, [&](Canvas& c) { Draw(frame, c, /*strict=*/true); });
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const UserError*>(&e)) throw;
+    throw UserError(e.what());
+  }
+}
+
+void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
   CheckUser((frame - scene_.first_frame) % scene_.options.frame_step == 0 && frame >= scene_.first_frame,
             "--frame: " + std::to_string(frame) + " is not on the frame grid of " + scene_.name);
   const int step = (frame - scene_.first_frame) / scene_.options.frame_step;
@@ -168,26 +266,32 @@ Image SceneViewer::Render(int frame, bool strict) {
                 std::to_string(frame));
   // Following: centred on the agent where present, else where it was last seen.
   if (o_.follow_m > 0 && agent >= 0) {
-    camera_ = Camera::Follow(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m), o_.width, o_.height);
+    camera_ = backdrop_ ? base_camera_.ZoomedOn(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m))
+                        : Camera::Follow(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m), o_.width, o_.height);
   }
   const bool modes = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
   const bool fan = o_.view == "fan" || o_.view == "both";
   const float unit = o_.height / 40.0f, dot = std::max(3.0f, unit * 0.35f);
-  DrawBackground(frame);
-  if (o_.cells) DrawCells(fm.pos_m);
+  DrawBackground(c, frame);
+  if (o_.cells) {
+    c.BeginLayer("cells");
+    DrawCells(c, fm.pos_m);
+  }
 
   // Past tracks of everyone present.
+  c.BeginLayer("trails");
   for (size_t i = 0; i < fm.ped_ids.size(); ++i) {
     const Track& t = scene_.tracks[scene_.present[step][i].track];
     const int k = scene_.present[step][i].index;
-    std::vector<Vec2> trail;
-    for (int j = std::max(0, k - o_.trail_steps); j <= k; ++j) trail.push_back(camera_.ToPixel(V(t.pos_m[j])));
+    std::vector<Eigen::Vector2f> trail;
+    for (int j = std::max(0, k - o_.trail_steps); j <= k; ++j) trail.push_back(V(t.pos_m[j]));
     const bool is_agent = static_cast<int>(i) == agent;
-    c.DrawPolyline(trail, is_agent ? unit * 0.2f : unit * 0.1f, is_agent ? kAgent : kOther.WithAlpha(0.7f));
+    c.DrawPolyline(Path(trail), is_agent ? unit * 0.2f : unit * 0.1f, is_agent ? kAgent : kOther.WithAlpha(0.7f));
   }
 
   std::vector<int> neighbour_mode(fm.ped_ids.size(), -1);
   if (modes) {
+    c.BeginLayer("edges");
     for (const EdgeMode& e : fm.edges) {
       if (agent >= 0 && e.agent != agent) continue;
       const Vec2 a = camera_.ToPixel(V(fm.pos_m[e.agent])), b = camera_.ToPixel(V(fm.pos_m[e.neighbor]));
@@ -214,22 +318,23 @@ Image SceneViewer::Render(int frame, bool strict) {
       have_window = false;
     }
     if (have_window) {
+      c.BeginLayer("fan");
       const Futures f = model_.Sample({&win}, o_.k, o_.seed)[0];
       for (int a = 0; a < f.agents; ++a) {
         if (o_.agent >= 0 && win.ped_ids[a] != o_.agent) continue;
-        const Vec2 start = camera_.ToPixel({win.Pos(a, w.obs_steps - 1, 0), win.Pos(a, w.obs_steps - 1, 1)});
+        const Eigen::Vector2f start(win.Pos(a, w.obs_steps - 1, 0), win.Pos(a, w.obs_steps - 1, 1));
         for (int s = 0; s < f.k; ++s) {
-          std::vector<Vec2> path = {start};
-          for (int t = 0; t < f.pred_steps; ++t) path.push_back(camera_.ToPixel({f.At(s, a, t, 0), f.At(s, a, t, 1)}));
-          c.DrawPolyline(path, unit * 0.07f, kFan.WithAlpha(0.25f));
+          std::vector<Eigen::Vector2f> path = {start};
+          for (int t = 0; t < f.pred_steps; ++t) path.push_back({f.At(s, a, t, 0), f.At(s, a, t, 1)});
+          c.DrawPolyline(Path(path), unit * 0.07f, kFan.WithAlpha(0.25f));
         }
-        std::vector<Vec2> ml = {start}, truth = {start};
+        std::vector<Eigen::Vector2f> ml = {start}, truth = {start};
         for (int t = 0; t < f.pred_steps; ++t) {
-          ml.push_back(camera_.ToPixel({f.MostLikely(a, t, 0), f.MostLikely(a, t, 1)}));
-          truth.push_back(camera_.ToPixel({win.Pos(a, w.obs_steps + t, 0), win.Pos(a, w.obs_steps + t, 1)}));
+          ml.push_back({f.MostLikely(a, t, 0), f.MostLikely(a, t, 1)});
+          truth.push_back({win.Pos(a, w.obs_steps + t, 0), win.Pos(a, w.obs_steps + t, 1)});
         }
-        c.DrawPolyline(ml, unit * 0.22f, kFan);
-        c.DrawDashedPolyline(truth, unit * 0.14f, unit * 0.5f, unit * 0.35f, kText);
+        c.DrawPolyline(Path(ml), unit * 0.22f, kFan);
+        c.DrawDashedPolyline(Path(truth), unit * 0.14f, unit * 0.5f, unit * 0.35f, kText);
       }
     } else if (strict) {
       throw UserError("--frame: no window ends its observation at frame " + std::to_string(frame));
@@ -237,6 +342,7 @@ Image SceneViewer::Render(int frame, bool strict) {
   }
 
   // Pedestrians on top: agent red, neighbours in their mode colour, others grey.
+  c.BeginLayer("agents");
   for (size_t i = 0; i < fm.ped_ids.size(); ++i) {
     const Vec2 p = camera_.ToPixel(V(fm.pos_m[i]));
     if (static_cast<int>(i) == agent) {
@@ -247,14 +353,14 @@ Image SceneViewer::Render(int frame, bool strict) {
     c.FillDisc(p, dot, col);
     // Heading: an arrow along the last offset (0.4 s), scaled to be visible.
     const Eigen::Vector2d v = fm.offset_m[i];
-    if (v.norm() > 0.02) c.DrawArrow(p, camera_.ToPixel(V(fm.pos_m[i] + v * 2.5)), dot * 0.4f, dot * 1.2f, col.WithAlpha(0.8f));
+    if (v.norm() > 0.02 && camera_.InFront(V(fm.pos_m[i] + v * 2.5))) c.DrawArrow(p, camera_.ToPixel(V(fm.pos_m[i] + v * 2.5)), dot * 0.4f, dot * 1.2f, col.WithAlpha(0.8f));
   }
   if (o_.highlight >= 0) {
     const int h = fm.IndexOf(o_.highlight);
     if (h >= 0) c.StrokeDisc(camera_.ToPixel(V(fm.pos_m[h])), dot * 2.4f, std::max(1.5f, unit * 0.12f), kText);
   }
-  DrawLegend(modes, fan);
-  return c.Finish();
+  DrawLegend(c, modes, fan);
+  c.BeginLayer("");
 }
 
 }  // namespace modescope

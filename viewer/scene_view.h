@@ -10,6 +10,8 @@
 #include "model/scene.h"
 #include "renderer/camera.h"
 #include "renderer/canvas.h"
+#include "renderer/raster_canvas.h"
+#include "viewer/scene_backdrop.h"
 
 namespace modescope {
 
@@ -25,6 +27,12 @@ struct ViewOptions {
   int highlight = -1;          // pedestrian id ringed in dark ink (e.g. the neighbour of a gallery edge); -1: none
   std::string neighborhood;    // edges drawn: radius:R, all, voronoi, voronoi+radius:R; empty: the model's rule
   std::vector<std::string> mode_names = {"mode 1", "mode 2", "mode 3"};
+  // Camera image under the view: "scene" (the shipped camera of the data file) or an
+  // image path with `homography`; empty: the plain top view with a 1 m grid.
+  std::string background, homography;
+  float dim = 0.3f;    // how much the photo is faded toward white (0 none .. 1 white)
+  float scale = 1.0f;  // raster outputs: pixels per view pixel (print resolution)
+  bool size_from_image = false;  // with a background: keep `height`, width from the photo's aspect
   // Parses "1280x720" into width and height; throws UserError naming --size.
   void ParseSize(const std::string& text);
   void Check() const;
@@ -38,26 +46,38 @@ class SceneViewer {
   SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options);
   ~SceneViewer();
 
-  // Renders the view at `frame`. strict: a frame with no window for the fan, or
-  // an agent absent at the frame, is an error (UserError); otherwise those
-  // layers are left out (videos run through such frames).
+  // Draws the view at `frame` onto any canvas of the view's size. strict: a frame
+  // with no window for the fan, or an agent absent at the frame, is an error
+  // (UserError); otherwise those layers are left out (videos run through such frames).
+  void Draw(int frame, Canvas& canvas, bool strict = true);
+  // The view as pixels (width*scale x height*scale).
   Image Render(int frame, bool strict = true);
+  // The view written to `path`: .svg or .pdf as vector graphics, else an image.
+  void Write(int frame, const std::string& path);
 
   const Camera& camera() const { return camera_; }
+  // The options in use (the size completed from the photo with size_from_image).
+  const ViewOptions& options() const { return o_; }
 
   // Frames (ids) of the scene at which someone is present.
   std::vector<int> BusyFrames() const;
 
  private:
-  void DrawBackground(int frame);
-  void DrawLegend(bool modes, bool fan);
-  void DrawCells(const std::vector<Eigen::Vector2d>& pos_m);
+  void DrawBackground(Canvas& c, int frame);
+  void DrawScaleBar(Canvas& c);
+  void DrawLegend(Canvas& c, bool modes, bool fan);
+  void DrawCells(Canvas& c, const std::vector<Eigen::Vector2d>& pos_m);
+  // Image points of a world path, cut at the first point behind the camera.
+  std::vector<Vec2> Path(const std::vector<Eigen::Vector2f>& world_m) const;
   const Scene& scene_;
   const Predictor& model_;
   ViewOptions o_;
   std::unique_ptr<Neighborhood> rule_;  // null: the model's own rule
-  Camera camera_;
-  std::unique_ptr<Canvas> canvas_;
+  std::unique_ptr<Backdrop> backdrop_;  // null: top view
+  Eigen::Vector2f lo_m_, hi_m_;         // the scene's extent
+  Camera base_camera_;                  // the whole scene (or photo)
+  Camera camera_;                       // this frame's (following the agent)
+  std::unique_ptr<RasterCanvas> canvas_;
 };
 
 }  // namespace modescope

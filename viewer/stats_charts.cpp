@@ -2,7 +2,8 @@
 
 #include "analysis/interaction_types.h"
 #include "renderer/chart.h"
-#include "renderer/image_sink.h"
+#include "model/user_error.h"
+#include "renderer/figure_file.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {
@@ -47,23 +48,29 @@ BarChart ShareChart(const ModeStats& s, const std::string& title, const std::vec
 
 }  // namespace
 
-void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
-  Canvas canvas(1280, 720);
+void WriteStatsCharts(const ModeStats& s, const std::string& dir, const std::string& format) {
+  CheckUser(format == "png" || format == "svg" || format == "pdf", "--format: expected png, svg or pdf, got \"" + format + "\"");
+  auto write = [&](const std::string& name, const BarChart& chart) {
+    try {
+      WriteFigure(dir + "/" + name + "." + format, 1280, 720, 1.0f, [&](Canvas& canvas) {
+        canvas.Clear({1, 1, 1, 1});
+        DrawBarChart(canvas, chart);
+      });
+    } catch (const std::runtime_error& e) {
+      throw UserError(e.what());
+    }
+  };
   const char* scen[] = {"A", "B", "C", "D", "none"};
   std::vector<std::vector<long>> scenario(s.modes);
   for (int m = 0; m < s.modes; ++m) scenario[m].assign(s.scenario[m].begin(), s.scenario[m].end());
-  canvas.Clear({1, 1, 1, 1});
-  DrawBarChart(canvas, ShareChart(s, "Mode share within each scenario, % (95 % intervals)",
-                                  std::vector<std::string>(scen, scen + 5), scenario, s.scenario_ci));
-  WriteImage(dir + "/scenario_modes.png", canvas.Finish());
+  write("scenario_modes", ShareChart(s, "Mode share within each scenario, % (95 % intervals)",
+                                    std::vector<std::string>(scen, scen + 5), scenario, s.scenario_ci));
 
   // The same against the TrajNet++ interaction types.
   // Short names: the full ones overlap under the bars (kInteractionTypes of them, in InteractionType order).
   const std::vector<std::string> types = {"static", "linear", "leader", "avoid", "group", "other"};
-  canvas.Clear({1, 1, 1, 1});
-  DrawBarChart(canvas, ShareChart(s, "Mode share per TrajNet++ type, % (leader-follower, collision avoidance; 95 % intervals)",
-                                  types, s.interaction, s.interaction_ci));
-  WriteImage(dir + "/interaction_modes.png", canvas.Finish());
+  write("interaction_modes", ShareChart(s, "Mode share per TrajNet++ type, % (leader-follower, collision avoidance; 95 % intervals)",
+                                       types, s.interaction, s.interaction_ci));
 
   // Fig. 7: per transition type, the share of edges whose neighbour was in front / behind before and after.
   BarChart fig7;
@@ -87,9 +94,7 @@ void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
     }
   }
   if (!fig7.groups.empty()) {
-    canvas.Clear({1, 1, 1, 1});
-    DrawBarChart(canvas, fig7);
-    WriteImage(dir + "/shifts.png", canvas.Finish());
+    write("shifts", fig7);
   }
 
   // Timeline: the scene cut into up to 60 equal stretches of frames, stacked mode shares.
@@ -115,9 +120,7 @@ void WriteStatsCharts(const ModeStats& s, const std::string& dir) {
     tl.groups.push_back(b % 10 == 0 ? std::to_string(s.timeline[b * n / buckets].first) : "");
   }
   if (buckets > 0) {
-    canvas.Clear({1, 1, 1, 1});
-    DrawBarChart(canvas, tl);
-    WriteImage(dir + "/timeline.png", canvas.Finish());
+    write("timeline", tl);
   }
 }
 

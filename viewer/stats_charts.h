@@ -8,7 +8,7 @@ namespace modescope {
 
 // Writes scenario_modes.png (paper Fig. 5: the mode distribution within each
 // scenario), shifts.png (Fig. 7: what changes per transition type) and
-// timeline.png (each mode's share over the scene) into `dir`.
-void WriteStatsCharts(const ModeStats& stats, const std::string& dir);
+// timeline.png (each mode's share over the scene) into `dir`; `format` png, svg or pdf.
+void WriteStatsCharts(const ModeStats& stats, const std::string& dir, const std::string& format = "png");
 
 }  // namespace modescope

@@ -3,7 +3,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "renderer/camera.h"
-#include "renderer/canvas.h"
+#include "renderer/raster_canvas.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "tests/test_util.h"
@@ -23,7 +23,7 @@ const Color kRed{1, 0, 0, 1};
 }  // namespace
 
 TEST_CASE("Canvas: a disc lands where drawn, background elsewhere, MSAA edge is intermediate", "[renderer]") {
-  Canvas canvas(200, 100);
+  RasterCanvas canvas(200, 100);
   canvas.Clear(kWhite);
   canvas.FillDisc({50.0f, 40.0f}, 10.0f, kRed);
   canvas.FillRect({120.0f, 60.0f}, {180.0f, 90.0f}, Color{0, 0, 1, 1});
@@ -46,7 +46,7 @@ TEST_CASE("Canvas: a disc lands where drawn, background elsewhere, MSAA edge is 
 }
 
 TEST_CASE("Canvas: translucent fill blends; polylines and dashes cover their path", "[renderer]") {
-  Canvas canvas(100, 100);
+  RasterCanvas canvas(100, 100);
   canvas.Clear(kWhite);
   canvas.FillRect({0.0f, 0.0f}, {50.0f, 50.0f}, Color{0, 0, 0, 0.5f});
   canvas.DrawPolyline({{10.0f, 80.0f}, {90.0f, 80.0f}}, 6.0f, kRed);
@@ -60,7 +60,7 @@ TEST_CASE("Canvas: translucent fill blends; polylines and dashes cover their pat
 }
 
 TEST_CASE("Canvas: text puts dark pixels inside its box and none outside", "[renderer]") {
-  Canvas canvas(300, 80);
+  RasterCanvas canvas(300, 80);
   canvas.Clear(kWhite);
   const float w = canvas.TextWidth("Mode 1", 24);
   CHECK(w > 40);
@@ -80,8 +80,8 @@ TEST_CASE("Canvas: text puts dark pixels inside its box and none outside", "[ren
 }
 
 TEST_CASE("Canvas: bad sizes give a clear error", "[renderer]") {
-  CHECK_THROWS_WITH(Canvas(0, 100), Catch::Contains("--size: 0x100"));
-  CHECK_THROWS_WITH(Canvas(5000, 100), Catch::Contains("outside 1x1 .. 3840x2160"));
+  CHECK_THROWS_WITH(RasterCanvas(0, 100), Catch::Contains("--size: 0x100"));
+  CHECK_THROWS_WITH(RasterCanvas(5000, 100), Catch::Contains("outside 1x1 .. 3840x2160"));
 }
 
 TEST_CASE("Camera: fit keeps the box inside the margins with equal scale", "[renderer]") {
@@ -96,7 +96,7 @@ TEST_CASE("Camera: fit keeps the box inside the margins with equal scale", "[ren
 
 TEST_CASE("Sinks: PNG, MP4 and AVI read back with the right size and frame count", "[renderer]") {
   test::TempDir dir;
-  Canvas canvas(160, 96);
+  RasterCanvas canvas(160, 96);
   canvas.Clear(kWhite);
   canvas.FillDisc({80.0f, 48.0f}, 20.0f, kRed);
   const Image img = canvas.Finish();
@@ -132,7 +132,7 @@ TEST_CASE("Sinks: PNG, MP4 and AVI read back with the right size and frame count
 #include "renderer/chart.h"
 
 TEST_CASE("Charts: grouped and stacked bars have their colour and height where the layout says", "[renderer]") {
-  Canvas canvas(800, 480);
+  RasterCanvas canvas(800, 480);
   BarChart ch;
   ch.title = "Mode share per scenario";
   ch.y_label = "%";
@@ -164,7 +164,7 @@ TEST_CASE("Charts: grouped and stacked bars have their colour and height where t
 }
 
 TEST_CASE("Charts: an interval is a dark whisker from its low to its high value over the bar", "[renderer]") {
-  Canvas canvas(800, 480);
+  RasterCanvas canvas(800, 480);
   BarChart ch;
   ch.groups = {"A", "B"};
   ch.series = {"mode 1", "mode 2"};

@@ -115,8 +115,9 @@ TEST_CASE("Follow: the camera keeps the agent at the image centre, frame after f
     const Image img = viewer.Render(frame);
     CHECK(Near(img.Pixel(160, 120), Color::Rgb(220, 30, 30)));
     // 6 m across 240 px: 40 px per metre.
-    CHECK(viewer.camera().px_per_m == Approx(40.0f));
-    CHECK(viewer.camera().center_m.x() == Approx(14 - 0.4 * frame / 10));
+    const Eigen::Vector2f agent_m(14 - 0.4f * frame / 10, 0);
+    CHECK(viewer.camera().PxPerM(agent_m) == Approx(40.0f));
+    CHECK(viewer.camera().ToWorld({160, 120}).x() == Approx(agent_m.x()));
   }
   o.agent = -1;
   CHECK_THROWS_WITH(SceneViewer(scene, model, o), Catch::Contains("--follow: needs --agent"));
