@@ -20,6 +20,7 @@ modescope_add_library(modescope_viewer
   gallery.cpp
   interrupt.cpp
   command_convert.cpp
+  command_calibrate_scene.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

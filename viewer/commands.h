@@ -34,6 +34,7 @@ int RunAgree(int argc, char** argv);
 int RunOrderModes(int argc, char** argv);
 int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);
+int RunCalibrateScene(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

@@ -159,34 +159,57 @@ void SceneViewer::DrawBackground(Canvas& c, int frame) {
 void SceneViewer::DrawScaleBar(Canvas& c) {
   const float unit = o_.height / 40.0f;
   c.BeginLayer("scale");
-  // The bar is true where it stands: in a top view anywhere; on a photo it is drawn
-  // on the ground at the scene's bottom-left position in view, along world x.
-  Vec2 b0(unit * 1.5f, o_.height - unit * 1.5f);
-  Eigen::Vector2f at_m = camera_.ToWorld(b0);
-  if (!camera_.IsTopView()) {
-    float best = 1e30f;
+  // The bar is true where it stands: in a top view anywhere, bottom-left; on a photo
+  // it lies on the ground at the scene position nearest the view's bottom-left corner
+  // from which it fits in the view, along the world axis that runs most to the right.
+  Vec2 b0(unit * 1.5f, o_.height - unit * 1.5f), b1;
+  float bar_m = 1;
+  auto choose_length = [&](float px_per_m) {
+    bar_m = 1;
+    for (float m : {2.0f, 5.0f, 10.0f}) {
+      if (m * px_per_m < o_.width / 5.0f) bar_m = m;
+    }
+  };
+  if (camera_.IsTopView()) {
+    const float px_per_m = camera_.PxPerM(camera_.ToWorld(b0));
+    choose_length(px_per_m);
+    b1 = b0 + Vec2(bar_m * px_per_m, 0);
+  } else {
+    const float margin = unit * 1.5f;
+    auto inside = [&](const Vec2& q) {
+      return q.x() >= margin && q.x() <= o_.width - margin && q.y() >= unit * 3.5f && q.y() <= o_.height - margin;
+    };
+    float best = 1e30f, best_bar_m = 1;
     for (const Track& t : scene_.tracks) {
-      for (const auto& p : t.pos_m) {
-        const Vec2 q = camera_.ToPixel(V(p));
+      for (size_t i = 0; i < t.pos_m.size(); i += 5) {
+        const Eigen::Vector2f at = V(t.pos_m[i]);
+        const Vec2 q = camera_.ToPixel(at);
         const float d = (q - Vec2(0, static_cast<float>(o_.height))).norm();
-        if (q.x() >= 0 && q.y() <= o_.height && q.x() <= o_.width && q.y() >= 0 && d < best) best = d, at_m = V(p);
+        if (d >= best || !inside(q)) continue;
+        choose_length(camera_.PxPerM(at));
+        Vec2 end_px(0, 0);
+        float rightward = -1e30f;
+        for (const Eigen::Vector2f& axis : {Eigen::Vector2f(1, 0), Eigen::Vector2f(-1, 0), Eigen::Vector2f(0, 1), Eigen::Vector2f(0, -1)}) {
+          if (!camera_.InFront(at + bar_m * axis)) continue;
+          const Vec2 e = camera_.ToPixel(at + bar_m * axis);
+          const float r = (e - q).normalized().x();
+          if (r > rightward) rightward = r, end_px = e;
+        }
+        if (rightward <= -1e29f || !inside(end_px)) continue;
+        best = d;
+        best_bar_m = bar_m;
+        b0 = q;
+        b1 = end_px;
       }
     }
-    if (best == 1e30f) return;  // nothing of the scene in view
-    b0 = camera_.ToPixel(at_m);
+    if (best == 1e30f) return;  // no place in view for it
+    bar_m = best_bar_m;
   }
-  const float px_per_m = camera_.PxPerM(at_m);
-  // The largest of 1, 2, 5, 10 m that fits in a fifth of the width.
-  float bar_m = 1;
-  for (float m : {2.0f, 5.0f, 10.0f}) {
-    if (m * px_per_m < o_.width / 5.0f) bar_m = m;
-  }
-  const Vec2 b1 = camera_.IsTopView() ? Vec2(b0 + Vec2(bar_m * px_per_m, 0)) : camera_.ToPixel(at_m + Eigen::Vector2f(bar_m, 0));
   const Vec2 d = (b1 - b0).normalized(), n(-d.y() * unit * 0.4f, d.x() * unit * 0.4f);
   char label[48];
   std::snprintf(label, sizeof label, camera_.IsTopView() ? "%g m" : "%g m here", bar_m);
   const float size = unit * 0.9f, w = c.TextWidth(label, size);
-  const Vec2 text_at = b0 + Vec2(0, -unit * 0.7f);
+  const Vec2 text_at = b0.cwiseMin(b1) + Vec2(0, -unit * 0.7f);
   if (backdrop_) c.FillRect(text_at + Vec2(-unit * 0.2f, -size), text_at + Vec2(w + unit * 0.2f, unit * 0.3f), kBacking);
   c.DrawPolyline({b0, b1}, unit * 0.25f, kText);
   c.DrawPolyline({b0 - n, b0 + n}, unit * 0.15f, kText);
