@@ -10,7 +10,7 @@ packages=(
   libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libcgal-dev libgmp-dev libmpfr-dev
   libcxxopts-dev catch2 nlohmann-json3-dev libssl-dev libcairo2-dev
-  poppler-utils
+  poppler-utils libxml2-utils
   ffmpeg
 )
 

@@ -31,7 +31,7 @@ modescope_add_test(test_renderer
 
 modescope_add_test(test_viewer
   TAGS viewer
-  SOURCES viewer/scene_view_test.cpp
+  SOURCES viewer/scene_view_test.cpp viewer/scene_calibration_test.cpp viewer/figure_test.cpp
   LIBS modescope_viewer)
 
 modescope_add_test(test_cli
