@@ -29,7 +29,8 @@ std::vector<PointPair> ReadPointPairs(const std::string& path) {
       char* end = nullptr;
       const double x = std::strtod(f.c_str(), &end);
       CheckUser(end != f.c_str() && *end == '\0' && std::isfinite(x),
-                path + ":" + std::to_string(n) + ": expected a number, got \"" + f + "\"");
+                path + ":" + std::to_string(n) + ": expected a number, got \"" +
+                    (f.size() > 24 ? f.substr(0, 24) + "..." : f) + "\"");
       v.push_back(x);
     }
     if (v.empty()) continue;

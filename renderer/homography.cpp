@@ -54,7 +54,9 @@ Homography ParseHomography(const std::string& text, const std::string& path) {
       char* end = nullptr;
       const double x = std::strtod(f.c_str(), &end);
       if (end == f.c_str() || *end != '\0' || !std::isfinite(x)) {
-        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected a number, got \"" + f + "\"");
+        // At most 24 characters of the token: a mangled file may hold a line of megabytes.
+        const std::string shown = f.size() > 24 ? f.substr(0, 24) + "..." : f;
+        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected a number, got \"" + shown + "\"");
       }
       v.push_back(x);
       ++count;

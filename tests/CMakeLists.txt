@@ -22,7 +22,7 @@ modescope_add_test(test_analysis
 modescope_add_test(test_fuzz
   TAGS fuzz
   SOURCES fuzz/readers_fuzz_test.cpp
-  LIBS modescope_analysis)
+  LIBS modescope_analysis modescope_renderer)
 
 modescope_add_test(test_renderer
   TAGS renderer

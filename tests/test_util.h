@@ -30,6 +30,14 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// The first `lines` lines of a file.
+inline std::string Head(const std::string& path, int lines) {
+  std::ifstream in(path);
+  std::string s, line;
+  for (int i = 0; i < lines && std::getline(in, line); ++i) s += line + "\n";
+  return s;
+}
+
 inline std::string WriteText(const std::string& path, const std::string& text) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::ofstream(path, std::ios::binary) << text;

@@ -8,21 +8,18 @@
 
 #include "analysis/mode_table.h"
 #include "model/formats/trajectory_file.h"
+#include "model/formats/vsp_format.h"
+#include "renderer/homography.h"
+#include "renderer/image_sink.h"
 #include "model/scene.h"
 #include "model/user_error.h"
 #include "tests/fuzz/mutate.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
+using test::Head;
 
 namespace {
-
-std::string Head(const std::string& path, int lines) {
-  std::ifstream in(path);
-  std::string s, line;
-  for (int i = 0; i < lines && std::getline(in, line); ++i) s += line + "\n";
-  return s;
-}
 
 struct Tally {
   int ok = 0, refused = 0;
@@ -113,3 +110,57 @@ TEST_CASE("Fuzz: the obsmat, CSV and ndjson readers survive 2000 mutations each 
   }
 }
 
+
+TEST_CASE("Fuzz: the UCY .vsp annotation reader survives 2000 mutations of a real file", "[fuzz]") {
+  const std::string text = Head(std::string(MODESCOPE_ASSETS_DIR) + "/scenes/zara01/source/annotation.vsp", 120);
+  REQUIRE(text.size() > 1000);
+  // The head of the file announces 148 splines; most mutations end before them.
+  const std::string whole = "3 - the number of splines\n" + text.substr(text.find('\n') + 1);
+  const Tally t = Fuzz(whole, "annotation.vsp", 2000, 21, [](const std::string& s) {
+    for (const VspSpline& sp : ParseVsp(s, "annotation.vsp")) {
+      REQUIRE(!sp.points.empty());
+      for (size_t i = 1; i < sp.points.size(); ++i) REQUIRE(sp.points[i].frame > sp.points[i - 1].frame);
+    }
+  });
+  CHECK(t.ok > 0);
+  CHECK(t.refused > 0);
+  CHECK(t.slowest_s < 1.0);
+}
+
+TEST_CASE("Fuzz: the homography reader survives 2000 mutations of a shipped file", "[fuzz]") {
+  const std::string text = Head(std::string(MODESCOPE_ASSETS_DIR) + "/scenes/eth/world_to_image.txt", 20);
+  REQUIRE(!text.empty());
+  const Tally t = Fuzz(text, "H.txt", 2000, 22, [](const std::string& s) {
+    try {
+      const Homography h = ParseHomography(s, "H.txt");
+      REQUIRE(h.m.allFinite());
+    } catch (const std::runtime_error& e) {
+      throw UserError(e.what());  // as the viewer reports it
+    }
+  });
+  CHECK(t.ok > 0);
+  CHECK(t.refused > 0);
+}
+
+TEST_CASE("Fuzz: the image reader survives 300 mutations of a PNG", "[fuzz]") {
+  test::TempDir dir;
+  Image img(64, 48);
+  for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>(i * 7);
+  WriteImage(dir.Path("a.png"), img);
+  std::ifstream in(dir.Path("a.png"), std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string path = dir.Path("m.png");
+  const Tally t = Fuzz(ss.str(), path, 300, 23, [&](const std::string& s) {
+    std::ofstream(path, std::ios::binary) << s;
+    try {
+      const Image back = ReadImage(path);
+      REQUIRE(back.width > 0);
+      REQUIRE(back.rgba.size() == static_cast<size_t>(back.width) * back.height * 4);
+    } catch (const std::runtime_error& e) {
+      throw UserError(e.what());
+    }
+  });
+  CHECK(t.ok > 0);
+  CHECK(t.refused > 0);
+}

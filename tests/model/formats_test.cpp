@@ -10,15 +10,9 @@
 #include "tests/test_util.h"
 
 using namespace modescope;
+using test::Head;
 
 namespace {
-
-std::string Head(const std::string& path, int lines) {
-  std::ifstream in(path);
-  std::string s, line;
-  for (int i = 0; i < lines && std::getline(in, line); ++i) s += line + "\n";
-  return s;
-}
 
 bool SameRows(const TrajectoryFile& a, const TrajectoryFile& b) {
   if (a.rows.size() != b.rows.size()) return false;
