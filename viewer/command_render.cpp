@@ -129,6 +129,8 @@ int RunVideo(int argc, char** argv) {
     return 0;
   }
   CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster, "--out: a video is .mp4 or .avi, got " + a.out);
+  // From the start: a Ctrl-C while loading must not kill the process once the sink has a temporary file.
+  CatchInterrupts();
   auto [scene, model] = Prepare(a, args);
   SceneViewer viewer(scene, model, a.view);
   const ViewOptions& vo = viewer.options();
@@ -145,7 +147,6 @@ int RunVideo(int argc, char** argv) {
       throw UserError(e.what());
     }
   }();
-  CatchInterrupts();
   for (size_t i = 0; i < frames.size(); ++i) {
     // The sink's destructor removes the unfinished file.
     CheckUser(!Interrupted(), "video: interrupted at frame " + std::to_string(i + 1) + " of " +
