@@ -29,11 +29,17 @@ $ms sheet --data "$zara1" --model "$model" --view edges --count 6 --size 640x360
 $ms render --data "$zara1" --model "$model" --frame 5460 --view edges --cells --neighborhood voronoi --out "$out/cells-zara1-f5460.png"
 $ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view both --follow 12 --out "$out/follow-zara1-f800.png"
 $ms video --data "$zara1" --model "$model" --view edges --from 0 --to 2000 --out "$out/edges-zara1.mp4"
+echo "main: on the camera image, and as vector graphics for print"
+$ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view both --background scene --out "$out/scene-zara1-f800.png"
+$ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view both --background scene --out "$out/scene-zara1-f800.pdf"
+$ms render --data "$zara1" --model "$model" --frame 800 --agent 17 --view both --out "$out/fan-zara1-f800.svg"
+$ms video --data "$zara1" --model "$model" --view edges --from 0 --to 2000 --background scene --out "$out/scene-edges-zara1.mp4"
 $ms sample --model "$model" --data "$zara1" --frame 800 --k 20 --out "$out/sample-zara1-f800.json"
 
 echo "main: per-edge modes and their statistics on zara1/test"
 $ms modes --data assets/data/eth_ucy/zara1/test --model "$model" --out "$out/modes-zara1.csv"
 $ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
+$ms stats --modes "$out/modes-zara1.csv" --format pdf --resamples 200 --permutations 0 --out "$out/stats-pdf"
 $ms gallery --model "$model" --data assets/data/eth_ucy/zara1/test --out "$out/gallery"
 
 echo "main: the HTML report"

@@ -40,41 +40,55 @@ std::vector<Window> FolderWindows(const std::string& folder, const WindowOptions
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Frames per second of the edges view of the zara1 test scene at 1280x720 (4x MSAA):
-// drawing and read-back only, with PNG encoding, and into an MP4.
+// Frames per second of the edges view of the zara1 test scene (4x MSAA), on the
+// blank grid at 1280x720 and on the camera image at 900x720: drawing and read-back
+// only, with PNG encoding, and into an MP4; then one frame as SVG and as PDF.
 int BenchRender(const std::string& model_path, const ModelOptions& options, int repeats) {
   const std::string data = AssetsDir() + "/data/eth_ucy/zara1/test/crowds_zara01.txt";
   const Scene scene = LoadScene(data);
   const Predictor p = model_path.empty() ? Predictor(options, 1) : Predictor::Load(model_path);
-  ViewOptions o;
-  o.view = "edges";
-  SceneViewer viewer(scene, p, o);
-  const auto busy = viewer.BusyFrames();
-  const int n = std::min<int>(100, static_cast<int>(busy.size()));
   const std::string tmp = std::filesystem::temp_directory_path() / ("modescope-bench-" + std::to_string(::getpid()));
   std::filesystem::create_directories(tmp);
-  std::vector<double> draw, png, video;
-  for (int r = 0; r < repeats; ++r) {
-    auto t0 = Clock::now();
-    for (int i = 0; i < n; ++i) viewer.Render(busy[i]);
-    draw.push_back(n / Since(t0));
-    t0 = Clock::now();
-    for (int i = 0; i < n; ++i) WriteImage(tmp + "/f.png", viewer.Render(busy[i]));
-    png.push_back(n / Since(t0));
-    t0 = Clock::now();
-    {
-      VideoSink sink(tmp + "/v.mp4", 10, o.width, o.height);
-      for (int i = 0; i < n; ++i) sink.Write(viewer.Render(busy[i]));
-      sink.Close();
+  std::printf("bench render: edges view of %s, 4x MSAA, %d passes (median)\n", scene.name.c_str(), repeats);
+  for (const bool photo : {false, true}) {
+    ViewOptions o;
+    o.view = "edges";
+    if (photo) {
+      o.background = "scene";
+      o.size_from_image = true;
     }
-    video.push_back(n / Since(t0));
+    SceneViewer viewer(scene, p, o);
+    const int w = viewer.options().width, h = viewer.options().height;
+    const auto busy = viewer.BusyFrames();
+    const int n = std::min<int>(100, static_cast<int>(busy.size()));
+    std::vector<double> draw, png, video, svg, pdf;
+    for (int r = 0; r < repeats; ++r) {
+      auto t0 = Clock::now();
+      for (int i = 0; i < n; ++i) viewer.Render(busy[i]);
+      draw.push_back(n / Since(t0));
+      t0 = Clock::now();
+      for (int i = 0; i < n; ++i) WriteImage(tmp + "/f.png", viewer.Render(busy[i]));
+      png.push_back(n / Since(t0));
+      t0 = Clock::now();
+      {
+        VideoSink sink(tmp + "/v.mp4", 10, w, h);
+        for (int i = 0; i < n; ++i) sink.Write(viewer.Render(busy[i]));
+        sink.Close();
+      }
+      video.push_back(n / Since(t0));
+      t0 = Clock::now();
+      viewer.Write(busy[n / 2], tmp + "/f.svg");
+      svg.push_back(Since(t0));
+      t0 = Clock::now();
+      viewer.Write(busy[n / 2], tmp + "/f.pdf");
+      pdf.push_back(Since(t0));
+    }
+    std::printf("  %s, %dx%d, %d frames:\n", photo ? "on the camera image (--background scene)" : "blank grid", w, h, n);
+    std::printf("    draw + read-back %.1f fps   + PNG %.1f fps   + MP4 (avc1) %.1f fps   one SVG %.0f ms   one PDF %.0f ms\n",
+                Median(draw), Median(png), Median(video), 1000 * Median(svg), 1000 * Median(pdf));
+    std::printf("    whole scene (%zu frames) as MP4 ~ %.1f s\n", busy.size(), busy.size() / Median(video));
   }
   std::filesystem::remove_all(tmp);
-  std::printf("bench render: %d frames of %s, edges view, 1280x720, 4x MSAA, %d passes (median fps)\n", n,
-              scene.name.c_str(), repeats);
-  std::printf("  draw + read-back %.1f fps   + PNG %.1f fps   + MP4 (avc1) %.1f fps\n", Median(draw), Median(png),
-              Median(video));
-  std::printf("  whole scene (%zu frames) as MP4 ~ %.1f s\n", busy.size(), busy.size() / Median(video));
   return 0;
 }
 

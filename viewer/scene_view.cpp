@@ -368,6 +368,8 @@ void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
   c.BeginLayer("agents");
   for (size_t i = 0; i < fm.ped_ids.size(); ++i) {
     const Vec2 p = camera_.ToPixel(V(fm.pos_m[i]));
+    // On a photo a white rim keeps grey and dark discs apart from the pavement.
+    if (backdrop_) c.FillDisc(p, (static_cast<int>(i) == agent ? dot * 1.5f : dot) + std::max(1.0f, unit * 0.1f), Color{1, 1, 1, 0.9f});
     if (static_cast<int>(i) == agent) {
       c.FillDisc(p, dot * 1.5f, kAgent);
       continue;
