@@ -3,6 +3,7 @@
 // bound; no crash, no hang, no other exception.
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +49,9 @@ Tally Fuzz(const std::string& text, const std::string& name, int mutations, uint
     }
     t.slowest_s = std::max(t.slowest_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
+  // The counts docs/RELIABILITY.md quotes.
+  std::printf("fuzz %s: %d mutations, %d parsed, %d refused, slowest %.1f ms\n", name.c_str(), mutations, t.ok, t.refused,
+              1000 * t.slowest_s);
   return t;
 }
 
