@@ -159,18 +159,32 @@ TEST_CASE("Reliability: a full disk gives one line and no file under the final n
 TEST_CASE("Reliability: Ctrl-C during video and train leaves only complete files", "[cli]") {
   test::TempDir dir;
   const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
-  Run r = Shell("timeout --preserve-status -s INT 3 " + std::string(MODESCOPE_BINARY) + " video --data " + ZaraTest() + " --model " + model +
-                    " --out " + dir.Path("v.mp4"),
-                dir);
+  // Ctrl-C once the work has begun (the sink's temporary file exists, or the first epoch is logged), not after a
+  // fixed delay: on a loaded machine a process may still be starting when the delay ends.
+  auto interrupt_when = [&](const std::string& command, const std::string& ready_test) {
+    const std::string err = dir.Path("interrupted.err");
+    Run run = Shell(command + " 2>" + err + " & pid=$!; for i in $(seq 1200); do " + ready_test +
+                        " && break; sleep 0.05; done; kill -INT $pid; wait $pid; echo $?",
+                    dir);
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    run.err = ss.str();
+    run.code = std::atoi(run.out.c_str());
+    return run;
+  };
+  Run r = interrupt_when(std::string(MODESCOPE_BINARY) + " video --data " + ZaraTest() + " --model " + model + " --out " +
+                             dir.Path("v.mp4"),
+                         "ls " + dir.Path() + " | grep -q 'v.tmp-'");
   CHECK(r.code == 1);
   CHECK(r.err.find("interrupted") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir.Path("v.mp4")));
   // Train: interrupted during epoch 3 of a longer run, the folder holds epoch 2 complete.
   const std::string run = dir.Path("run");
   REQUIRE(Modescope("train --set zara1 --epochs 2 --max-windows 64 --val-k 2 --out " + run, dir).code == 0);
-  r = Shell("timeout --preserve-status -s INT 2.5 " + std::string(MODESCOPE_BINARY) + " train --set zara1 --epochs 400 --max-windows 64 "
-            "--val-k 2 --resume --out " + run,
-            dir);
+  // Interrupted during epoch 4 or later: its third epoch logged.
+  r = interrupt_when(std::string(MODESCOPE_BINARY) + " train --set zara1 --epochs 400 --max-windows 64 --val-k 2 --resume --out " + run,
+                     "grep -q '^epoch    3' " + dir.Path("interrupted.err"));
   CHECK(r.code == 1);
   CHECK(r.err.find("interrupted") != std::string::npos);
   CHECK(Loads(run + "/last.pt", dir));
