@@ -80,6 +80,8 @@ void TrainOptions::Check() const {
   CheckUser(val_k >= 1, "--val-k: expected at least 1");
   CheckUser(free_run_max >= 0 && free_run_max <= 1, "--free-run: expected a share in [0, 1]");
   CheckUser(free_run_warmup >= 1, "--free-run-warmup: expected at least 1 epoch");
+  CheckUser(train_dir.empty() == val_dir.empty(),
+            train_dir.empty() ? "--val: needs --train DIR" : "--train: needs --val DIR (the best epoch is chosen on it)");
   model.Check();
 }
 
@@ -90,19 +92,29 @@ double LearningRateAt(const TrainOptions& o, int epoch) {
 
 EpochReport Train(const TrainOptions& o, const std::function<void(const EpochReport&)>& on_epoch) {
   o.Check();
-  const std::string set_dir = o.data_root + "/" + o.set;
-  CheckUser(fs::is_directory(set_dir + "/train"), "--set: no folder " + set_dir + "/train");
-  const std::vector<std::string> train_files = ListSceneFiles(set_dir + "/train");
-  const std::vector<Window> train = LoadWindows(set_dir + "/train", o.model.window, o.max_windows);
-  const std::vector<Window> val = LoadWindows(set_dir + "/val", o.model.window, o.max_windows);
-  CheckUser(!train.empty(), set_dir + "/train: no training windows");
+  const bool own_layout = !o.train_dir.empty();
+  const std::string train_dir = own_layout ? o.train_dir : o.data_root + "/" + o.set + "/train";
+  const std::string val_dir = own_layout ? o.val_dir : o.data_root + "/" + o.set + "/val";
+  if (own_layout) {
+    CheckUser(fs::exists(train_dir), "--train: no such folder or file " + train_dir);
+    CheckUser(fs::exists(val_dir), "--val: no such folder or file " + val_dir);
+  } else {
+    CheckUser(fs::is_directory(train_dir), "--set: no folder " + train_dir);
+  }
+  const std::vector<std::string> train_files = ListSceneFiles(train_dir);
+  const std::vector<Window> train = LoadWindows(train_dir, o.model.window, o.max_windows);
+  const std::vector<Window> val = LoadWindows(val_dir, o.model.window, o.max_windows);
+  CheckUser(!train.empty(), train_dir + ": no training windows");
+  CheckUser(!val.empty(), val_dir + ": no validation windows (model selection needs them)");
+  // What the checkpoint says it was trained on: the shipped set's name, or the folder given.
+  const std::string trained_on = own_layout ? train_dir : o.set;
   fs::create_directories(o.out_dir);
   const std::string last_path = o.out_dir + "/last.pt", best_path = o.out_dir + "/best.pt";
   const std::string old_opt_path = o.out_dir + "/optimizer.pt", log_path = o.out_dir + "/train.log";
 
   Predictor model(o.model, o.seed);
   CheckpointInfo info;
-  info.train_set = o.set;
+  info.train_set = trained_on;
   info.train_checksum = ChecksumFiles(train_files);
   info.command = o.command;
   int start_epoch = 1;
@@ -111,7 +123,8 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   std::string log = kLogHeader;
   if (o.resume && fs::exists(last_path)) {
     model = Predictor::Load(last_path);
-    CheckUser(model.Info().train_set == o.set, last_path + ": trained on " + model.Info().train_set + ", not " + o.set);
+    CheckUser(model.Info().train_set == trained_on,
+              last_path + ": trained on " + model.Info().train_set + ", not " + trained_on);
     start_epoch = model.Info().epoch + 1;
     if (fs::exists(best_path)) {
       const CheckpointInfo best = Predictor::Load(best_path).Info();

@@ -10,6 +10,9 @@ namespace modescope {
 struct TrainOptions {
   std::string set = "zara1";
   std::string data_root;        // holds <set>/train and <set>/val
+  // Any split layout instead: folders (or files) of training and validation scenes;
+  // both or neither. The checkpoint records train_dir as the data it was trained on.
+  std::string train_dir, val_dir;
   std::string out_dir;          // run folder: last.pt, best.pt, optimizer.pt, train.log
   int epochs = 200;
   uint64_t seed = 1;

@@ -36,7 +36,7 @@ int RunCalibrate(int argc, char** argv) {
   cxxopts::Options opts("modescope calibrate",
                         "Choose the spread of sampled futures on a set's val split: each drawn offset's sigma is "
                         "multiplied by a scale, and the scale with the best best-of-K per-pedestrian ADE is kept.");
-  std::string model_path, set, out, scales_text, data_root = AssetsDir() + "/data/eth_ucy";
+  std::string model_path, set, out, scales_text, data_root = AssetsDir() + "/data/eth_ucy", val_dir;
   int k = 20;
   uint64_t seed = 1;
   long max_windows = 0;
@@ -48,6 +48,7 @@ int RunCalibrate(int argc, char** argv) {
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("max-windows", "use only the first N val windows (0: all)", cxxopts::value(max_windows)->default_value("0"))
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
+      ("val", "instead of --set: a folder (or file) of validation scenes, any layout", cxxopts::value(val_dir))
       ("out", "write the checkpoint with the chosen scale to FILE", cxxopts::value(out))
       ("json", "print JSON")
       ("h,help", "show this help");
@@ -59,10 +60,12 @@ int RunCalibrate(int argc, char** argv) {
   }
   CheckUser(!model_path.empty(), "--model: a checkpoint FILE is required");
   CheckUser(k >= 1, "--k: expected at least 1");
+  CheckUser(val_dir.empty() || args.count("set") == 0, "--set and --val: give one (a shipped set's val split or your own)");
+  if (!val_dir.empty()) set = val_dir;
   const std::vector<double> scales = ParseScales(scales_text);
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
-  std::vector<Window> windows = BuildFolderWindows(data_root + "/" + set + "/val", model.Options().window);
+  std::vector<Window> windows = BuildFolderWindows(val_dir.empty() ? data_root + "/" + set + "/val" : val_dir, model.Options().window);
   if (max_windows > 0 && static_cast<long>(windows.size()) > max_windows) windows.resize(max_windows);
   size_t done = 0;
   const std::vector<SpreadTrial> trials = TrySigmaScales(model, windows, scales, k, seed, [&](const SpreadTrial& t) {

@@ -27,7 +27,7 @@ std::string Replace(std::string text, const std::string& key, const std::string&
 int RunEval(int argc, char** argv) {
   cxxopts::Options opts("modescope eval", "ADE/FDE of a model (or a baseline) on a set's split, best-of-K in both "
                                           "conventions: per pedestrian and joint per window.");
-  std::string model_path, set, split, baseline, data_root = AssetsDir() + "/data/eth_ucy", out;
+  std::string model_path, set, split, baseline, data_root = AssetsDir() + "/data/eth_ucy", out, test_dir;
   int k = 20;
   uint64_t seed = 1;
   opts.add_options()
@@ -36,6 +36,7 @@ int RunEval(int argc, char** argv) {
       ("set", "eth, hotel, univ, zara1 or zara2", cxxopts::value(set)->default_value("zara1"))
       ("split", "test, val or train", cxxopts::value(split)->default_value("test"))
       ("all", "the five sets and their average")
+      ("test", "instead of --set/--split: a folder (or file) of scenes, any layout", cxxopts::value(test_dir))
       ("k", "samples per window", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
@@ -46,7 +47,8 @@ int RunEval(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << "\nExamples:\n  modescope eval --model assets/models/zara1-v1.pt --set zara1\n"
-                 "  modescope eval --baseline kalman --all\n  modescope eval --model 'runs/{set}-v1/best.pt' --all --json\n";
+                 "  modescope eval --baseline kalman --all\n  modescope eval --model 'runs/{set}-v1/best.pt' --all --json\n"
+                 "  modescope eval --model runs/mine/best.pt --test my-data/test\n";
     return 0;
   }
   CheckUser(model_path.empty() != baseline.empty(), "eval: give exactly one of --model FILE or --baseline cv|kalman");
@@ -54,7 +56,11 @@ int RunEval(int argc, char** argv) {
             "--baseline: expected cv or kalman, got \"" + baseline + "\"");
   CheckUser(split == "test" || split == "val" || split == "train", "--split: expected test, val or train, got \"" + split + "\"");
   const bool all = args.count("all") > 0;
-  std::vector<std::string> sets = all ? kSets : std::vector<std::string>{set};
+  CheckUser(test_dir.empty() || (!all && args.count("set") == 0 && args.count("split") == 0),
+            "--test: give it alone, not with --set, --split or --all");
+  std::vector<std::string> sets = all ? kSets : std::vector<std::string>{test_dir.empty() ? set : test_dir};
+  // The scenes a row is measured on: the shipped set's split, or the folder given.
+  auto folder_of = [&](const std::string& s) { return test_dir.empty() ? data_root + "/" + s + "/" + split : test_dir; };
   SetComputeThreads(1);
   nlohmann::json rows = nlohmann::json::array();
   double sum[6] = {0, 0, 0, 0, 0, 0};
@@ -64,17 +70,17 @@ int RunEval(int argc, char** argv) {
                 "ADE/FDE per-ped", "ADE/FDE joint", "ADE/FDE K=1");
   }
   for (const std::string& s : sets) {
-    CheckUser(std::find(kSets.begin(), kSets.end(), s) != kSets.end(),
+    CheckUser(!test_dir.empty() || std::find(kSets.begin(), kSets.end(), s) != kSets.end(),
               "--set: expected eth, hotel, univ, zara1 or zara2, got \"" + s + "\"");
     Metrics m;
     if (baseline.empty()) {
       Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
       ApplySampleSpreadFlag(args, model);
-      const auto windows = BuildFolderWindows(data_root + "/" + s + "/" + split, model.Options().window);
+      const auto windows = BuildFolderWindows(folder_of(s), model.Options().window);
       m = Evaluate(model, windows, k, seed);
     } else {
       const WindowOptions w;
-      const auto windows = BuildFolderWindows(data_root + "/" + s + "/" + split, w);
+      const auto windows = BuildFolderWindows(folder_of(s), w);
       std::vector<const Window*> ptrs;
       std::vector<Futures> futures;
       for (const Window& win : windows) {
@@ -86,12 +92,13 @@ int RunEval(int argc, char** argv) {
     }
     const double v[6] = {m.ade_ped, m.fde_ped, m.ade_joint, m.fde_joint, m.ade_k1, m.fde_k1};
     for (int i = 0; i < 6; ++i) sum[i] += v[i];
-    rows.push_back({{"set", s}, {"split", split}, {"windows", m.windows}, {"agents", m.agents}, {"k", m.k},
+    rows.push_back({{"set", test_dir.empty() ? s : std::string("-")}, {"split", test_dir.empty() ? split : test_dir}, {"windows", m.windows}, {"agents", m.agents}, {"k", m.k},
                     {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
                     {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint},
                     {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1}});
     if (!args.count("json")) {
-      std::printf("%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n", s.c_str(), split.c_str(),
+      std::printf("%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n",
+                  test_dir.empty() ? s.c_str() : "-", test_dir.empty() ? split.c_str() : test_dir.c_str(),
                   m.windows, m.agents, m.k, v[0], v[1], v[2], v[3], v[4], v[5]);
     }
   }

@@ -19,6 +19,8 @@ int RunTrain(int argc, char** argv) {
   opts.add_options()
       ("set", "eth, hotel, univ, zara1 or zara2 (trains on SET/train, selects on SET/val)", cxxopts::value(o.set)->default_value("zara1"))
       ("data-root", "folder holding the sets", cxxopts::value(o.data_root))
+      ("train", "instead of --set: a folder (or file) of training scenes, any layout (with --val)", cxxopts::value(o.train_dir))
+      ("val", "the folder (or file) of validation scenes the best epoch is chosen on", cxxopts::value(o.val_dir))
       ("out", "run folder (last.pt, best.pt, optimizer.pt, train.log)", cxxopts::value(o.out_dir))
       ("epochs", "epochs", cxxopts::value(o.epochs)->default_value("200"))
       ("seed", "seed of every random draw", cxxopts::value(o.seed)->default_value("1"))
@@ -38,9 +40,11 @@ int RunTrain(int argc, char** argv) {
   AddModelFlags(opts, o.model);
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope train --set zara1 --epochs 40 --out runs/zara1-v1\n";
+    std::cout << opts.help() << "\nExamples:\n  modescope train --set zara1 --epochs 40 --out runs/zara1-v1\n"
+                 "  modescope train --train my-data/train --val my-data/val --epochs 40 --out runs/mine\n";
     return 0;
   }
+  CheckUser(o.train_dir.empty() || args.count("set") == 0, "--set and --train: give one (a shipped set or your own split)");
   ApplyModelFlags(args, o.model);
   o.rotate = args.count("rotate") > 0;
   const std::string schedule = args["lr-schedule"].as<std::string>();

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "model/predictor.h"
 #include "renderer/image_sink.h"
 #include "tests/cli/run_modescope.h"
 #include "tests/test_util.h"
@@ -156,4 +157,40 @@ TEST_CASE("CLI: calibrate keeps the sigma scale with the best val ADE, and the c
   CHECK(nlohmann::json::parse(a.out)["agents"] == nlohmann::json::parse(b.out)["agents"]);
   if (best_scale != 1.0) CHECK(nlohmann::json::parse(Modescope("sample --model " + model + common, dir).out)["agents"] !=
                                nlohmann::json::parse(a.out)["agents"]);
+}
+
+TEST_CASE("CLI: train, eval and calibrate on a split layout of one's own", "[cli]") {
+  test::TempDir dir;
+  // A layout that is not SET/{train,val,test}: scenes in folders named by the user.
+  const std::string mine = dir.Path("mine");
+  std::filesystem::create_directories(mine + "/fit");
+  std::filesystem::create_directories(mine + "/select");
+  std::filesystem::copy_file(test::EthUcyDir() + "/zara1/val/crowds_zara02_val.txt", mine + "/fit/a.txt");
+  std::filesystem::copy_file(test::EthUcyDir() + "/zara2/val/crowds_zara01_val.txt", mine + "/select/b.txt");
+  const std::string run = dir.Path("run");
+  Run r = Modescope("train --train " + mine + "/fit --val " + mine + "/select --epochs 1 --max-windows 24 --val-k 2 --out " + run, dir);
+  REQUIRE(r.code == 0);
+  // The checkpoint records the data it was trained on.
+  CHECK(Predictor::Load(run + "/best.pt").Info().train_set == mine + "/fit");
+  nlohmann::json info = nlohmann::json::parse(Modescope("eval --model " + run + "/best.pt --test " + mine + "/select --k 2 --json", dir).out);
+  CHECK(info["sets"][0]["split"] == mine + "/select");
+  CHECK(info["sets"][0]["windows"].get<long>() > 0);
+  r = Modescope("calibrate --model " + run + "/best.pt --val " + mine + "/select --scales 1,0.5 --k 2 --max-windows 8", dir);
+  CHECK(r.code == 0);
+  CHECK(r.out.find("*chosen") != std::string::npos);
+  // Bad combinations: one line each, nothing trained.
+  r = Modescope("train --train " + mine + "/fit --epochs 1 --out " + dir.Path("run2"), dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("--train: needs --val DIR") != std::string::npos);
+  r = Modescope("train --set zara1 --train " + mine + "/fit --val " + mine + "/select --out " + dir.Path("run2"), dir);
+  CHECK(r.err.find("--set and --train: give one") != std::string::npos);
+  r = Modescope("train --train " + mine + "/none --val " + mine + "/select --out " + dir.Path("run2"), dir);
+  CHECK(r.err.find("--train: no such folder or file " + mine + "/none") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir.Path("run2")));
+  r = Modescope("eval --model " + run + "/best.pt --test " + mine + "/select --split val", dir);
+  CHECK(r.err.find("--test: give it alone") != std::string::npos);
+  // Resuming a run on other data is refused.
+  r = Modescope("train --train " + mine + "/select --val " + mine + "/fit --epochs 2 --max-windows 24 --val-k 2 --resume --out " + run, dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("trained on " + mine + "/fit") != std::string::npos);
 }
