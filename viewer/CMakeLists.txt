@@ -8,6 +8,7 @@ modescope_add_library(modescope_viewer
   command_sample.cpp
   command_bench.cpp
   model_flags.cpp
+  scene_flags.cpp
   scene_view.cpp
   scene_backdrop.cpp
   command_render.cpp

@@ -5,6 +5,7 @@
 #include "model/atomic_file.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/scene_flags.h"
 
 namespace modescope {
 
@@ -20,12 +21,12 @@ int RunAudit(int argc, char** argv) {
       ("collision-m", "two people closer than this (m) in one frame", cxxopts::value(o.collision_m)->default_value("0.2"))
       ("still-m", "a track that stays within this radius (m) never moves", cxxopts::value(o.still_m)->default_value("0.1"))
       ("max-warnings", "warnings listed per file", cxxopts::value(o.max_warnings)->default_value("20"))
-      ("frame-step", "frame ids per step (0: found from each file, the common step of its frame ids)",
-       cxxopts::value(o.scene.frame_step)->default_value("0"))
       ("keep-going", "report a file that cannot be read as one anomaly line and audit the rest (exit code 3 then)")
-      ("step-s", "seconds per step", cxxopts::value(o.scene.step_s)->default_value("0.4"))
+      ("step-s", "seconds per step (instead of --fps)", cxxopts::value<double>())
       ("paths", "files or folders", cxxopts::value<std::vector<std::string>>())
       ("h,help", "show this help");
+  SceneFlags scene;
+  AddSceneFlags(opts, scene);
   opts.parse_positional({"paths"});
   opts.positional_help("PATH...");
   auto args = opts.parse(argc, argv);
@@ -36,6 +37,11 @@ int RunAudit(int argc, char** argv) {
   CheckUser(args.count("paths") > 0, "audit: expected at least one PATH (see modescope audit --help)");
   CheckUser(format == "md" || format == "json", "--format: expected md or json, got \"" + format + "\"");
   o.keep_going = args.count("keep-going") > 0;
+  if (args.count("step-s")) {
+    CheckUser(args.count("fps") == 0, "--step-s and --fps: give one");
+    scene.fps = 1.0 / args["step-s"].as<double>();
+  }
+  o.scene = SceneOptionsOf(scene);
   const AuditReport report = Audit(args["paths"].as<std::vector<std::string>>(), o);
   const std::string text = format == "json" ? FormatAuditJson(report) : FormatAuditMarkdown(report);
   if (out.empty()) {

@@ -13,6 +13,7 @@
 #include "model/atomic_file.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/scene_flags.h"
 #include "viewer/stats_charts.h"
 
 namespace modescope {
@@ -30,7 +31,8 @@ void AddRelationFlags(cxxopts::Options& opts, RelationOptions& r) {
 
 // Streams every edge of every scene under `data` to `row`, with a progress line per scene.
 void StreamModes(const std::string& data, const std::string& model_path, const std::string& neighborhood,
-                 const RelationOptions& rel, int* modes, const std::function<void(const ModeRow&)>& row) {
+                 const RelationOptions& rel, const SceneOptions& scene_options, int* modes,
+                 const std::function<void(const ModeRow&)>& row) {
   SetComputeThreads(1);
   const Predictor model = Predictor::Load(model_path);
   *modes = model.Options().modes;
@@ -40,7 +42,7 @@ void StreamModes(const std::string& data, const std::string& model_path, const s
   if (!neighborhood.empty()) rule = Neighborhood::Parse(neighborhood);
   const auto files = ListSceneFiles(data);
   for (size_t i = 0; i < files.size(); ++i) {
-    const Scene scene = LoadScene(files[i]);
+    const Scene scene = LoadScene(files[i], scene_options);
     long edges = 0;
     ForEachModeRow(model, scene, &rule, rel, [&](const ModeRow& r) {
       ++edges;
@@ -57,6 +59,8 @@ int RunModes(int argc, char** argv) {
                                            "agent, neighbour) with the mode probabilities and relation indicators.");
   std::string data, model, out, format = "csv", neighborhood;
   RelationOptions rel;
+  SceneFlags scene;
+  AddSceneFlags(opts, scene);
   opts.add_options()
       ("data", "trajectory file or folder", cxxopts::value(data))
       ("model", "checkpoint", cxxopts::value(model))
@@ -80,7 +84,7 @@ int RunModes(int argc, char** argv) {
   int modes = 0;
   bool header = false;
   try {
-    StreamModes(data, model, neighborhood, rel, &modes, [&](const ModeRow& r) {
+    StreamModes(data, model, neighborhood, rel, SceneOptionsOf(scene), &modes, [&](const ModeRow& r) {
       if (!header && format == "csv") file << ModeCsvHeader(modes);
       header = true;
       file << (format == "csv" ? ToCsv(r) : ToJsonLine(r));
@@ -103,6 +107,8 @@ int RunStats(int argc, char** argv) {
   std::string modes_csv, data, model, out, neighborhood, format = "png";
   RelationOptions rel;
   StatsOptions so;
+  SceneFlags scene;
+  AddSceneFlags(opts, scene);
   opts.add_options()
       ("modes", "a table written by `modescope modes` (CSV)", cxxopts::value(modes_csv))
       ("resamples", "bootstrap resamples of whole agent-neighbour tracks (intervals)",
@@ -151,7 +157,7 @@ int RunStats(int argc, char** argv) {
     CheckUser(!model.empty(), "stats: --data needs --model");
     std::unique_ptr<ModeStatsBuilder> b;
     int modes = 0;
-    StreamModes(data, model, neighborhood, rel, &modes, [&](const ModeRow& r) {
+    StreamModes(data, model, neighborhood, rel, SceneOptionsOf(scene), &modes, [&](const ModeRow& r) {
       if (!b) b = std::make_unique<ModeStatsBuilder>(modes, so);
       b->Add(r);
     });

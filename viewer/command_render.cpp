@@ -14,6 +14,7 @@
 #include "renderer/video_sink.h"
 #include "viewer/commands.h"
 #include "viewer/interrupt.h"
+#include "viewer/scene_flags.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {
@@ -22,6 +23,7 @@ namespace {
 struct ViewArgs {
   std::string data, model, out, agent = "all", size = "1280x720";
   float dpi = 0;
+  SceneFlags scene;
   ViewOptions view;
 };
 
@@ -47,6 +49,7 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("dpi", "raster output at DPI for a view pixel of one point (same as --scale DPI/72)", cxxopts::value(a.dpi))
       ("out", "output file", cxxopts::value(a.out))
       ("h,help", "show this help");
+  AddSceneFlags(opts, a.scene);
 }
 
 // Checks and completes the view arguments; returns the loaded scene and model.
@@ -73,7 +76,7 @@ std::pair<Scene, Predictor> Prepare(ViewArgs& a, const cxxopts::ParseResult& arg
   }
   a.view.Check();
   SetComputeThreads(1);
-  return {LoadScene(a.data), Predictor::Load(a.model)};
+  return {LoadScene(a.data, SceneOptionsOf(a.scene)), Predictor::Load(a.model)};
 }
 
 // A progress bar on a terminal; on a log file, a line at every quarter.

@@ -131,3 +131,38 @@ TEST_CASE("CLI: gallery writes one sheet per mode of the most confident edges", 
   CHECK(r.code != 0);
   CHECK(r.err.find("--per-mode") != std::string::npos);
 }
+
+TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the audit's span follow it", "[cli]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
+  // Sum of the rel_speed_mps column (11th) of a modes table.
+  auto speed_sum = [](const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    double sum = 0;
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string field;
+      for (int c = 0; c < 11; ++c) std::getline(ss, field, ',');
+      sum += std::stod(field);
+    }
+    return sum;
+  };
+  REQUIRE(Modescope("modes --data " + ZaraTest() + " --model " + model + " --out " + dir.Path("a.csv"), dir).code == 0);
+  REQUIRE(Modescope("modes --fps 5 --data " + ZaraTest() + " --model " + model + " --out " + dir.Path("b.csv"), dir).code == 0);
+  const double slow = speed_sum(dir.Path("a.csv")), fast = speed_sum(dir.Path("b.csv"));
+  REQUIRE(slow > 100);
+  // The same offsets over half the time: twice the speed (to the table's 4 decimals).
+  CHECK(fast / slow == Approx(2.0).epsilon(1e-4));
+  // Frames 0 .. 9010 on a 10-frame grid: 901 steps of 0.2 s at 5 fps (360.4 s at 2.5).
+  Run r = Modescope("audit --fps 5 --format json " + ZaraTest(), dir);
+  REQUIRE(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out)["total"]["time_span_s"].get<double>() == Approx(180.2));
+  r = Modescope("modes --fps 0 --data " + ZaraTest() + " --model " + model + " --out " + dir.Path("c.csv"), dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("--fps: expected steps per second") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir.Path("c.csv")));
+  r = Modescope("audit --fps 5 --step-s 0.4 " + ZaraTest(), dir);
+  CHECK(r.err.find("--step-s and --fps: give one") != std::string::npos);
+}
