@@ -49,7 +49,7 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("dpi", "raster output at DPI for a view pixel of one point (same as --scale DPI/72)", cxxopts::value(a.dpi))
       ("out", "output file", cxxopts::value(a.out))
       ("h,help", "show this help");
-  AddSceneFlags(opts, a.scene);
+  AddSceneFlags(opts, a.scene, "data-fps");
 }
 
 // Checks and completes the view arguments; returns the loaded scene and model.

@@ -161,7 +161,7 @@ TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the au
   CHECK(nlohmann::json::parse(r.out)["total"]["time_span_s"].get<double>() == Approx(180.2));
   r = Modescope("modes --fps 0 --data " + ZaraTest() + " --model " + model + " --out " + dir.Path("c.csv"), dir);
   CHECK(r.code == 1);
-  CHECK(r.err.find("--fps: expected steps per second") != std::string::npos);
+  CHECK(r.err.find("--fps/--data-fps: expected the data's steps per second") != std::string::npos);
   CHECK(!std::filesystem::exists(dir.Path("c.csv")));
   r = Modescope("audit --fps 5 --step-s 0.4 " + ZaraTest(), dir);
   CHECK(r.err.find("--step-s and --fps: give one") != std::string::npos);
