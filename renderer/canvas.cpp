@@ -1,5 +1,8 @@
 #include "renderer/canvas.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace modescope {
 
 std::string DefaultFontPath() { return MODESCOPE_FONT_PATH; }
@@ -17,6 +20,12 @@ void Canvas::DrawArrow(Vec2 from, Vec2 to, float w, float head, const Color& c) 
   const Vec2 base = to - u * std::min(head, len);
   DrawPolyline({from, base}, w, c);
   FillPolygon({to, base + n * head * 0.5f, base - n * head * 0.5f}, c);
+}
+
+void CheckCanvasSize(int width, int height) {
+  if (width < 1 || height < 1 || width > 3840 || height > 2160) {
+    throw std::runtime_error("--size: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. 3840x2160");
+  }
 }
 
 unsigned NextCodePoint(const std::string& text, size_t& i) {

@@ -60,6 +60,9 @@ class Canvas {
   virtual void BeginLayer(const std::string& name) { (void)name; }
 };
 
+// Every backend's drawing size: throws std::runtime_error naming --size outside 1x1 .. 3840x2160.
+void CheckCanvasSize(int width, int height);
+
 // Decodes one UTF-8 code point at text[i], advancing i.
 unsigned NextCodePoint(const std::string& text, size_t& i);
 

@@ -43,9 +43,7 @@ struct PdfCanvas::Impl {
 };
 
 PdfCanvas::PdfCanvas(int width, int height) {
-  if (width < 1 || height < 1 || width > 3840 || height > 2160) {
-    throw std::runtime_error("--size: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. 3840x2160");
-  }
+  CheckCanvasSize(width, height);
   impl_ = std::make_unique<Impl>();
   impl_->width = width;
   impl_->height = height;

@@ -229,10 +229,9 @@ struct RasterCanvas::Impl {
 };
 
 namespace {
+// Checked before the GL context is made (the member initialiser needs the width).
 int CheckedSize(int width, int height, float scale) {
-  if (width < 1 || height < 1 || width > 3840 || height > 2160) {
-    throw std::runtime_error("--size: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. 3840x2160");
-  }
+  CheckCanvasSize(width, height);
   if (!(scale >= 0.25f && scale <= 8.0f)) throw std::runtime_error("--scale: expected 0.25 .. 8, got " + std::to_string(scale));
   return width;
 }

@@ -82,9 +82,7 @@ struct SvgCanvas::Impl {
 };
 
 SvgCanvas::SvgCanvas(int width, int height, const std::string& font_path) {
-  if (width < 1 || height < 1 || width > 3840 || height > 2160) {
-    throw std::runtime_error("--size: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. 3840x2160");
-  }
+  CheckCanvasSize(width, height);
   impl_ = std::make_unique<Impl>(width, height, font_path);
 }
 SvgCanvas::~SvgCanvas() = default;
