@@ -21,10 +21,6 @@ Camera Camera::Fit(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int wid
   return TopView(std::min(usable_w / span.x(), usable_h / span.y()), 0.5f * (lo + hi), width, height);
 }
 
-Camera Camera::Follow(const Eigen::Vector2f& agent_m, float span_m, int width, int height) {
-  return TopView(std::min(width, height) / std::max(span_m, 1e-3f), agent_m, width, height);
-}
-
 Camera Camera::OnImage(const Homography& world_to_image, int image_w, int image_h, int width, int height) {
   Camera c;
   c.width = width;

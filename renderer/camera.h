@@ -32,12 +32,11 @@ struct Camera {
   static Camera TopView(float px_per_m, const Eigen::Vector2f& center_m, int width, int height);
   // Fits the box [lo, hi] (metres) with `margin_px` on every side.
   static Camera Fit(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int width, int height, float margin_px = 40);
-  // Centres on an agent, showing `span_m` metres across the smaller image side.
-  static Camera Follow(const Eigen::Vector2f& agent_m, float span_m, int width, int height);
   // A camera image of image_w x image_h pixels, fitted (aspect kept, centred) into the view;
   // world_to_image maps metres to that image's pixels.
   // This camera magnified about a world point, put at the view's centre, so that
-  // `span_m` metres there cover the view's smaller side (a photo is magnified with it).
+  // `span_m` metres there cover the view's smaller side (a photo is magnified with it):
+  // what `--follow` shows, on the top view and on a camera image alike.
   Camera ZoomedOn(const Eigen::Vector2f& world_m, float span_m) const;
   static Camera OnImage(const Homography& world_to_image, int image_w, int image_h, int width, int height);
 };

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "analysis/scene_calibration.h"
@@ -68,6 +69,9 @@ int RunCalibrateScene(int argc, char** argv) {
     throw UserError(e.what());
   }
 
+  // Read once: the annotation's pairs and the in-image count both use it.
+  std::optional<Scene> scene;
+  if (!data.empty()) scene = LoadScene(data);
   nlohmann::json record = {{"image", image}, {"image_size", {img.width, img.height}}};
   Homography h;
   std::vector<PointPair> pairs;
@@ -85,7 +89,7 @@ int RunCalibrateScene(int argc, char** argv) {
       pairs = ReadPointPairs(points);
       record["source"] = {{"points", points}};
     } else {
-      pairs = PairsFromAnnotation(LoadScene(data), ReadVspFile(annotation), img.width, img.height);
+      pairs = PairsFromAnnotation(*scene, ReadVspFile(annotation), img.width, img.height);
       record["source"] = {{"data", data}, {"annotation", annotation}};
     }
     const HomographyFit fit = FitWorldToImage(pairs, fit_model);
@@ -99,10 +103,9 @@ int RunCalibrateScene(int argc, char** argv) {
     throw UserError(e.what());
   }
   // How the data lands in the image: every position in front of the camera, and the share inside the frame.
-  if (!data.empty()) {
-    const Scene scene = LoadScene(data);
+  if (scene) {
     long total = 0, inside = 0, behind = 0;
-    for (const Track& t : scene.tracks) {
+    for (const Track& t : scene->tracks) {
       for (const auto& p : t.pos_m) {
         ++total;
         if (!h.InFront(p)) {

@@ -58,9 +58,17 @@ int RunEval(int argc, char** argv) {
   const bool all = args.count("all") > 0;
   CheckUser(test_dir.empty() || (!all && args.count("set") == 0 && args.count("split") == 0),
             "--test: give it alone, not with --set, --split or --all");
-  std::vector<std::string> sets = all ? kSets : std::vector<std::string>{test_dir.empty() ? set : test_dir};
-  // The scenes a row is measured on: the shipped set's split, or the folder given.
-  auto folder_of = [&](const std::string& s) { return test_dir.empty() ? data_root + "/" + s + "/" + split : test_dir; };
+  // What each row measures: a shipped set's split, or the folder given ("-" as its set).
+  struct Target {
+    std::string set, split, folder, model;
+  };
+  std::vector<Target> targets;
+  if (!test_dir.empty()) targets.push_back({"-", test_dir, test_dir, model_path});
+  for (const std::string& s : test_dir.empty() ? (all ? kSets : std::vector<std::string>{set}) : std::vector<std::string>{}) {
+    CheckUser(std::find(kSets.begin(), kSets.end(), s) != kSets.end(),
+              "--set: expected eth, hotel, univ, zara1 or zara2, got \"" + s + "\"");
+    targets.push_back({s, split, data_root + "/" + s + "/" + split, Replace(model_path, "{set}", s)});
+  }
   SetComputeThreads(1);
   nlohmann::json rows = nlohmann::json::array();
   double sum[6] = {0, 0, 0, 0, 0, 0};
@@ -69,18 +77,16 @@ int RunEval(int argc, char** argv) {
     std::printf("%-6s %-5s %7s %8s %8s   %s   %s   %s\n", "set", "split", "windows", "agents", "K",
                 "ADE/FDE per-ped", "ADE/FDE joint", "ADE/FDE K=1");
   }
-  for (const std::string& s : sets) {
-    CheckUser(!test_dir.empty() || std::find(kSets.begin(), kSets.end(), s) != kSets.end(),
-              "--set: expected eth, hotel, univ, zara1 or zara2, got \"" + s + "\"");
+  for (const Target& t : targets) {
     Metrics m;
     if (baseline.empty()) {
-      Predictor model = Predictor::Load(Replace(model_path, "{set}", s));
+      Predictor model = Predictor::Load(t.model);
       ApplySampleSpreadFlag(args, model);
-      const auto windows = BuildFolderWindows(folder_of(s), model.Options().window);
+      const auto windows = BuildFolderWindows(t.folder, model.Options().window);
       m = Evaluate(model, windows, k, seed);
     } else {
       const WindowOptions w;
-      const auto windows = BuildFolderWindows(folder_of(s), w);
+      const auto windows = BuildFolderWindows(t.folder, w);
       std::vector<const Window*> ptrs;
       std::vector<Futures> futures;
       for (const Window& win : windows) {
@@ -92,19 +98,18 @@ int RunEval(int argc, char** argv) {
     }
     const double v[6] = {m.ade_ped, m.fde_ped, m.ade_joint, m.fde_joint, m.ade_k1, m.fde_k1};
     for (int i = 0; i < 6; ++i) sum[i] += v[i];
-    rows.push_back({{"set", test_dir.empty() ? s : std::string("-")}, {"split", test_dir.empty() ? split : test_dir}, {"windows", m.windows}, {"agents", m.agents}, {"k", m.k},
+    rows.push_back({{"set", t.set}, {"split", t.split}, {"windows", m.windows}, {"agents", m.agents}, {"k", m.k},
                     {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
                     {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint},
                     {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1}});
     if (!args.count("json")) {
-      std::printf("%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n",
-                  test_dir.empty() ? s.c_str() : "-", test_dir.empty() ? split.c_str() : test_dir.c_str(),
+      std::printf("%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n", t.set.c_str(), t.split.c_str(),
                   m.windows, m.agents, m.k, v[0], v[1], v[2], v[3], v[4], v[5]);
     }
   }
   nlohmann::json j = {{"model", what}, {"seed", seed}, {"sets", rows}};
   if (all) {
-    const double n = static_cast<double>(sets.size());
+    const double n = static_cast<double>(targets.size());
     j["average"] = {{"ade_per_pedestrian", sum[0] / n}, {"fde_per_pedestrian", sum[1] / n},
                     {"ade_joint", sum[2] / n},          {"fde_joint", sum[3] / n},
                     {"ade_k1", sum[4] / n},             {"fde_k1", sum[5] / n}};

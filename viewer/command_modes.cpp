@@ -130,7 +130,7 @@ int RunStats(int argc, char** argv) {
     return 0;
   }
   CheckUser(!out.empty(), "stats: --out DIR is required");
-  CheckUser(format == "png" || format == "svg" || format == "pdf", "--format: expected png, svg or pdf, got \"" + format + "\"");
+  CheckChartFormat(format);
   CheckUser(modes_csv.empty() != data.empty(), "stats: give --modes FILE, or --data with --model");
   rel.Check();
   so.Check();

@@ -289,8 +289,7 @@ void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
                 std::to_string(frame));
   // Following: centred on the agent where present, else where it was last seen.
   if (o_.follow_m > 0 && agent >= 0) {
-    camera_ = backdrop_ ? base_camera_.ZoomedOn(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m))
-                        : Camera::Follow(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m), o_.width, o_.height);
+    camera_ = base_camera_.ZoomedOn(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m));
   }
   const bool modes = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
   const bool fan = o_.view == "fan" || o_.view == "both";

@@ -48,8 +48,12 @@ BarChart ShareChart(const ModeStats& s, const std::string& title, const std::vec
 
 }  // namespace
 
-void WriteStatsCharts(const ModeStats& s, const std::string& dir, const std::string& format) {
+void CheckChartFormat(const std::string& format) {
   CheckUser(format == "png" || format == "svg" || format == "pdf", "--format: expected png, svg or pdf, got \"" + format + "\"");
+}
+
+void WriteStatsCharts(const ModeStats& s, const std::string& dir, const std::string& format) {
+  CheckChartFormat(format);
   auto write = [&](const std::string& name, const BarChart& chart) {
     try {
       WriteFigure(dir + "/" + name + "." + format, 1280, 720, 1.0f, [&](Canvas& canvas) {
