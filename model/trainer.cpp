@@ -11,7 +11,10 @@
 
 #include "model/atomic_file.h"
 #include "model/evaluate.h"
+#include "model/digest.h"
+#include "model/distributed/ranks.h"
 #include "model/internal/predictor_impl.h"
+#include "model/internal/train_step.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 #include "model/user_error.h"
@@ -69,6 +72,35 @@ void RemoveStaleTemporaries(const std::string& dir) {
   }
 }
 
+// The seed of one window's Gumbel noise: its place in the epoch's order, so that
+// every rank of a run draws the same noise for it (internal/train_step.h).
+uint64_t WindowNoiseSeed(uint64_t seed, int epoch, size_t position) {
+  return (seed * 1000003ull + static_cast<uint64_t>(epoch)) * 1000003ull + position + 0x5eedull;
+}
+
+std::string WeightsDigest(Predictor& model) {
+  Sha256 sha;
+  for (const auto& p : model.impl().net->parameters()) {
+    auto c = p.detach().contiguous();
+    sha.Update(c.data_ptr(), c.numel() * c.element_size());
+  }
+  return sha.HexDigest();
+}
+
+// What every rank of a run must share, one "key=value" per line (Ranks::CheckSameEverywhere).
+std::string RunFingerprint(const TrainOptions& o, const std::string& trained_on, const std::string& checksum,
+                           size_t train_windows, size_t val_windows, int start_epoch, const std::string& weights) {
+  std::ostringstream f;
+  f << "the training data=" << trained_on << " (checksum " << checksum << ", " << train_windows << " windows)\n"
+    << "the validation windows=" << val_windows << "\n"
+    << "--epochs=" << o.epochs << "\n--seed=" << o.seed << "\n--batch=" << o.batch << "\n--lr=" << o.lr
+    << "\n--lr-schedule=" << static_cast<int>(o.lr_schedule) << "\n--clip=" << o.clip
+    << "\n--free-run=" << o.free_run_max << "/" << o.free_run_warmup << "\n--rotate=" << o.rotate
+    << "\n--max-windows=" << o.max_windows << "\nthe model options=" << o.model.ToJson()
+    << "\nthe epoch it resumes after=" << start_epoch - 1 << "\nthe starting weights=" << weights << "\n";
+  return f.str();
+}
+
 }  // namespace
 
 void TrainOptions::Check() const {
@@ -83,6 +115,7 @@ void TrainOptions::Check() const {
   CheckUser(train_dir.empty() == val_dir.empty(),
             train_dir.empty() ? "--val: needs --train DIR" : "--train: needs --val DIR (the best epoch is chosen on it)");
   model.Check();
+  ranks.Check();
 }
 
 double LearningRateAt(const TrainOptions& o, int epoch) {
@@ -108,6 +141,9 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   CheckUser(!val.empty(), val_dir + ": no validation windows (model selection needs them)");
   // What the checkpoint says it was trained on: the shipped set's name, or the folder given.
   const std::string trained_on = own_layout ? train_dir : o.set;
+  std::unique_ptr<Ranks> ranks;
+  if (o.ranks.Distributed()) ranks = std::make_unique<Ranks>(o.ranks);
+  const bool writer = !ranks || ranks->rank() == 0;  // rank 0 validates, logs and writes the run folder
   fs::create_directories(o.out_dir);
   const std::string last_path = o.out_dir + "/last.pt", best_path = o.out_dir + "/best.pt";
   const std::string old_opt_path = o.out_dir + "/optimizer.pt", log_path = o.out_dir + "/train.log";
@@ -119,7 +155,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   info.command = o.command;
   int start_epoch = 1;
   double best_ade = std::numeric_limits<double>::infinity();
-  RemoveStaleTemporaries(o.out_dir);
+  if (writer) RemoveStaleTemporaries(o.out_dir);
   std::string log = kLogHeader;
   if (o.resume && fs::exists(last_path)) {
     model = Predictor::Load(last_path);
@@ -144,6 +180,9 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     if (fs::exists(opt)) torch::load(optimizer, opt);
     else if (fs::exists(old_opt_path)) torch::load(optimizer, old_opt_path);  // runs from before per-epoch states
   }
+  if (ranks)
+    ranks->CheckSameEverywhere(
+        RunFingerprint(o, trained_on, info.train_checksum, train.size(), val.size(), start_epoch, WeightsDigest(model)));
 
   EpochReport report;
   std::vector<size_t> order(train.size());
@@ -155,36 +194,34 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     std::iota(order.begin(), order.end(), 0);
     std::mt19937_64 rng(o.seed * 1000003ull + epoch);  // per-epoch stream: resume replays it exactly
     std::shuffle(order.begin(), order.end(), rng);
-    auto gen = internal::MakeGenerator(o.seed * 7919ull + epoch);
     const double free_share = o.free_run_max * std::min(1.0, (epoch - 1.0) / o.free_run_warmup);
     std::uniform_real_distribution<double> coin(0.0, 1.0);
     double sum_mdn = 0, sum_social = 0, sum_norm = 0;
     int batches = 0;
     for (size_t i = 0; i < order.size(); i += o.batch) {
-      CheckUser(!o.stop_requested || !o.stop_requested(),
-                "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
-                    std::to_string(epoch - 1) + " (continue with --resume)");
       std::vector<const Window*> chunk;
-      for (size_t j = i; j < std::min(order.size(), i + o.batch); ++j) chunk.push_back(&train[order[j]]);
-      internal::Batch b = internal::MakeBatch(chunk);
+      internal::BatchDraws draws;
+      for (size_t j = i; j < std::min(order.size(), i + o.batch); ++j) {
+        chunk.push_back(&train[order[j]]);
+        draws.noise_seed.push_back(WindowNoiseSeed(o.seed, epoch, j));
+      }
       if (o.rotate) {
         std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
-        std::vector<double> radians(b.num_windows);
-        for (double& r : radians) r = angle(rng);
-        internal::RotateWindows(b, radians);
+        draws.radians.resize(chunk.size());
+        for (double& r : draws.radians) r = angle(rng);
       }
-      auto out = net->ForwardTeacher(b, gen, /*free_run=*/coin(rng) < free_share);
-      // Step 9: L_all = L_mdn + beta * L_social.
-      auto loss = out.mdn + o.model.beta * out.social;
-      optimizer.zero_grad();
-      loss.backward();
-      sum_norm += torch::nn::utils::clip_grad_norm_(net->parameters(), o.clip);
-      optimizer.step();
-      sum_mdn += out.mdn.item<double>();
-      sum_social += out.social.item<double>();
+      draws.free_run = coin(rng) < free_share;
+      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, o.model.beta, o.clip,
+                                                            ranks.get(), o.stop_requested && o.stop_requested());
+      CheckUser(!step.stopped, "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
+                                   std::to_string(epoch - 1) + " (continue with --resume)");
+      sum_norm += step.grad_norm;
+      sum_mdn += step.mdn;
+      sum_social += step.social;
       ++batches;
     }
     net->eval();
+    if (!writer) continue;  // the other ranks go on to the next epoch's first step and wait there
     report = EpochReport{};
     report.epoch = epoch;
     report.mdn = sum_mdn / batches;

@@ -3,6 +3,7 @@
 #include <functional>
 #include <string>
 
+#include "model/distributed/rank_options.h"
 #include "model/model_options.h"
 
 namespace modescope {
@@ -37,6 +38,9 @@ struct TrainOptions {
   // Checked before every batch; when it returns true training stops with a UserError,
   // leaving the files of the last complete epoch (Ctrl-C in `modescope train`).
   std::function<bool()> stop_requested;
+  // A data-parallel run (docs/DISTRIBUTED.md): each rank takes its share of every batch;
+  // rank 0 validates, logs and writes the run folder.
+  RankOptions ranks;
   ModelOptions model;
   void Check() const;
 };

@@ -7,6 +7,7 @@
 # into docs/results/study/.
 #   scripts/modes_study.sh            measure the finished runs
 #   scripts/modes_study.sh --train    also train the missing ones (one after another)
+#   scripts/modes_study.sh --train-ablations    train the missing Table 2 runs (v3, v4) first
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
@@ -26,6 +27,24 @@ runs=(
   "zara2-b0.1-s2 zara2 2 0.1" "zara2-b0.1-s3 zara2 3 0.1"
   "hotel-b0.1-s2 hotel 2 0.1" "hotel-b0.1-s3 hotel 3 0.1"
 )
+# NAME SET VARIANT: Table 2 at full length, the shipped recipe with seed 1 for the
+# ablations v3 (no social loss) and v4 (attention instead of modes); v1 is the shipped model.
+ablations=(
+  "zara1-v4-s1 zara1 v4" "zara1-v3-s1 zara1 v3" "eth-v4-s1 eth v4" "eth-v3-s1 eth v3"
+  "hotel-v4-s1 hotel v4" "hotel-v3-s1 hotel v3" "zara2-v4-s1 zara2 v4" "zara2-v3-s1 zara2 v3"
+  "univ-v4-s1 univ v4" "univ-v3-s1 univ v3"
+)
+
+if [ "${1:-}" = --train-ablations ]; then
+  for r in "${ablations[@]}"; do
+    read -r name set variant <<< "$r"
+    dir=runs/study/$name
+    [ -f "$dir/calibrated.pt" ] && continue
+    resume=""; [ -f "$dir/last.pt" ] && resume=--resume
+    $ms train --set "$set" --epochs 40 --seed 1 --variant "$variant" --rotate --out "$dir" $resume
+    $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
+  done
+fi
 
 if [ "${1:-}" = --train ]; then
   for r in "${runs[@]}"; do
@@ -90,5 +109,15 @@ for set in eth hotel univ zara1 zara2; do
   for split in val test; do
     $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$out/agree-$set-shipped-$split.json" > /dev/null 2>&1
   done
+done
+# Table 2: every finished ablation's accuracy on val and test (no modes to order or count for v4).
+for r in "${ablations[@]}"; do
+  read -r name set variant <<< "$r"
+  dir=runs/study/$name
+  [ -f "$dir/calibrated.pt" ] || continue
+  cp "$dir/train.log" "$out/$name.train.log"
+  [ "$out/$name.test.json" -nt "$dir/calibrated.pt" ] && continue
+  $ms eval --model "$dir/calibrated.pt" --set "$set" --k 20 --out "$out/$name.test.json" > /dev/null
+  $ms eval --model "$dir/calibrated.pt" --set "$set" --split val --k 20 --out "$out/$name.val.json" > /dev/null
 done
 echo "modes study: -> $out/"

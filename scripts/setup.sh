@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libtorch-dev libopenblas0-pthread
+  libtorch-dev libgloo-dev libgoogle-glog-dev libopenblas0-pthread
   libopencv-dev libeigen3-dev
   libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libcgal-dev libgmp-dev libmpfr-dev

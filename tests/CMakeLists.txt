@@ -37,7 +37,8 @@ modescope_add_test(test_viewer
 modescope_add_test(test_cli
   TAGS cli assets
   SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp cli/modes_cli_test.cpp cli/reliability_test.cpp cli/scene_cli_test.cpp
-  LIBS modescope_model modescope_renderer)
+          cli/distributed_cli_test.cpp
+  LIBS modescope_model modescope_renderer torch)
 add_dependencies(test_cli modescope)
 
 # The AVX-512 product shares no linkable symbol with the rest of the program (model/internal/fast_linalg.h).

@@ -2,6 +2,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "model/distributed/launch.h"
 #include "model/predictor.h"
 #include "model/trainer.h"
 #include "model/user_error.h"
@@ -37,11 +38,26 @@ int RunTrain(int argc, char** argv) {
       ("rotate", "augment: turn each training window by a random angle about the origin")
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
+  int nproc = 1;
+  opts.add_options("Data-parallel training (docs/DISTRIBUTED.md; Gloo has no authentication: trusted networks only)")
+      ("nproc", "train with N local processes (ranks), each taking its share of every batch",
+       cxxopts::value(nproc)->default_value("1"))
+      ("world-size", "ranks of a run across machines (start one per machine with the same options)",
+       cxxopts::value(o.ranks.world_size)->default_value("1"))
+      ("rank", "this process's rank, 0 to world-size - 1; rank 0 validates and writes --out",
+       cxxopts::value(o.ranks.rank)->default_value("0"))
+      ("master", "HOST:PORT where rank 0's store listens and the others meet it", cxxopts::value(o.ranks.master))
+      ("bind", "the address this rank's connections use (default: rank 0 the --master host, the others their hostname's)",
+       cxxopts::value(o.ranks.bind))
+      ("store-file", "set by --nproc for its ranks", cxxopts::value(o.ranks.store_file));
   AddModelFlags(opts, o.model);
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << "\nExamples:\n  modescope train --set zara1 --epochs 40 --out runs/zara1-v1\n"
-                 "  modescope train --train my-data/train --val my-data/val --epochs 40 --out runs/mine\n";
+                 "  modescope train --train my-data/train --val my-data/val --epochs 40 --out runs/mine\n"
+                 "  modescope train --set zara1 --epochs 40 --nproc 2 --out runs/zara1-2p\n"
+                 "  modescope train ... --world-size 2 --rank 0 --master 10.0.0.1:29500   (on 10.0.0.1)\n"
+                 "  modescope train ... --world-size 2 --rank 1 --master 10.0.0.1:29500   (on the other machine)\n";
     return 0;
   }
   CheckUser(o.train_dir.empty() || args.count("set") == 0, "--set and --train: give one (a shipped set or your own split)");
@@ -52,13 +68,22 @@ int RunTrain(int argc, char** argv) {
             "--lr-schedule: expected constant or cosine, got '" + schedule + "'");
   o.lr_schedule = schedule == "cosine" ? TrainOptions::LrSchedule::kCosine : TrainOptions::LrSchedule::kConstant;
   o.resume = args.count("resume") > 0;
+  const bool launched_rank = !o.ranks.store_file.empty();
+  CheckUser(nproc >= 1, "--nproc: expected at least 1, got " + std::to_string(nproc));
+  CheckUser(nproc == 1 || args.count("world-size") == 0, "--nproc and --world-size: give one (local ranks, or a run across machines)");
+  if (nproc > 1 && !launched_rank) {
+    o.Check();  // a mistake is one line here, not one per rank
+    return LaunchLocalRanks(std::vector<std::string>(argv, argv + argc), nproc);
+  }
+  if (launched_rank) o.ranks.world_size = nproc;
+  // The user's command, without the --rank and --store-file the launcher adds at the end.
   std::string command = "modescope";
-  for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
+  for (int i = 0; i < (launched_rank ? argc - 4 : argc); ++i) command += std::string(" ") + argv[i];
   o.command = command;
   SetComputeThreads(1);
   CatchInterrupts();
   o.stop_requested = Interrupted;
-  Train(o, [](const EpochReport& r) {
+  Train(o, [](const EpochReport& r) {  // rank 0's epochs only
     std::fprintf(stderr, "epoch %4d  mdn %8.4f  social %8.4f  |grad| %7.2f  val ADE %.3f FDE %.3f  %5.1fs  ETA %s%s\n",
                  r.epoch, r.mdn, r.social, r.grad_norm, r.val_ade, r.val_fde, r.seconds,
                  FormatDuration(r.eta_s).c_str(), r.best ? "  *best" : "");

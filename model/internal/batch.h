@@ -22,6 +22,9 @@ struct Batch {
   // When set, replaces the model's rule at each inference step: positions [N, 2]
   // and the window layout give the edges (e.g. Voronoi neighbours from analysis/).
   std::function<Edges(const torch::Tensor& pos, const std::vector<int>& first_agent)> edges_at;
+  // Training: when set (one per window), each window's Gumbel noise comes from its own
+  // stream, so a window draws the same noise in any batch and on any rank.
+  std::vector<uint64_t> window_noise_seed;
   int64_t NumAgents() const { return pos.size(0); }
 };
 

@@ -24,8 +24,27 @@ ModeNetworkImpl::ModeNetworkImpl(const ModelOptions& o) : o_(o) {
   head_ = register_module("head", torch::nn::Linear(o.hidden, o.components * 5));
 }
 
+namespace {
+
+// Step 4's noise for edges whose agents are `agent`: from each window's own stream
+// when the batch has them (batch.h), else from gen.
+torch::Tensor EdgeGumbel(const torch::Tensor& agent, int64_t modes, const torch::Tensor& window_of_agent,
+                         std::vector<at::Generator>& window_gen, at::Generator& gen) {
+  auto noise = torch::empty({agent.size(0), modes});
+  if (window_gen.empty()) return GumbelNoise(noise, gen);
+  auto window = window_of_agent.index_select(0, agent);
+  for (size_t w = 0; w < window_gen.size(); ++w) {
+    // nonzero keeps the edges' order, which inside a window is the same in any batch.
+    auto idx = (window == static_cast<int64_t>(w)).nonzero().squeeze(1);
+    if (idx.size(0) > 0) noise.index_copy_(0, idx, GumbelNoise(torch::empty({idx.size(0), modes}), window_gen[w]));
+  }
+  return noise;
+}
+
+}  // namespace
+
 SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows,
-                                     bool training, ModePick pick, at::Generator& gen) {
+                                     bool training, ModePick pick, at::Generator& gen, const torch::Tensor& gumbel) {
   const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
   SocialOutput out;
   if (o_.variant == "v4") {
@@ -47,7 +66,8 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
   if (training && !o_.SoftModes()) {
     // Steps 2-6 with step 4's Gumbel straight-through draw, as one node.
     auto head = EdgeHeadForTraining(features, embed, mode_score_->weight.view({r}), mode_score_->bias, pattern,
-                                    GumbelNoise(torch::empty({e, g}, features.options()), gen), o_.tau, row_of_edge,
+                                    gumbel.defined() ? gumbel : GumbelNoise(torch::empty({e, g}, features.options()), gen),
+                                    o_.tau, row_of_edge,
                                     rows);
     out.log_p = head.log_p;
     out.chosen = head.chosen;
@@ -103,10 +123,22 @@ torch::Tensor ModeNetworkImpl::MdnLoss(const Mixture& mixture, const torch::Tens
   return o_.MseLoss() ? (MixtureMean(mixture) - target).pow(2).sum(-1) : MixtureNll(mixture, target);
 }
 
-TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run) {
+TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run,
+                                             const BatchShare* share) {
   const int64_t n = b.NumAgents(), obs = o_.window.obs_steps, steps = o_.window.Steps();
   TeacherOutput out;
   out.social = torch::zeros({});
+  std::vector<at::Generator> window_gen;
+  torch::Tensor window_of_agent;
+  if (!b.window_noise_seed.empty()) {
+    for (uint64_t s : b.window_noise_seed) window_gen.push_back(MakeGenerator(s));
+    window_of_agent = torch::empty({n}, torch::kLong);
+    for (int w = 0; w < b.num_windows; ++w) window_of_agent.narrow(0, b.first_agent[w], b.first_agent[w + 1] - b.first_agent[w]).fill_(w);
+  }
+  auto noise_for = [&](const Edges& edges) {
+    return o_.variant == "v4" || o_.SoftModes() ? torch::Tensor()
+                                                 : EdgeGumbel(edges.agent, o_.modes, window_of_agent, window_gen, gen);
+  };
   // Observed steps before the last: every input is known, so their edges are built at once.
   const int64_t early = obs - 1, inputs = steps - 1;
   std::vector<torch::Tensor> eta_t;  // per input step; undefined where a step has no edges
@@ -116,7 +148,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     Edges edges = EdgesOverSteps(pos_in, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
     auto rows = edges.agent * early + edges.step;
     SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in), rows, n * early, /*training=*/true,
-                            ModePick::kArgmax, gen);
+                            ModePick::kArgmax, gen, noise_for(edges));
     eta_t = s.eta.view({n, early, -1}).unbind(1);  // one unbind: per-step selects would zero-fill gradients
   } else {
     eta_t.resize(early);
@@ -131,9 +163,19 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     torch::Tensor eta;
     if (!o_.UsesEdges()) return eta;
     Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
-    if (edges.agent.size(0) == 0) return eta;
-    SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen);
-    if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
+    if (edges.agent.size(0) == 0) {
+      if (share && o_.UsesSocialLoss()) {  // every step, so that the ranks' steps line up
+        out.step_slices.push_back(torch::empty({0, o_.mode_dim}));
+        out.step_modes.push_back(torch::empty({0, o_.modes}));
+      }
+      return eta;
+    }
+    SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen,
+                            noise_for(edges));
+    if (share && o_.UsesSocialLoss()) {
+      out.step_slices.push_back(s.slice);
+      out.step_modes.push_back(s.chosen);
+    } else if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
       social_slices.push_back(s.slice);
       social_modes.push_back(s.chosen);
       social_rows.push_back(edges.agent.size(0));
@@ -183,7 +225,9 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       pos = pos + offset;
     }
   }
-  out.mdn = torch::stack(losses, 1).mean();
+  auto mdn = torch::stack(losses, 1);
+  // A share's part of the whole batch's mean: the ranks' parts sum to it.
+  out.mdn = share ? mdn.sum() / static_cast<double>(share->batch_agents * (inputs - early)) : mdn.mean();
   if (!social_rows.empty()) {
     // Step 5: the coding-rate reduction of each step's edge features (L2-normalised), averaged over steps.
     auto per_step = RateReductionOfSlices(torch::cat(social_slices, 0), torch::cat(social_modes, 0), social_rows, o_.eps2);

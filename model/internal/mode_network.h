@@ -21,6 +21,16 @@ struct SocialOutput {
 struct TeacherOutput {
   torch::Tensor mdn;     // scalar, mean over predicted agent-steps (NLL, or MSE for v5)
   torch::Tensor social;  // scalar, L_social = -lambda * mean_t (R - R_c) (0 when unused)
+  // With a BatchShare: step 5's inputs of each predicted step, this share's rows only
+  // (possibly none): the chosen slices [E_t, R] and memberships [E_t, G].
+  std::vector<torch::Tensor> step_slices, step_modes;
+};
+
+// One rank's share of a batch split over ranks (model/distributed/): its MDN term is
+// its agent-steps' sum over the whole batch's count, and the social term, which
+// needs every rank's edges of a step, is left to the caller (internal/train_step.h).
+struct BatchShare {
+  int64_t batch_agents = 0;  // agents of the whole batch
 };
 
 // How the modes are picked outside training.
@@ -32,8 +42,9 @@ class ModeNetworkImpl : public torch::nn::Module {
 
   // Edge embedding, mode distribution, mode choice and pattern aggregation.
   // row_of_edge maps each edge to its output row of eta (agent, or agent*steps + step).
+  // In training, `gumbel` [E, G] is step 4's noise (drawn from gen when undefined).
   SocialOutput Social(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows, bool training,
-                      ModePick pick, at::Generator& gen);
+                      ModePick pick, at::Generator& gen, const torch::Tensor& gumbel = {});
 
   // Inference only: eta of Social with argmax (or drawn) modes, computed in blocks of
   // edges that stay in cache and gathering only the chosen mode's slice. Equals
@@ -44,7 +55,9 @@ class ModeNetworkImpl : public torch::nn::Module {
   // Training pass over whole windows with the losses. Teacher-forced, or with
   // free_run the prediction steps feed back the model's own most likely offsets
   // (scheduled sampling against the K = 1 drift; SPEC.md pitfalls).
-  TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run = false);
+  // Step 4's noise comes from b.window_noise_seed's streams when b has them, else from gen.
+  TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run = false,
+                               const BatchShare* share = nullptr);
 
   // Encodes the observed steps; returns the LSTM state after the last one.
   std::pair<torch::Tensor, torch::Tensor> Encode(const Batch& b, ModePick pick, at::Generator& gen);

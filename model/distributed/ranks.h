@@ -1,0 +1,33 @@
+#pragma once
+// Joining a data-parallel run: the ranks of one training, their store and their
+// collectives, on LibTorch's c10d with the Gloo backend (docs/DISTRIBUTED.md).
+// Internal to model/ (LibTorch in its interface); the options are in rank_options.h.
+#include <torch/torch.h>
+
+#include <memory>
+#include <string>
+
+#include "model/distributed/rank_options.h"
+
+namespace modescope {
+
+class Ranks {
+ public:
+  // Meets the other ranks; UserError (one line) when they cannot be reached or the port is taken.
+  explicit Ranks(const RankOptions& o);
+  ~Ranks();
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  // Every rank's t becomes the sum over ranks (float or double, contiguous).
+  void SumInPlace(torch::Tensor& t);
+  // Every rank names what must be the same everywhere (options, data, resume point) as
+  // "key=value" lines; a rank that differs stops every rank with a line naming the key.
+  void CheckSameEverywhere(const std::string& fingerprint);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace modescope

@@ -1,0 +1,40 @@
+#pragma once
+// Internal to model/: one optimiser step on a batch of whole windows, in one
+// process or split over the ranks of a data-parallel run (docs/DISTRIBUTED.md).
+// Train() and `bench train` both step through here.
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "model/internal/mode_network.h"
+#include "model/window.h"
+
+namespace modescope {
+class Ranks;
+}
+
+namespace modescope::internal {
+
+// The batch's random draws, made by every rank alike before the batch is split.
+struct BatchDraws {
+  std::vector<double> radians;        // per window: the rotation (empty: none)
+  std::vector<uint64_t> noise_seed;   // per window: its Gumbel noise stream
+  bool free_run = false;
+};
+
+struct StepResult {
+  double mdn = 0, social = 0, grad_norm = 0;  // the whole batch's, on every rank
+  bool stopped = false;                       // some rank asked to stop: no step was taken
+};
+
+// Steps 1-9 and an optimiser step. Without ranks (or with one) the whole batch runs
+// here. With ranks, rank r takes windows [r n / W, (r + 1) n / W): its MDN term
+// is its share of the batch's mean, and each step's edge rows are gathered from
+// every rank in one process's order, the ranks taking turns at the steps' coding
+// rates; the coding-rate gradients go back to the ranks that own the rows, and
+// the parameter gradients are summed. So W ranks take the step one process would,
+// up to the order of float sums.
+StepResult TrainStep(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
+                     const BatchDraws& draws, double beta, double clip, Ranks* ranks, bool stop_requested);
+
+}  // namespace modescope::internal

@@ -1,0 +1,170 @@
+// Data-parallel training (`train --nproc`, `--world-size/--rank/--master`): two ranks on
+// half-batches take the steps one process takes on whole batches, the same seed gives
+// the same run, and every way of starting a run wrongly gives one clear line.
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+// LibTorch first: its glog CHECK would otherwise replace Catch's.
+#include "model/internal/predictor_impl.h"
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "tests/cli/run_modescope.h"
+#include "tests/test_util.h"
+
+using namespace modescope;
+
+namespace {
+
+// 17 windows in batches of 8: steps of 8, 8 and 1 windows; in the last, rank 0's share is empty.
+const std::string kThreeSteps = "train --set zara1 --epochs 1 --max-windows 17 --val-k 2 --rotate --seed 4";
+
+std::vector<torch::Tensor> Weights(const std::string& ckpt) {
+  Predictor p = Predictor::Load(ckpt);
+  std::vector<torch::Tensor> out;
+  for (const auto& w : p.impl().net->parameters()) out.push_back(w.detach().clone());
+  return out;
+}
+
+// The largest difference of any weight between two checkpoints.
+double MaxDifference(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
+  REQUIRE(a.size() == b.size());
+  double m = 0;
+  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).abs().max().item<double>());
+  return m;
+}
+
+// A port nobody listens on now (the kernel's pick), for a run's store.
+int FreePort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+  socklen_t len = sizeof a;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+}  // namespace
+
+TEST_CASE("two local ranks on half-batches train as one process on whole batches", "[cli][distributed]") {
+  test::TempDir dir;
+  const std::string one = dir.Path("one"), two = dir.Path("two"), again = dir.Path("again"), zero = dir.Path("zero");
+  REQUIRE(Modescope(kThreeSteps + " --epochs 1 --out " + one, dir).code == 0);
+  const Run r = Modescope(kThreeSteps + " --nproc 2 --out " + two, dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  REQUIRE(Modescope(kThreeSteps + " --nproc 2 --out " + again, dir).code == 0);
+  // The untrained weights of the same seed: how far three steps moved them.
+  REQUIRE(Modescope("train --set zara1 --epochs 1 --max-windows 1 --val-k 2 --seed 4 --lr 1e-30 --out " + zero, dir).code == 0);
+
+  const auto w1 = Weights(one + "/last.pt"), w2 = Weights(two + "/last.pt"), w0 = Weights(zero + "/last.pt");
+  double apart2 = 0, moved2 = 0;
+  int64_t off = 0, total = 0;
+  for (size_t i = 0; i < w1.size(); ++i) {
+    apart2 += (w1[i] - w2[i]).pow(2).sum().item<double>();
+    moved2 += (w1[i] - w0[i]).pow(2).sum().item<double>();
+    off += ((w1[i] - w2[i]).abs() > 1e-5).sum().item<int64_t>();
+    total += w1[i].numel();
+  }
+  INFO("three steps moved the weights by " << std::sqrt(moved2) << " (norm); one process and two ranks differ by "
+                                           << std::sqrt(apart2) << ", " << off << " of " << total << " weights by more than 1e-5");
+  CHECK(std::sqrt(moved2) > 1.0);
+  // The ranks sum the same terms in another order. RMSprop's first steps move a weight by about
+  // lr / sqrt(1 - alpha) = 0.01 however small its gradient, so a gradient that is rounding noise
+  // (a weight the batch barely touches) can move differently; all the others agree to float rounding.
+  CHECK(std::sqrt(apart2) < 1e-3 * std::sqrt(moved2));
+  CHECK(off <= total / 10000);
+  // The same seed and world size: the same run, bit for bit.
+  CHECK(MaxDifference(w2, Weights(again + "/last.pt")) == 0.0);
+  // Rank 0 alone wrote the run folder, with the user's command.
+  CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--store-file") == std::string::npos);
+  CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--nproc 2") != std::string::npos);
+  CHECK(Lines(test::Head(two + "/train.log", 10)) == 2);
+}
+
+TEST_CASE("a run across machines, here two ranks on one, equals the local run", "[cli][distributed]") {
+  test::TempDir dir;
+  const std::string port = std::to_string(FreePort());
+  const std::string common = kThreeSteps + " --world-size 2 --master 127.0.0.1:" + port + " --bind 127.0.0.1 --out ";
+  const Run r = Shell(std::string(MODESCOPE_BINARY) + " " + common + dir.Path("tcp") + " --rank 1 & " +
+                          MODESCOPE_BINARY + " " + common + dir.Path("tcp") + " --rank 0; s=$?; wait $! || exit 9; exit $s",
+                      dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  REQUIRE(Modescope(kThreeSteps + " --nproc 2 --out " + dir.Path("local"), dir).code == 0);
+  CHECK(MaxDifference(Weights(dir.Path("tcp/last.pt")), Weights(dir.Path("local/last.pt"))) == 0.0);
+}
+
+TEST_CASE("starting a run wrongly gives one line on every rank", "[cli][distributed]") {
+  test::TempDir dir;
+  SECTION("a rank out of range") {
+    const Run r = Modescope(kThreeSteps + " --world-size 2 --rank 2 --master 127.0.0.1:29999 --out " + dir.Path("x"), dir);
+    CHECK(r.code == 1);
+    CHECK(r.err == "modescope train: error: --rank: expected 0 to 1 for --world-size 2, got 2\n");
+  }
+  SECTION("no master for a run across machines, or a bad one") {
+    CHECK(Modescope(kThreeSteps + " --world-size 2 --out " + dir.Path("x"), dir).err ==
+          "modescope train: error: --world-size: a run across machines needs --master HOST:PORT\n");
+    CHECK(Modescope(kThreeSteps + " --world-size 2 --master here --out " + dir.Path("x"), dir).err ==
+          "modescope train: error: --master: expected HOST:PORT, got 'here'\n");
+    CHECK(Modescope(kThreeSteps + " --nproc 2 --world-size 2 --out " + dir.Path("x"), dir).code == 1);
+  }
+  SECTION("the store's port in use") {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_ANY);
+    REQUIRE(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    REQUIRE(listen(fd, 1) == 0);
+    socklen_t len = sizeof a;
+    getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    const std::string port = std::to_string(ntohs(a.sin_port));
+    const Run r = Modescope(kThreeSteps + " --world-size 2 --rank 0 --master 127.0.0.1:" + port + " --out " + dir.Path("x"), dir);
+    close(fd);
+    CHECK(r.code == 1);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err == "modescope train: error: rank 0: cannot open the store on port " + port + ": the port is in use\n");
+  }
+  SECTION("ranks with different options") {
+    const std::string port = std::to_string(FreePort());
+    const std::string common = kThreeSteps + " --world-size 2 --master 127.0.0.1:" + port + " --bind 127.0.0.1 --out ";
+    const Run r = Shell(std::string(MODESCOPE_BINARY) + " " + common + dir.Path("y") + " --rank 1 --batch 4 2> " +
+                            dir.Path("rank1.txt") + " & " + MODESCOPE_BINARY + " " + common + dir.Path("y") +
+                            " --rank 0; s=$?; wait $!; echo $? > " + dir.Path("rank1.code") + "; exit $s",
+                        dir);
+    CHECK(r.code == 1);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.find("rank 0 has --batch=8 but rank 1 has --batch=4") != std::string::npos);
+    const std::string rank1 = test::Head(dir.Path("rank1.txt"), 5);
+    CHECK(Lines(rank1) == 1);
+    CHECK(rank1.find("rank 1 has --batch=4 but rank 0 has --batch=8") != std::string::npos);
+    CHECK(test::Head(dir.Path("rank1.code"), 1) == "1\n");
+  }
+}
+
+TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a hang", "[cli][distributed]") {
+  test::TempDir dir;
+  const std::string run = dir.Path("run");
+  // Rank 1 is killed once the first epoch's checkpoint is there; the run must end well before 40 epochs would.
+  const auto t0 = std::chrono::steady_clock::now();
+  const Run r = Shell(std::string(MODESCOPE_BINARY) +
+                          " train --set zara1 --epochs 40 --max-windows 40 --val-k 2 --nproc 2 --out " + run +
+                          " & launcher=$!; while [ ! -f " + run + "/last.pt ]; do sleep 0.05; done; "
+                          "pkill -KILL -f -- '[-]-rank 1 --store-file'; wait $launcher",  // [-]: not this shell's own line
+                      dir);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO(r.err);
+  CHECK(r.code == 1);
+  CHECK(seconds < 60);
+  CHECK(r.err.find("rank 0: lost contact with the other ranks") != std::string::npos);
+  CHECK(r.err.find("train --nproc 2: rank 1 was killed by signal Killed; the run stopped") != std::string::npos);
+  // What rank 0 wrote is whole: the last complete epoch loads.
+  CHECK(Predictor::Load(run + "/last.pt").Info().epoch >= 1);
+}
