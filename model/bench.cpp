@@ -3,33 +3,36 @@
 #include <chrono>
 
 #include "model/atomic_file.h"
+#include "model/distributed/ranks.h"
 #include "model/internal/predictor_impl.h"
+#include "model/internal/train_step.h"
 
 namespace modescope {
 
 std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::vector<Window>& windows, int batch,
-                                       int repeats, uint64_t seed, const std::string& trace_path) {
+                                       int repeats, uint64_t seed, const std::string& trace_path,
+                                       const RankOptions* rank_options, int warmup) {
   Predictor model(options, seed);
   auto& net = model.impl().net;
   net->train();
   torch::optim::RMSprop optimizer(net->parameters(), torch::optim::RMSpropOptions(1e-3));
-  auto gen = internal::MakeGenerator(seed);
-  std::vector<internal::Batch> batches;
+  std::unique_ptr<Ranks> ranks;
+  if (rank_options && rank_options->Distributed()) ranks = std::make_unique<Ranks>(*rank_options);
+  std::vector<std::vector<const Window*>> batches;
+  std::vector<internal::BatchDraws> draws;
   for (size_t i = 0; i < windows.size(); i += batch) {
-    std::vector<const Window*> chunk;
-    for (size_t j = i; j < std::min(windows.size(), i + batch); ++j) chunk.push_back(&windows[j]);
-    batches.push_back(internal::MakeBatch(chunk));
+    batches.emplace_back();
+    draws.emplace_back();
+    for (size_t j = i; j < std::min(windows.size(), i + batch); ++j) {
+      batches.back().push_back(&windows[j]);
+      draws.back().noise_seed.push_back(seed * 1000003ull + j);
+    }
   }
   auto pass = [&] {
-    for (const auto& b : batches) {
-      auto out = net->ForwardTeacher(b, gen);
-      auto loss = out.mdn + options.beta * out.social;
-      optimizer.zero_grad();
-      loss.backward();
-      torch::nn::utils::clip_grad_norm_(net->parameters(), 10.0);
-      optimizer.step();
-    }
+    for (size_t i = 0; i < batches.size(); ++i)
+      internal::TrainStep(net, optimizer, batches[i], draws[i], options.beta, 10.0, ranks.get(), false);
   };
+  for (int w = 0; w < warmup; ++w) pass();
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -3,16 +3,20 @@
 #include <string>
 #include <vector>
 
+#include "model/distributed/rank_options.h"
 #include "model/model_options.h"
 #include "model/window.h"
 
 namespace modescope {
 
-// Training throughput: runs `repeats` passes of forward, backward and an
-// RMSprop step over `windows` in batches, returning windows per second of each pass.
-// With `trace_path`, one more pass runs under LibTorch's autograd profiler and
-// writes a Chrome trace (chrome://tracing) of every operator there.
+// Training throughput: runs `warmup` untimed and then `repeats` timed passes of
+// training steps (Train's own, internal/train_step.h) over `windows` in batches,
+// returning windows per second of each timed pass. With `ranks`, this process is
+// one rank of a data-parallel run and the rate is the whole run's. With
+// `trace_path`, one more pass runs under LibTorch's autograd profiler and writes a
+// Chrome trace (chrome://tracing) of every operator there.
 std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::vector<Window>& windows, int batch,
-                                       int repeats, uint64_t seed, const std::string& trace_path = "");
+                                       int repeats, uint64_t seed, const std::string& trace_path = "",
+                                       const RankOptions* ranks = nullptr, int warmup = 0);
 
 }  // namespace modescope

@@ -5,9 +5,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cxxopts.hpp>
+#include <fstream>
 #include <iostream>
 
 #include "model/bench.h"
+#include "model/atomic_file.h"
+#include "model/distributed/launch.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 #include "model/user_error.h"
@@ -97,8 +100,9 @@ int BenchRender(const std::string& model_path, const ModelOptions& options, int 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
                                            "`bench sample` (K-sample rollouts of windows per second) or `bench render` (frames per second).");
-  std::string what, folder, model_path, trace;
-  int repeats = 5, windows = 400, k = 20;
+  std::string what, folder, model_path, trace, rates_out;
+  int repeats = 5, windows = 400, k = 20, nproc = 1, batch = 8;
+  RankOptions ranks;
   ModelOptions model;
   opts.add_options()
       ("what", "train or sample", cxxopts::value(what))
@@ -108,6 +112,12 @@ int RunBench(int argc, char** argv) {
       ("repeats", "passes; the median is reported", cxxopts::value(repeats)->default_value("5"))
       ("trace", "bench train: one more pass under the autograd profiler, as a Chrome trace JSON", cxxopts::value(trace))
       ("k", "samples per window for bench sample", cxxopts::value(k)->default_value("20"))
+      ("batch", "bench train: windows per step", cxxopts::value(batch)->default_value("8"))
+      ("nproc", "bench train: also with N local ranks (train --nproc), against one process in the same run",
+       cxxopts::value(nproc)->default_value("1"))
+      ("rank", "set by --nproc for its ranks", cxxopts::value(ranks.rank)->default_value("0"))
+      ("store-file", "set by --nproc for its ranks", cxxopts::value(ranks.store_file))
+      ("rates-out", "set by --nproc: where rank 0 writes its passes' windows/s", cxxopts::value(rates_out))
       ("h,help", "show this help");
   AddModelFlags(opts, model);
   opts.parse_positional({"what"});
@@ -126,10 +136,47 @@ int RunBench(int argc, char** argv) {
   CheckUser(!ws.empty(), folder + ": no windows");
   long agents = 0;
   for (const Window& w : ws) agents += w.NumAgents();
+  if (what == "train" && !ranks.store_file.empty()) {  // one rank of `bench train --nproc N`
+    ranks.world_size = nproc;
+    const auto rates = TimeTrainingPasses(model, ws, batch, repeats, 1, "", &ranks, /*warmup=*/1);
+    if (ranks.rank == 0) {
+      std::string text;
+      for (double r : rates) text += std::to_string(r) + "\n";
+      WriteFileAtomically(rates_out, text);
+    }
+    return 0;
+  }
+  if (what == "train" && nproc > 1) {
+    // One process and N ranks on the same windows, each after a warm-up pass, one process
+    // before and after the ranks so that a drifting machine shows in its spread.
+    const auto before = TimeTrainingPasses(model, ws, batch, repeats, 1, "", nullptr, /*warmup=*/1);
+    const std::string out = std::filesystem::temp_directory_path() / ("modescope-bench-rates-" + std::to_string(::getpid()));
+    std::vector<std::string> rank_args(argv, argv + argc);
+    rank_args.insert(rank_args.end(), {"--rates-out", out});
+    LaunchLocalRanks(rank_args, nproc);
+    std::vector<double> multi;
+    {
+      std::ifstream in(out);
+      for (double r; in >> r;) multi.push_back(r);
+    }
+    std::filesystem::remove(out);
+    CheckUser(!multi.empty(), "bench train --nproc: rank 0 reported no passes");
+    auto single = TimeTrainingPasses(model, ws, batch, repeats, 1, "", nullptr, /*warmup=*/1);
+    single.insert(single.end(), before.begin(), before.end());
+    std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes each after a warm-up\n",
+                ws.size(), agents, folder.c_str(), model.variant.c_str(), batch, repeats);
+    std::printf("  1 process: windows/s median %.1f (min %.1f, max %.1f; passes before and after the ranks)\n",
+                Median(single), *std::min_element(single.begin(), single.end()),
+                *std::max_element(single.begin(), single.end()));
+    std::printf("  %d ranks:   windows/s median %.1f (min %.1f, max %.1f)\n", nproc, Median(multi),
+                *std::min_element(multi.begin(), multi.end()), *std::max_element(multi.begin(), multi.end()));
+    std::printf("  speed-up %.2fx\n", Median(multi) / Median(single));
+    return 0;
+  }
   if (what == "train") {
-    const auto rates = TimeTrainingPasses(model, ws, 8, repeats, 1, trace);
-    std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch 8, %d passes\n", ws.size(), agents,
-                folder.c_str(), model.variant.c_str(), repeats);
+    const auto rates = TimeTrainingPasses(model, ws, batch, repeats, 1, trace);
+    std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes\n", ws.size(), agents,
+                folder.c_str(), model.variant.c_str(), batch, repeats);
     std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
                 *std::min_element(rates.begin(), rates.end()), *std::max_element(rates.begin(), rates.end()),
                 2785.0 / Median(rates));

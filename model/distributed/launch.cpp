@@ -101,7 +101,7 @@ int LaunchLocalRanks(const std::vector<std::string>& args, int nproc) {
   sigaction(SIGINT, &old_int, nullptr);
   std::error_code ec;
   fs::remove_all(dir_template, ec);
-  CheckUser(failure.empty(), "train --nproc " + std::to_string(nproc) + ": " + failure +
+  CheckUser(failure.empty(), "--nproc " + std::to_string(nproc) + ": " + failure +
                                  "; the run stopped (each rank's own error is above)");
   return 0;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// `train --nproc N`: N local ranks of this very program, each given the user's
+// `train --nproc N` (and `bench train --nproc N`): N local ranks of this very program, each given the user's
 // arguments plus its --rank and the run's store file; the one place processes start.
 #include <string>
 #include <vector>

@@ -129,6 +129,23 @@ void Ranks::SumInPlace(torch::Tensor& t) {
   }
 }
 
+torch::Tensor Ranks::Exchange(const torch::Tensor& rows, const std::vector<int64_t>& send_rows,
+                              const std::vector<int64_t>& recv_rows) {
+  int64_t received = 0;
+  for (int64_t n : recv_rows) received += n;
+  auto out = torch::empty({received, rows.size(1)}, rows.options());
+  auto in = rows.contiguous();
+  // Gloo splits a flat buffer by its first dimension.
+  std::vector<int64_t> send_split(send_rows), recv_split(recv_rows);
+  try {
+    impl_->group->alltoall_base(out, in, recv_split, send_split)->wait();
+  } catch (const std::exception& e) {
+    throw UserError("rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) +
+                    "); the run stops");
+  }
+  return out;
+}
+
 void Ranks::CheckSameEverywhere(const std::string& fingerprint) {
   auto& store = *impl_->store;
   std::string mismatch;

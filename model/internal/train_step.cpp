@@ -33,78 +33,104 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   return r;
 }
 
-// L_social of the batch over ranks. The rows of step t are gathered from every rank
-// (rank 0's first, as one process lays out its windows) by summing a buffer each
-// rank writes its own rows into; the included steps (>= 2 rows) go round the ranks,
-// each rank taking the coding rates of its turns. Returns this rank's part of the
-// loss, and in `row_grad` the gradient of the whole loss for this rank's rows.
-double SocialOverRanks(const ModelOptions& o, const TeacherOutput& out, size_t steps, Ranks& ranks,
+// L_social of the batch over ranks. The steps with two rows or more are dealt out
+// to the ranks, each to the one with the fewest rows so far; every rank sends each
+// step's rows to the step's owner, which lays them out as one process would (rank
+// 0's rows first) and takes the step's coding rates. The rates' gradients travel
+// back the same way. Returns this rank's part of the loss and, in row_grad, the
+// gradient of the whole loss for this rank's rows (local_rows).
+double SocialOverRanks(const ModelOptions& o, const TeacherOutput& out, int64_t steps, Ranks& ranks,
                        torch::Tensor& local_rows, torch::Tensor& row_grad) {
   const int w = ranks.size(), me = ranks.rank();
   const int64_t width = o.mode_dim + o.modes;
-  auto counts = torch::zeros({w, static_cast<int64_t>(steps)}, torch::kDouble);
   std::vector<torch::Tensor> mine(steps);
-  for (size_t t = 0; t < steps; ++t) {
-    mine[t] = t < out.step_slices.size() ? torch::cat({out.step_slices[t], out.step_modes[t]}, 1)
-                                         : torch::empty({0, width});
-    counts[me][t] = static_cast<double>(mine[t].size(0));
+  auto counts = torch::zeros({w, steps}, torch::kLong);
+  for (int64_t t = 0; t < steps; ++t) {
+    mine[t] = t < static_cast<int64_t>(out.step_slices.size()) ? torch::cat({out.step_slices[t], out.step_modes[t]}, 1)
+                                                               : torch::empty({0, width});
+    counts[me][t] = mine[t].size(0);
   }
-  ranks.SumInPlace(counts);
-  auto per_step = counts.sum(0);
-  std::vector<int64_t> rows(steps), first_row(steps), my_first(steps);
-  int64_t total = 0, included = 0;
-  for (size_t t = 0; t < steps; ++t) {
-    rows[t] = static_cast<int64_t>(per_step[t].item<double>());
-    first_row[t] = total;
-    my_first[t] = total + static_cast<int64_t>(counts.narrow(0, 0, me).select(1, t).sum().item<double>());
-    total += rows[t];
-    included += rows[t] >= 2;
-  }
-  auto gathered = torch::zeros({total, width});
-  for (size_t t = 0; t < steps; ++t)
-    if (mine[t].size(0) > 0) gathered.narrow(0, my_first[t], mine[t].size(0)).copy_(mine[t].detach());
-  ranks.SumInPlace(gathered);
-  gathered.requires_grad_(true);
-
-  std::vector<torch::Tensor> slices, modes;
-  std::vector<int64_t> my_rows;
-  int64_t turn = 0;
-  for (size_t t = 0; t < steps; ++t) {
+  ranks.SumInPlace(counts);  // every rank's rows per step, known everywhere
+  std::vector<std::vector<int64_t>> n(w, std::vector<int64_t>(steps));
+  std::vector<int64_t> rows(steps, 0), owner(steps, -1), load(w, 0);
+  int64_t included = 0;
+  for (int64_t t = 0; t < steps; ++t) {
+    for (int q = 0; q < w; ++q) rows[t] += n[q][t] = counts[q][t].item<int64_t>();
     if (rows[t] < 2) continue;
-    if (turn++ % w != me) continue;
-    auto step_rows = gathered.narrow(0, first_row[t], rows[t]);
-    slices.push_back(step_rows.narrow(1, 0, o.mode_dim));
-    modes.push_back(step_rows.narrow(1, o.mode_dim, o.modes));
+    ++included;
+    owner[t] = std::min_element(load.begin(), load.end()) - load.begin();
+    load[owner[t]] += rows[t];
+  }
+  if (included == 0) return 0.0;
+
+  // Sent to rank r: this rank's rows of r's steps, in step order.
+  std::vector<torch::Tensor> send;
+  std::vector<int64_t> send_rows(w, 0), recv_rows(w, 0);
+  for (int r = 0; r < w; ++r)
+    for (int64_t t = 0; t < steps; ++t)
+      if (owner[t] == r) {
+        send.push_back(mine[t]);
+        send_rows[r] += n[me][t];
+      }
+  for (int q = 0; q < w; ++q)
+    for (int64_t t = 0; t < steps; ++t)
+      if (owner[t] == me) recv_rows[q] += n[q][t];
+  auto sent = torch::cat(send, 0);
+  auto received = ranks.Exchange(sent.detach(), send_rows, recv_rows).requires_grad_(true);
+
+  // This rank's steps, each with every rank's rows in rank order.
+  std::vector<torch::Tensor> step_rows;
+  std::vector<int64_t> my_rows, from(w, 0);
+  for (int q = 1; q < w; ++q) from[q] = from[q - 1] + recv_rows[q - 1];
+  for (int64_t t = 0; t < steps; ++t) {
+    if (owner[t] != me) continue;
+    for (int q = 0; q < w; ++q) {
+      if (n[q][t] > 0) step_rows.push_back(received.narrow(0, from[q], n[q][t]));
+      from[q] += n[q][t];
+    }
     my_rows.push_back(rows[t]);
   }
   double part = 0;
-  torch::Tensor grad = torch::zeros_like(gathered);
+  auto grad = torch::zeros_like(received);
   if (!my_rows.empty()) {
-    auto values = RateReductionOfSlices(torch::cat(slices, 0), torch::cat(modes, 0), my_rows, o.eps2);
+    auto all = torch::cat(step_rows, 0);
+    auto values = RateReductionOfSlices(all.narrow(1, 0, o.mode_dim), all.narrow(1, o.mode_dim, o.modes), my_rows, o.eps2);
     auto loss = -o.lambda * values.sum() / static_cast<double>(included);
-    grad = torch::autograd::grad({loss}, {gathered})[0];
+    grad = torch::autograd::grad({loss}, {received})[0];
     part = loss.item<double>();
   }
-  ranks.SumInPlace(grad);
-  std::vector<torch::Tensor> own_rows, own_grad;
-  for (size_t t = 0; t < steps; ++t) {
-    if (mine[t].size(0) == 0) continue;
-    own_rows.push_back(mine[t]);
-    own_grad.push_back(grad.narrow(0, my_first[t], mine[t].size(0)));
-  }
-  if (!own_rows.empty()) {
-    local_rows = torch::cat(own_rows, 0);
-    row_grad = torch::cat(own_grad, 0);
-  }
+  row_grad = ranks.Exchange(grad, recv_rows, send_rows);  // back to the rows' ranks, in the order they were sent
+  local_rows = sent;
   return part;
+}
+
+// Rank `me`'s windows [lo, hi) of the batch: consecutive, so that the ranks' rows line
+// up as one process's, and cut where each rank's share of the work is about equal
+// (agents for the recurrence plus candidate pairs for the edges).
+std::pair<size_t, size_t> ShareOf(const std::vector<const Window*>& windows, int w, int me) {
+  std::vector<double> cum{0};
+  for (const Window* win : windows) {
+    const double a = win->NumAgents();
+    cum.push_back(cum.back() + a + a * (a - 1) / 4);
+  }
+  auto cut = [&](int r) {
+    if (r == 0) return size_t{0};
+    if (r == w) return windows.size();
+    const double target = cum.back() * r / w;
+    size_t i = 0;
+    while (i < windows.size() && cum[i + 1] <= target) ++i;
+    // The cut nearer the target, of the two around it.
+    if (i < windows.size() && cum[i + 1] - target < target - cum[i]) ++i;
+    return i;
+  };
+  return {cut(me), std::max(cut(me), cut(me + 1))};
 }
 
 StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
                          const std::vector<const Window*>& windows, const BatchDraws& draws, double beta, double clip,
                          Ranks& ranks, bool stop_requested) {
   const ModelOptions& o = net->options();
-  const size_t n = windows.size(), w = ranks.size(), me = ranks.rank();
-  const size_t lo = n * me / w, hi = n * (me + 1) / w;
+  const auto [lo, hi] = ShareOf(windows, ranks.size(), ranks.rank());
   BatchShare share;
   for (const Window* win : windows) share.batch_agents += win->NumAgents();
 
@@ -117,13 +143,13 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   double social_part = 0;
   torch::Tensor local_rows, row_grad;
   if (o.UsesSocialLoss())
-    social_part = SocialOverRanks(o, out, static_cast<size_t>(o.window.pred_steps), ranks, local_rows, row_grad);
+    social_part = SocialOverRanks(o, out, o.window.pred_steps, ranks, local_rows, row_grad);
 
   optimizer.zero_grad();
   if (out.mdn.defined()) {
     // The MDN term and, through the rows' gradient, this rank's share of beta * L_social.
     auto loss = out.mdn;
-    if (local_rows.defined()) loss = loss + beta * (local_rows * row_grad).sum();
+    if (local_rows.defined() && local_rows.size(0) > 0) loss = loss + beta * (local_rows * row_grad).sum();
     loss.backward();
   }
   // The parameters' gradients, the losses and the stop flag, summed over ranks in one collective.

@@ -28,12 +28,12 @@ struct StepResult {
 };
 
 // Steps 1-9 and an optimiser step. Without ranks (or with one) the whole batch runs
-// here. With ranks, rank r takes windows [r n / W, (r + 1) n / W): its MDN term
-// is its share of the batch's mean, and each step's edge rows are gathered from
-// every rank in one process's order, the ranks taking turns at the steps' coding
-// rates; the coding-rate gradients go back to the ranks that own the rows, and
-// the parameter gradients are summed. So W ranks take the step one process would,
-// up to the order of float sums.
+// here. With ranks, each rank takes consecutive windows with about a W-th of the
+// work: its MDN term is its share of the batch's mean; each step's edge rows go to
+// the one rank that takes that step's coding rates, laid out in one process's
+// order, and the rates' gradients come back to the rows' ranks; the parameter
+// gradients are summed. So W ranks take the step one process would, up to the
+// order of float sums.
 StepResult TrainStep(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
                      const BatchDraws& draws, double beta, double clip, Ranks* ranks, bool stop_requested);
 

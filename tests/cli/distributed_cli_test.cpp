@@ -164,7 +164,7 @@ TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a 
   CHECK(r.code == 1);
   CHECK(seconds < 60);
   CHECK(r.err.find("rank 0: lost contact with the other ranks") != std::string::npos);
-  CHECK(r.err.find("train --nproc 2: rank 1 was killed by signal Killed; the run stopped") != std::string::npos);
+  CHECK(r.err.find("--nproc 2: rank 1 was killed by signal Killed; the run stopped") != std::string::npos);
   // What rank 0 wrote is whole: the last complete epoch loads.
   CHECK(Predictor::Load(run + "/last.pt").Info().epoch >= 1);
 }
