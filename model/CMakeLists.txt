@@ -38,12 +38,11 @@ modescope_add_library(modescope_model
 )
 target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
-# Data-parallel training (distributed/): c10d's Gloo process group is behind USE_C10D_GLOO in its headers,
-# and its inline parts need Gloo's own library (libgloo-dev).
+# Data-parallel training (distributed/): c10d's Gloo process group (its headers need USE_C10D_GLOO, which
+# the torch target defines) has inline parts that need Gloo's own library (libgloo-dev).
 find_library(GLOO_LIBRARY gloo REQUIRED)
 find_library(GLOG_LIBRARY glog REQUIRED)  # to quiet c10d's own log lines (distributed/ranks.cpp)
 target_link_libraries(modescope_model PRIVATE ${GLOO_LIBRARY} ${GLOG_LIBRARY})
-set_source_files_properties(distributed/ranks.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)
 # The fused edge head's and the rate reduction's loops are written to vectorise; -fopenmp-simd lets the
 # compiler honour their `omp simd` reductions (no OpenMP runtime is linked).
 set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp internal/lstm_sequence.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)

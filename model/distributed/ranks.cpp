@@ -1,4 +1,3 @@
-// c10d's headers guard the Gloo process group behind USE_C10D_GLOO (model/CMakeLists.txt defines it here).
 #include "model/distributed/ranks.h"
 
 #include <torch/csrc/distributed/c10d/FileStore.hpp>
