@@ -17,6 +17,19 @@ data=assets/data/eth_ucy
 out=docs/results/study
 mkdir -p "$out" runs/study
 
+# The study's "shipped" model of a set is its seed 1 (binary fb2c114). hotel's shipped
+# file is seed 3 since 2026-12-15 (chosen on val, docs/RESULTS.md), so its seed 1 comes
+# from the commit before the swap.
+shipped() {
+  if [ "$1" = hotel ]; then
+    local f=runs/study/hotel-shipped-seed1.pt
+    [ -f "$f" ] || git show b108cd5:assets/models/hotel-v1.pt > "$f"
+    echo "$f"
+  else
+    echo "assets/models/$1-v1.pt"
+  fi
+}
+
 # NAME SET SEED BETA: the shipped recipe (rotation, 40 epochs, calibrated on val) with that seed and beta.
 runs=(
   "zara1-b0.1-s1 zara1 1 0.1" "zara1-b0.1-s2 zara1 2 0.1" "zara1-b0.1-s3 zara1 3 0.1"
@@ -70,7 +83,7 @@ measure() {  # measure NAME SET CHECKPOINT
   done
 }
 for set in eth hotel univ zara1 zara2; do
-  measure "$set-shipped" "$set" "assets/models/$set-v1.pt"
+  measure "$set-shipped" "$set" "$(shipped "$set")"
 done
 for r in "${runs[@]}"; do
   read -r name set seed beta <<< "$r"
@@ -87,7 +100,7 @@ for set in eth hotel univ zara1 zara2; do
   for beta in 0.1 1 10; do
     models=()
     # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
-    [ "$beta" = 0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "assets/models/$set-v1.pt")
+    [ "$beta" = 0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "$(shipped "$set")")
     for seed in 1 2 3; do
       f=runs/study/$set-b$beta-s$seed/ordered.pt
       [ -f "$f" ] && models+=(--model "$f")
@@ -100,7 +113,7 @@ for set in eth hotel univ zara1 zara2; do
 done
 # The shipped model against every beta-0.1 seed of its set.
 for set in eth hotel univ zara1 zara2; do
-  models=(--model "assets/models/$set-v1.pt")
+  models=(--model "$(shipped "$set")")
   for seed in 1 2 3; do
     f=runs/study/$set-b0.1-s$seed/ordered.pt
     [ -f "$f" ] && models+=(--model "$f")
