@@ -168,3 +168,25 @@ TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a 
   // What rank 0 wrote is whole: the last complete epoch loads.
   CHECK(Predictor::Load(run + "/last.pt").Info().epoch >= 1);
 }
+
+TEST_CASE("a run of two ranks resumes to the run it would have been, and Ctrl-C stops both", "[cli][distributed]") {
+  test::TempDir dir;
+  const std::string tiny = "train --set zara1 --max-windows 17 --val-k 2 --rotate --seed 5 --nproc 2 --out ";
+  REQUIRE(Modescope(tiny + dir.Path("whole") + " --epochs 2", dir).code == 0);
+  REQUIRE(Modescope(tiny + dir.Path("parts") + " --epochs 1", dir).code == 0);
+  const Run r = Modescope(tiny + dir.Path("parts") + " --epochs 2 --resume", dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(MaxDifference(Weights(dir.Path("whole/last.pt")), Weights(dir.Path("parts/last.pt"))) == 0.0);
+
+  // Ctrl-C sent to the launcher alone is passed on; both ranks stop at the same step.
+  const std::string run = dir.Path("stopped");
+  const Run c = Shell(std::string(MODESCOPE_BINARY) + " train --set zara1 --epochs 40 --max-windows 40 --val-k 2 --nproc 2 --out " +
+                          run + " & launcher=$!; while [ ! -f " + run + "/last.pt ]; do sleep 0.05; done; kill -INT $launcher; wait $launcher",
+                      dir);
+  INFO(c.err);
+  CHECK(c.code == 1);
+  CHECK(c.err.find("train: interrupted in epoch") != std::string::npos);
+  CHECK(c.err.find("lost contact") == std::string::npos);  // they stopped together, not one after the other
+  CHECK(Predictor::Load(run + "/last.pt").Info().epoch >= 1);
+}
