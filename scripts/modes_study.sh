@@ -7,6 +7,7 @@
 # into docs/results/study/.
 #   scripts/modes_study.sh            measure the finished runs
 #   scripts/modes_study.sh --train    also train the missing ones (one after another)
+#   scripts/modes_study.sh --train NAME    train that run only
 #   scripts/modes_study.sh --train-ablations    train the missing Table 2 runs (v3, v4) first
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,7 +31,8 @@ shipped() {
   fi
 }
 
-# NAME SET SEED BETA: the shipped recipe (rotation, 40 epochs, calibrated on val) with that seed and beta.
+# NAME SET SEED BETA [FLAGS]: the shipped recipe (rotation, 40 epochs, calibrated on val) with that seed
+# and beta, and any further training flags. NAME is SET-SETTING-sSEED; the seeds of one setting are compared.
 runs=(
   "zara1-b0.1-s1 zara1 1 0.1" "zara1-b0.1-s2 zara1 2 0.1" "zara1-b0.1-s3 zara1 3 0.1"
   "zara1-b1-s1 zara1 1 1" "zara1-b1-s2 zara1 2 1"
@@ -39,6 +41,7 @@ runs=(
   "univ-b0.1-s2 univ 2 0.1" "univ-b0.1-s3 univ 3 0.1"
   "zara2-b0.1-s2 zara2 2 0.1" "zara2-b0.1-s3 zara2 3 0.1"
   "hotel-b0.1-s2 hotel 2 0.1" "hotel-b0.1-s3 hotel 3 0.1"
+  "zara1-tau1-s1 zara1 1 0.1 --tau 1" "zara1-tau1-s2 zara1 2 0.1 --tau 1"
 )
 # NAME SET VARIANT: Table 2 at full length, the shipped recipe with seed 1 for the
 # ablations v3 (no social loss) and v4 (attention instead of modes); v1 is the shipped model.
@@ -61,11 +64,13 @@ fi
 
 if [ "${1:-}" = --train ]; then
   for r in "${runs[@]}"; do
-    read -r name set seed beta <<< "$r"
+    read -r name set seed beta flags <<< "$r"
     dir=runs/study/$name
     [ -f "$dir/calibrated.pt" ] && continue
+    [ -n "${2:-}" ] && [ "$name" != "$2" ] && continue  # --train NAME: that run only
     resume=""; [ -f "$dir/last.pt" ] && resume=--resume
-    $ms train --set "$set" --epochs 40 --seed "$seed" --beta "$beta" --rotate --out "$dir" $resume
+    # shellcheck disable=SC2086  # flags are words
+    $ms train --set "$set" --epochs 40 --seed "$seed" --beta "$beta" $flags --rotate --out "$dir" $resume
     $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
   done
 fi
@@ -86,7 +91,7 @@ for set in eth hotel univ zara1 zara2; do
   measure "$set-shipped" "$set" "$(shipped "$set")"
 done
 for r in "${runs[@]}"; do
-  read -r name set seed beta <<< "$r"
+  read -r name set seed beta flags <<< "$r"
   dir=runs/study/$name
   [ -f "$dir/calibrated.pt" ] || continue
   [ "$dir/ordered.pt" -nt "$dir/calibrated.pt" ] ||
@@ -95,19 +100,19 @@ for r in "${runs[@]}"; do
   measure "$name" "$set" "$dir/ordered.pt"
 done
 
-# Seed agreement of each setting: the seeds of one (set, beta), the shipped model counting as seed 1 of beta 0.1.
+# Seed agreement of each setting: the seeds of one (set, setting), the shipped model counting as seed 1 of b0.1.
 for set in eth hotel univ zara1 zara2; do
-  for beta in 0.1 1 10; do
+  for setting in b0.1 b1 b10 tau1; do
     models=()
     # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
-    [ "$beta" = 0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "$(shipped "$set")")
+    [ "$setting" = b0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "$(shipped "$set")")
     for seed in 1 2 3; do
-      f=runs/study/$set-b$beta-s$seed/ordered.pt
+      f=runs/study/$set-$setting-s$seed/ordered.pt
       [ -f "$f" ] && models+=(--model "$f")
     done
     [ ${#models[@]} -ge 4 ] || continue  # two or more models
     for split in val test; do
-      $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$out/agree-$set-b$beta-$split.json" > /dev/null 2>&1
+      $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$out/agree-$set-$setting-$split.json" > /dev/null 2>&1
     done
   done
 done
