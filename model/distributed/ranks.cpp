@@ -161,13 +161,19 @@ void Ranks::CheckSameEverywhere(const std::string& fingerprint) {
         break;
       }
     }
-    // Nobody leaves before everyone has compared: rank 0 may be the store's server.
+  } catch (const std::exception& e) {
+    throw UserError("rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) + ")");
+  }
+  // Nobody leaves before everyone has compared, since rank 0 may be the store's server.
+  // A rank that has found a mismatch reports it even if the store is gone by then.
+  try {
     store.add(kCheckedKey, 1);
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
     while (store.add(kCheckedKey, 0) < size_ && std::chrono::steady_clock::now() < give_up)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
   } catch (const std::exception& e) {
-    throw UserError("rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) + ")");
+    CheckUser(!mismatch.empty(),
+              "rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) + ")");
   }
   CheckUser(mismatch.empty(), mismatch + "; every rank must run the same options on the same data");
 }

@@ -143,6 +143,7 @@ TEST_CASE("starting a run wrongly gives one line on every rank", "[cli][distribu
     CHECK(Lines(r.err) == 1);
     CHECK(r.err.find("rank 0 has --batch=8 but rank 1 has --batch=4") != std::string::npos);
     const std::string rank1 = test::Head(dir.Path("rank1.txt"), 5);
+    INFO(rank1);
     CHECK(Lines(rank1) == 1);
     CHECK(rank1.find("rank 1 has --batch=4 but rank 0 has --batch=8") != std::string::npos);
     CHECK(test::Head(dir.Path("rank1.code"), 1) == "1\n");
