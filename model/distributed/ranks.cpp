@@ -27,6 +27,11 @@ std::string ReasonOf(const std::exception& e) {
   return end == std::string::npos ? text : text.substr(0, end);
 }
 
+// The one line every rank gives when a collective or the store fails under it.
+UserError LostContact(int rank, const std::exception& e, const std::string& then = "") {
+  return UserError("rank " + std::to_string(rank) + ": lost contact with the other ranks (" + ReasonOf(e) + ")" + then);
+}
+
 struct HostPort {
   std::string host;
   uint16_t port = 0;
@@ -123,8 +128,7 @@ void Ranks::SumInPlace(torch::Tensor& t) {
   try {
     impl_->group->allreduce(tensors)->wait();
   } catch (const std::exception& e) {
-    throw UserError("rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) +
-                    "); the run stops");
+    throw LostContact(rank_, e, "; the run stops");
   }
 }
 
@@ -139,8 +143,7 @@ torch::Tensor Ranks::Exchange(const torch::Tensor& rows, const std::vector<int64
   try {
     impl_->group->alltoall_base(out, in, recv_split, send_split)->wait();
   } catch (const std::exception& e) {
-    throw UserError("rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) +
-                    "); the run stops");
+    throw LostContact(rank_, e, "; the run stops");
   }
   return out;
 }
@@ -162,7 +165,7 @@ void Ranks::CheckSameEverywhere(const std::string& fingerprint) {
       }
     }
   } catch (const std::exception& e) {
-    throw UserError("rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) + ")");
+    throw LostContact(rank_, e);
   }
   // Nobody leaves before everyone has compared, since rank 0 may be the store's server.
   // A rank that has found a mismatch reports it even if the store is gone by then.
@@ -172,8 +175,7 @@ void Ranks::CheckSameEverywhere(const std::string& fingerprint) {
     while (store.add(kCheckedKey, 0) < size_ && std::chrono::steady_clock::now() < give_up)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
   } catch (const std::exception& e) {
-    CheckUser(!mismatch.empty(),
-              "rank " + std::to_string(rank_) + ": lost contact with the other ranks (" + ReasonOf(e) + ")");
+    if (mismatch.empty()) throw LostContact(rank_, e);
   }
   CheckUser(mismatch.empty(), mismatch + "; every rank must run the same options on the same data");
 }
