@@ -7,8 +7,10 @@
 # into docs/results/study/.
 #   scripts/modes_study.sh            measure the finished runs
 #   scripts/modes_study.sh --train    also train the missing ones (one after another)
-#   scripts/modes_study.sh --train NAME    train that run only
+#   scripts/modes_study.sh --train NAME    train that run only, and measure nothing
 #   scripts/modes_study.sh --train-ablations    train the missing Table 2 runs (v3, v4) first
+#   scripts/modes_study.sh --train-ablations NAME    train that ablation only, and measure nothing
+# A named run trains only, so that two can train side by side without measuring the same files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
@@ -42,6 +44,7 @@ runs=(
   "zara2-b0.1-s2 zara2 2 0.1" "zara2-b0.1-s3 zara2 3 0.1"
   "hotel-b0.1-s2 hotel 2 0.1" "hotel-b0.1-s3 hotel 3 0.1"
   "zara1-tau1-s1 zara1 1 0.1 --tau 1" "zara1-tau1-s2 zara1 2 0.1 --tau 1"
+  "zara1-eps0.05-s1 zara1 1 0.1 --eps2 0.05" "zara1-eps0.05-s2 zara1 2 0.1 --eps2 0.05"
 )
 # NAME SET VARIANT: Table 2 at full length, the shipped recipe with seed 1 for the
 # ablations v3 (no social loss) and v4 (attention instead of modes); v1 is the shipped model.
@@ -56,6 +59,7 @@ if [ "${1:-}" = --train-ablations ]; then
     read -r name set variant <<< "$r"
     dir=runs/study/$name
     [ -f "$dir/calibrated.pt" ] && continue
+    [ -n "${2:-}" ] && [ "$name" != "$2" ] && continue  # --train-ablations NAME: that run only
     resume=""; [ -f "$dir/last.pt" ] && resume=--resume
     $ms train --set "$set" --epochs 40 --seed 1 --variant "$variant" --rotate --out "$dir" $resume
     $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
@@ -74,6 +78,7 @@ if [ "${1:-}" = --train ]; then
     $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
   done
 fi
+if [ -n "${2:-}" ]; then exit 0; fi  # a named run: trained, nothing measured
 
 # Every finished run, numbered by the stated mode order, measured on val (where settings are chosen) and test.
 measure() {  # measure NAME SET CHECKPOINT
@@ -102,7 +107,7 @@ done
 
 # Seed agreement of each setting: the seeds of one (set, setting), the shipped model counting as seed 1 of b0.1.
 for set in eth hotel univ zara1 zara2; do
-  for setting in b0.1 b1 b10 tau1; do
+  for setting in b0.1 b1 b10 tau1 eps0.05; do
     models=()
     # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
     [ "$setting" = b0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "$(shipped "$set")")
