@@ -96,6 +96,7 @@ std::string RunFingerprint(const TrainOptions& o, const std::string& trained_on,
     << "--epochs=" << o.epochs << "\n--seed=" << o.seed << "\n--batch=" << o.batch << "\n--lr=" << o.lr
     << "\n--lr-schedule=" << static_cast<int>(o.lr_schedule) << "\n--clip=" << o.clip
     << "\n--free-run=" << o.free_run_max << "/" << o.free_run_warmup << "\n--rotate=" << o.rotate
+    << "\n--late-beta=" << o.late_beta << " from " << o.late_beta_from
     << "\n--max-windows=" << o.max_windows << "\nthe model options=" << o.model.ToJson()
     << "\nthe epoch it resumes after=" << start_epoch - 1 << "\nthe starting weights=" << weights << "\n";
   return f.str();
@@ -112,6 +113,10 @@ void TrainOptions::Check() const {
   CheckUser(val_k >= 1, "--val-k: expected at least 1");
   CheckUser(free_run_max >= 0 && free_run_max <= 1, "--free-run: expected a share in [0, 1]");
   CheckUser(free_run_warmup >= 1, "--free-run-warmup: expected at least 1 epoch");
+  CheckUser(late_beta_from >= 0, "--late-beta-from: expected an epoch (0: no schedule)");
+  CheckUser(late_beta >= 0, "--late-beta: expected a non-negative weight");
+  CheckUser(late_beta_from == 0 || model.UsesSocialLoss(),
+            "--late-beta-from: needs the social loss from the start (--variant v1 with --beta > 0)");
   CheckUser(train_dir.empty() == val_dir.empty(),
             train_dir.empty() ? "--val: needs --train DIR" : "--train: needs --val DIR (the best epoch is chosen on it)");
   model.Check();
@@ -121,6 +126,10 @@ void TrainOptions::Check() const {
 double LearningRateAt(const TrainOptions& o, int epoch) {
   if (o.lr_schedule == TrainOptions::LrSchedule::kConstant) return o.lr;
   return o.lr * 0.5 * (1.0 + std::cos(M_PI * (epoch - 1.0) / o.epochs));
+}
+
+double BetaAt(const TrainOptions& o, int epoch) {
+  return o.late_beta_from > 0 && epoch >= o.late_beta_from ? o.late_beta : o.model.beta;
 }
 
 EpochReport Train(const TrainOptions& o, const std::function<void(const EpochReport&)>& on_epoch) {
@@ -211,7 +220,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
         for (double& r : draws.radians) r = angle(rng);
       }
       draws.free_run = coin(rng) < free_share;
-      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, o.model.beta, o.clip,
+      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, BetaAt(o, epoch), o.clip,
                                                             ranks.get(), o.stop_requested && o.stop_requested());
       CheckUser(!step.stopped, "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
                                    std::to_string(epoch - 1) + " (continue with --resume)");

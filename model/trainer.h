@@ -32,6 +32,11 @@ struct TrainOptions {
   // Augmentation: each training window turned by its own uniform random angle about the
   // origin (edges, radius and losses are invariant; the absolute heading is not).
   bool rotate = false;
+  // A social-term schedule: from epoch late_beta_from on, L_social weighs late_beta instead
+  // of model.beta, so the modes are pushed apart only after the mixture has settled
+  // (docs/MODES.md). 0: no schedule.
+  int late_beta_from = 0;
+  double late_beta = 0.0;
   long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
   bool resume = false;
   std::string command;          // stored in checkpoints
@@ -53,6 +58,10 @@ struct EpochReport {
 
 // The learning rate used throughout `epoch` (1-based) under o.lr_schedule.
 double LearningRateAt(const TrainOptions& o, int epoch);
+
+// The weight of L_social in L_all throughout `epoch` (1-based): model.beta, or late_beta
+// from late_beta_from on.
+double BetaAt(const TrainOptions& o, int epoch);
 
 // Trains, writing a checkpoint every epoch (atomically) and keeping the best
 // on val ADE apart; `on_epoch` sees each epoch's report. Returns the last report.

@@ -36,6 +36,10 @@ int RunTrain(int argc, char** argv) {
        cxxopts::value(o.free_run_max)->default_value("0"))
       ("free-run-warmup", "epochs over which that share ramps up from 0", cxxopts::value(o.free_run_warmup)->default_value("10"))
       ("rotate", "augment: turn each training window by a random angle about the origin")
+      ("late-beta", "the weight of L_social from epoch --late-beta-from on, instead of --beta",
+       cxxopts::value(o.late_beta)->default_value("0"))
+      ("late-beta-from", "the first epoch trained with --late-beta (0: --beta throughout)",
+       cxxopts::value(o.late_beta_from)->default_value("0"))
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
   int nproc = 1;

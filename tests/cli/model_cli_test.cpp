@@ -117,6 +117,8 @@ TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]
       "train --set zara1 --variant v9 --out " + dir.Path("run"),
       "train --set atlantis --out " + dir.Path("run"),
       "train --set zara1 --lr-schedule step --out " + dir.Path("run"),
+      "train --set zara1 --variant v3 --late-beta 10 --late-beta-from 2 --out " + dir.Path("run"),
+      "train --set zara1 --late-beta -1 --late-beta-from 2 --out " + dir.Path("run"),
       "calibrate --model " + dir.Path("bogus.pt") + " --set zara1 --scales 1,abc",
       "calibrate --model " + dir.Path("bogus.pt") + " --set zara1 --scales 1,-0.5",
       "render --data " + ZaraTest() + " --model " + dir.Path("bogus.pt") + " --frame 800 --out " + out,
@@ -130,6 +132,33 @@ TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]
     CHECK(!std::filesystem::exists(out));
   }
   CHECK(!std::filesystem::exists(dir.Path("run/last.pt")));
+}
+
+TEST_CASE("CLI: a late social weight changes training from its epoch on, and only then", "[cli]") {
+  test::TempDir dir;
+  // The train.log rows without their timing column: epoch, losses, gradient norm, val ADE/FDE.
+  auto epochs = [&](const std::string& flags) {
+    const std::string run = dir.Path("run" + std::to_string(std::hash<std::string>()(flags)));
+    REQUIRE(Modescope("train --set zara1 --epochs 2 --max-windows 16 --val-k 2 --beta 0.1 " + flags + " --out " + run, dir).code == 0);
+    std::ifstream log(run + "/train.log");
+    std::vector<std::string> rows;
+    std::string line;
+    std::getline(log, line);  // header
+    while (std::getline(log, line)) {
+      size_t cut = 0;
+      for (int column = 0; column < 6; ++column) cut = line.find(',', cut) + 1;  // up to `seconds`
+      rows.push_back(line.substr(0, cut));
+    }
+    return rows;
+  };
+  const auto plain = epochs("");
+  const auto late = epochs("--late-beta 10 --late-beta-from 2");
+  const auto same = epochs("--late-beta 0.1 --late-beta-from 2");
+  REQUIRE(plain.size() == 2);
+  REQUIRE(late.size() == 2);
+  CHECK(late[0] == plain[0]);  // epoch 1 trains with --beta
+  CHECK(late[1] != plain[1]);  // epoch 2 with a hundred times the social weight
+  CHECK(same == plain);        // a schedule to the same weight is no schedule
 }
 
 TEST_CASE("CLI: calibrate keeps the sigma scale with the best val ADE, and the checkpoint carries it", "[cli]") {
