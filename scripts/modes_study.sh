@@ -45,6 +45,8 @@ runs=(
   "hotel-b0.1-s2 hotel 2 0.1" "hotel-b0.1-s3 hotel 3 0.1"
   "zara1-tau1-s1 zara1 1 0.1 --tau 1" "zara1-tau1-s2 zara1 2 0.1 --tau 1"
   "zara1-eps0.05-s1 zara1 1 0.1 --eps2 0.05" "zara1-eps0.05-s2 zara1 2 0.1 --eps2 0.05"
+  "zara1-late10-s1 zara1 1 0.1 --late-beta 10 --late-beta-from 21"
+  "zara1-late10-s2 zara1 2 0.1 --late-beta 10 --late-beta-from 21"
 )
 # NAME SET VARIANT: Table 2 at full length, the shipped recipe with seed 1 for the
 # ablations v3 (no social loss) and v4 (attention instead of modes); v1 is the shipped model.
@@ -103,11 +105,20 @@ for r in "${runs[@]}"; do
     $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" 2> /dev/null > "$out/$name.order.json"
   cp "$dir/train.log" "$out/$name.train.log"
   measure "$name" "$set" "$dir/ordered.pt"
+  # A late social weight acts only from its epoch on, and val may choose an earlier best
+  # epoch: its last epoch is measured too, calibrated and ordered the same way (NAME-last).
+  if [[ "$flags" == *--late-beta* ]]; then
+    [ -f "$dir/last-calibrated.pt" ] ||
+      $ms calibrate --model "$dir/last.pt" --set "$set" --out "$dir/last-calibrated.pt" --json > "$dir/last-calibrate.json"
+    [ "$dir/last-ordered.pt" -nt "$dir/last-calibrated.pt" ] ||
+      $ms order-modes --model "$dir/last-calibrated.pt" --json --out "$dir/last-ordered.pt" 2> /dev/null > "$out/$name-last.order.json"
+    measure "$name-last" "$set" "$dir/last-ordered.pt"
+  fi
 done
 
 # Seed agreement of each setting: the seeds of one (set, setting), the shipped model counting as seed 1 of b0.1.
 for set in eth hotel univ zara1 zara2; do
-  for setting in b0.1 b1 b10 tau1 eps0.05; do
+  for setting in b0.1 b1 b10 tau1 eps0.05 late10; do
     models=()
     # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
     [ "$setting" = b0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "$(shipped "$set")")
@@ -121,6 +132,17 @@ for set in eth hotel univ zara1 zara2; do
     done
   done
 done
+# The late social weight's seeds at their last epochs.
+late=()
+for seed in 1 2 3; do
+  f=runs/study/zara1-late10-s$seed/last-ordered.pt
+  [ -f "$f" ] && late+=(--model "$f")
+done
+if [ ${#late[@]} -ge 4 ]; then
+  for split in val test; do
+    $ms agree "${late[@]}" --data "$data/zara1/$split" --json --out "$out/agree-zara1-late10-last-$split.json" > /dev/null 2>&1
+  done
+fi
 # The shipped model against every beta-0.1 seed of its set.
 for set in eth hotel univ zara1 zara2; do
   models=(--model "$(shipped "$set")")
