@@ -21,12 +21,12 @@ out=docs/results/study
 mkdir -p "$out" runs/study
 
 # The study's "shipped" model of a set is its seed 1 (binary fb2c114). hotel's shipped
-# file is seed 3 since 2026-12-15 (chosen on val, docs/RESULTS.md), so its seed 1 comes
-# from the commit before the swap.
+# file is seed 3 and univ's seed 2 since 2026-12-15 (chosen on val, docs/RESULTS.md), so
+# their seed 1 comes from the commit before the swap (b108cd5).
 shipped() {
-  if [ "$1" = hotel ]; then
-    local f=runs/study/hotel-shipped-seed1.pt
-    [ -f "$f" ] || git show b108cd5:assets/models/hotel-v1.pt > "$f"
+  if [ "$1" = hotel ] || [ "$1" = univ ]; then
+    local f=runs/study/$1-shipped-seed1.pt
+    [ -f "$f" ] || git show "b108cd5:assets/models/$1-v1.pt" > "$f"
     echo "$f"
   else
     echo "assets/models/$1-v1.pt"
