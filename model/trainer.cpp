@@ -115,6 +115,7 @@ void TrainOptions::Check() const {
   CheckUser(free_run_warmup >= 1, "--free-run-warmup: expected at least 1 epoch");
   CheckUser(late_beta_from >= 0, "--late-beta-from: expected an epoch (0: no schedule)");
   CheckUser(late_beta >= 0, "--late-beta: expected a non-negative weight");
+  CheckUser(late_beta == 0 || late_beta_from > 0, "--late-beta: needs --late-beta-from EPOCH, the first epoch it weighs");
   CheckUser(late_beta_from == 0 || model.UsesSocialLoss(),
             "--late-beta-from: needs the social loss from the start (--variant v1 with --beta > 0)");
   CheckUser(train_dir.empty() == val_dir.empty(),

@@ -119,6 +119,7 @@ TEST_CASE("CLI: model and view mistakes give one line and write nothing", "[cli]
       "train --set zara1 --lr-schedule step --out " + dir.Path("run"),
       "train --set zara1 --variant v3 --late-beta 10 --late-beta-from 2 --out " + dir.Path("run"),
       "train --set zara1 --late-beta -1 --late-beta-from 2 --out " + dir.Path("run"),
+      "train --set zara1 --late-beta 10 --out " + dir.Path("run"),
       "calibrate --model " + dir.Path("bogus.pt") + " --set zara1 --scales 1,abc",
       "calibrate --model " + dir.Path("bogus.pt") + " --set zara1 --scales 1,-0.5",
       "render --data " + ZaraTest() + " --model " + dir.Path("bogus.pt") + " --frame 800 --out " + out,
