@@ -94,6 +94,12 @@ measure() {  # measure NAME SET CHECKPOINT
     cp "runs/study/stats-$name-$split/scenario_modes.csv" "$out/$name.$split-scenario_modes.csv"
   done
 }
+order_and_measure() {  # order_and_measure NAME SET CALIBRATED ORDERED: number the modes, then measure
+  local name=$1 set=$2 calibrated=$3 ordered=$4
+  [ "$ordered" -nt "$calibrated" ] ||
+    $ms order-modes --model "$calibrated" --json --out "$ordered" 2> /dev/null > "$out/$name.order.json"
+  measure "$name" "$set" "$ordered"
+}
 for set in eth hotel univ zara1 zara2; do
   measure "$set-shipped" "$set" "$(shipped "$set")"
 done
@@ -101,48 +107,38 @@ for r in "${runs[@]}"; do
   read -r name set seed beta flags <<< "$r"
   dir=runs/study/$name
   [ -f "$dir/calibrated.pt" ] || continue
-  [ "$dir/ordered.pt" -nt "$dir/calibrated.pt" ] ||
-    $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" 2> /dev/null > "$out/$name.order.json"
   cp "$dir/train.log" "$out/$name.train.log"
-  measure "$name" "$set" "$dir/ordered.pt"
+  order_and_measure "$name" "$set" "$dir/calibrated.pt" "$dir/ordered.pt"
   # A late social weight acts only from its epoch on, and val may choose an earlier best
   # epoch: its last epoch is measured too, calibrated and ordered the same way (NAME-last).
   if [[ "$flags" == *--late-beta* ]]; then
     [ -f "$dir/last-calibrated.pt" ] ||
       $ms calibrate --model "$dir/last.pt" --set "$set" --out "$dir/last-calibrated.pt" --json > "$dir/last-calibrate.json"
-    [ "$dir/last-ordered.pt" -nt "$dir/last-calibrated.pt" ] ||
-      $ms order-modes --model "$dir/last-calibrated.pt" --json --out "$dir/last-ordered.pt" 2> /dev/null > "$out/$name-last.order.json"
-    measure "$name-last" "$set" "$dir/last-ordered.pt"
+    order_and_measure "$name-last" "$set" "$dir/last-calibrated.pt" "$dir/last-ordered.pt"
   fi
 done
 
-# Seed agreement of each setting: the seeds of one (set, setting), the shipped model counting as seed 1 of b0.1.
+# Seed agreement of each setting: the seeds of one (set, setting), the shipped model counting as seed 1 of b0.1;
+# at the best epoch (ordered.pt) and, where measured, at the last (last-ordered.pt, files agree-...-last-SPLIT).
 for set in eth hotel univ zara1 zara2; do
   for setting in b0.1 b1 b10 tau1 eps0.05 late10; do
-    models=()
-    # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
-    [ "$setting" = b0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] && models+=(--model "$(shipped "$set")")
-    for seed in 1 2 3; do
-      f=runs/study/$set-$setting-s$seed/ordered.pt
-      [ -f "$f" ] && models+=(--model "$f")
-    done
-    [ ${#models[@]} -ge 4 ] || continue  # two or more models
-    for split in val test; do
-      $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$out/agree-$set-$setting-$split.json" > /dev/null 2>&1
+    for epoch in "" last-; do
+      models=()
+      # The shipped model counts as seed 1 of beta 0.1 unless seed 1 was retrained by the current binary.
+      [ -z "$epoch" ] && [ "$setting" = b0.1 ] && [ ! -f "runs/study/$set-b0.1-s1/ordered.pt" ] &&
+        models+=(--model "$(shipped "$set")")
+      for seed in 1 2 3; do
+        f=runs/study/$set-$setting-s$seed/${epoch}ordered.pt
+        [ -f "$f" ] && models+=(--model "$f")
+      done
+      [ ${#models[@]} -ge 4 ] || continue  # two or more models
+      for split in val test; do
+        $ms agree "${models[@]}" --data "$data/$set/$split" --json \
+          --out "$out/agree-$set-$setting-${epoch}$split.json" > /dev/null 2>&1
+      done
     done
   done
 done
-# The late social weight's seeds at their last epochs.
-late=()
-for seed in 1 2 3; do
-  f=runs/study/zara1-late10-s$seed/last-ordered.pt
-  [ -f "$f" ] && late+=(--model "$f")
-done
-if [ ${#late[@]} -ge 4 ]; then
-  for split in val test; do
-    $ms agree "${late[@]}" --data "$data/zara1/$split" --json --out "$out/agree-zara1-late10-last-$split.json" > /dev/null 2>&1
-  done
-fi
 # The shipped model against every beta-0.1 seed of its set.
 for set in eth hotel univ zara1 zara2; do
   models=(--model "$(shipped "$set")")
