@@ -17,6 +17,8 @@ modescope_add_library(modescope_analysis
   shared_edges.cpp
   mode_gallery.cpp
   scene_calibration.cpp
+  rate_reduction_check.cpp
+  reference_partition.cpp
 )
 add_subdirectory(voronoi)
 target_link_libraries(modescope_analysis PUBLIC modescope_model modescope_voronoi Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -9,7 +9,7 @@ int FrameModes::IndexOf(int ped_id) const {
   return it != ped_ids.end() && *it == ped_id ? static_cast<int>(it - ped_ids.begin()) : -1;
 }
 
-FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const Neighborhood* rule) {
+FrameModes PedestriansAtStep(const Scene& scene, int step) {
   FrameModes f;
   f.step = step;
   f.frame = scene.FrameOfStep(step);
@@ -20,6 +20,12 @@ FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, con
     f.pos_m.push_back(t.pos_m[p.index]);
     f.offset_m.push_back(t.offset_m[p.index]);
   }
+  return f;
+}
+
+FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const Neighborhood* rule) {
+  FrameModes f = PedestriansAtStep(scene, step);
+  if (step < 0 || step >= scene.num_steps) return f;
   if (!rule) {
     f.edges = model.EdgeModes(f.pos_m, f.offset_m);
   } else if (rule->kind == "radius" || rule->kind == "all") {

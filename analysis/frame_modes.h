@@ -21,6 +21,9 @@ struct FrameModes {
   int IndexOf(int ped_id) const;
 };
 
+// The pedestrians present at a step, without edges.
+FrameModes PedestriansAtStep(const Scene& scene, int step);
+
 // `rule` overrides the model's neighbourhood rule when given.
 FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, const Neighborhood* rule = nullptr);
 

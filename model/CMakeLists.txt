@@ -35,6 +35,7 @@ modescope_add_library(modescope_model
   internal/fast_linalg_avx512.cpp
   internal/mode_choice.cpp
   internal/mode_network.cpp
+  internal/social_term.cpp
 )
 target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)

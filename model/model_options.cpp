@@ -32,6 +32,23 @@ std::string NeighborhoodRule::ToString() const {
   return buf;
 }
 
+int ReferencePartition::Label(const double* x) const {
+  int best = 0;
+  double best_d = 0;
+  for (int k = 0; k < Modes(); ++k) {
+    double d = 0;
+    for (int c = 0; c < 4; ++c) {
+      const double u = (x[c] - mean[c]) / scale[c] - centroids[k * 4 + c];
+      d += u * u;
+    }
+    if (k == 0 || d < best_d) {
+      best = k;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
 void ModelOptions::Check() const {
   CheckUser(variant == "v1" || variant == "v3" || variant == "v4" || variant == "v5" || variant == "lstm",
             "--variant: expected v1, v3, v4, v5 or lstm, got \"" + variant + "\"");
@@ -49,6 +66,17 @@ void ModelOptions::Check() const {
     CheckUser(permutation, "mode order: expected a permutation of the " + std::to_string(modes) + " modes");
   }
   CheckUser(beta >= 0 && lambda >= 0, "--beta/--lambda: expected non-negative weights");
+  CheckUser(social_feature == "slice" || social_feature == "shared",
+            "--social-feature: expected slice or shared, got \"" + social_feature + "\"");
+  CheckUser(social_membership == "sampled" || social_membership == "soft" || social_membership == "hard",
+            "--social-membership: expected sampled, soft or hard, got \"" + social_membership + "\"");
+  CheckUser(balance >= 0, "--balance: expected a non-negative weight");
+  CheckUser(anchor >= 0, "--anchor: expected a non-negative weight");
+  CheckUser(anchor == 0 || reference.Modes() == modes,
+            "--anchor: needs a reference partition with one centroid per mode (" + std::to_string(modes) + ")");
+  CheckUser(reference.Empty() || (reference.mean.size() == 4 && reference.scale.size() == 4 &&
+                                  reference.centroids.size() % 4 == 0),
+            "reference partition: expected 4 means, 4 scales and 4 numbers per centroid");
   window.Check();
 }
 
@@ -63,6 +91,16 @@ std::string ModelOptions::ToJson() const {
                       {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
                       {"min_agents", window.min_agents}};
   if (!mode_order.empty()) j["mode_order"] = mode_order;
+  if (!PaperSocialTerm()) {  // absent for the paper's term, so that older checkpoints' digests stay as they were
+    j["social_feature"] = social_feature;
+    j["social_membership"] = social_membership;
+    j["social_detach"] = social_detach;
+    j["balance"] = balance;
+    j["anchor"] = anchor;
+    if (!reference.Empty())
+      j["reference"] = {{"mean", reference.mean}, {"scale", reference.scale}, {"centroids", reference.centroids},
+                        {"seed", reference.seed}};
+  }
   return j.dump();
 }
 
@@ -83,6 +121,18 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.log_sigma_min = j.at("log_sigma_min");
     o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
     o.mode_order = j.value("mode_order", std::vector<int>{});  // absent before mode orders existed
+    o.social_feature = j.value("social_feature", std::string("slice"));  // these four absent: the paper's term
+    o.social_membership = j.value("social_membership", std::string("sampled"));
+    o.social_detach = j.value("social_detach", false);
+    o.balance = j.value("balance", 0.0);
+    o.anchor = j.value("anchor", 0.0);
+    if (j.contains("reference")) {
+      const auto& r = j.at("reference");
+      o.reference.mean = r.at("mean").get<std::vector<double>>();
+      o.reference.scale = r.at("scale").get<std::vector<double>>();
+      o.reference.centroids = r.at("centroids").get<std::vector<double>>();
+      o.reference.seed = r.at("seed").get<uint64_t>();
+    }
     o.neighborhood = NeighborhoodRule::Parse(j.at("neighborhood").get<std::string>(), source);
     o.window.obs_steps = j.at("obs_steps");
     o.window.pred_steps = j.at("pred_steps");

@@ -1,6 +1,7 @@
 #pragma once
 // Every hyperparameter of the interaction-mode model (SPEC.md, "The model"),
 // with the defaults there. The same struct is stored in each checkpoint.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,20 @@ struct NeighborhoodRule {
   std::string ToString() const;
 };
 
+// A plain clustering of the edges (docs/MODES.md, "The reference partition"): k-means
+// centroids on the standardised edge descriptors [dp, dv] (agent minus neighbour: position
+// in m, offset in m per step, the network's own edge features). Fitted in analysis/;
+// stored here so that training can anchor the memberships to it and a checkpoint says which.
+struct ReferencePartition {
+  std::vector<double> mean, scale;  // 4 each
+  std::vector<double> centroids;    // [k][4], standardised
+  uint64_t seed = 0;                // the k-means seed it was fitted with
+  int Modes() const { return static_cast<int>(centroids.size() / 4); }
+  bool Empty() const { return centroids.empty(); }
+  // The nearest centroid of a descriptor (dx, dy, du, dv).
+  int Label(const double* descriptor) const;
+};
+
 struct ModelOptions {
   // v1: full model; v3: no social loss; v4: attention pooling, no modes;
   // v5: MSE on offsets with soft modes; lstm: no social term at all.
@@ -30,6 +45,19 @@ struct ModelOptions {
   double eps2 = 0.5;             // coding-rate distortion epsilon^2
   double lambda = 1.0;           // weight inside L_social
   double beta = 0.1;             // weight of L_social in L_all
+  // The social term's inputs (docs/MODEL.md, "Social-term options"); the defaults are the paper's.
+  // Z: "slice", each edge's chosen mode's R-slice; "shared", the mean of its G slices, the same
+  // whatever its mode, so that a mode's coding rate depends on which edges it holds.
+  std::string social_feature = "slice";
+  // Pi: "sampled", the straight-through Gumbel draw that also feeds eta; "soft", p(G | E);
+  // "hard", the argmax with the straight-through gradient of p.
+  std::string social_membership = "sampled";
+  bool social_detach = false;    // stop L_social's gradient at Z: only the memberships learn from it
+  double balance = 0.0;          // weight of KL(mean membership of a step || uniform), against collapse
+  // Weight of the anchor term: the cross-entropy of p(G | E) against the reference partition's
+  // label of each edge of the social term's steps (0: none). Needs `reference`.
+  double anchor = 0.0;
+  ReferencePartition reference;
   double log_sigma_min = -2.5;   // floor of log sigma, 0.08 m (SPEC pitfall: sigma keeps shrinking)
   // Inference only: each drawn offset's sigma is multiplied by this (1: the mixture as
   // learned). Best-of-K rewards a spread matched to the error; choose it on val.
@@ -43,6 +71,10 @@ struct ModelOptions {
 
   bool UsesModes() const { return variant == "v1" || variant == "v3" || variant == "v5"; }
   bool UsesSocialLoss() const { return variant == "v1" && beta > 0; }
+  bool PaperSocialTerm() const {
+    return social_feature == "slice" && social_membership == "sampled" && !social_detach && balance == 0 &&
+           anchor == 0 && reference.Empty();
+  }
   bool UsesEdges() const { return variant != "lstm"; }
   bool SoftModes() const { return variant == "v5"; }
   bool MseLoss() const { return variant == "v5"; }

@@ -9,6 +9,7 @@
 
 #include "model/atomic_file.h"
 #include "model/digest.h"
+#include "model/internal/coding_rate.h"
 #include "model/internal/predictor_impl.h"
 #include "model/user_error.h"
 
@@ -250,6 +251,56 @@ std::vector<EdgeMode> Predictor::EdgeModesOnPairs(const std::vector<Eigen::Vecto
   NeighborhoodRule all;
   all.kind = "all";
   return ModesOfCandidates(impl_->net, impl_->options, pos_m, offset_m, pi, pj, all);
+}
+
+Eigen::MatrixXf Predictor::ModeSlices(const std::vector<Eigen::Vector2d>& pos_m,
+                                      const std::vector<Eigen::Vector2d>& offset_m,
+                                      const std::vector<std::pair<int, int>>& pairs) const {
+  const ModelOptions& o = impl_->options;
+  CheckUser(pos_m.size() == offset_m.size(), "ModeSlices: positions and offsets differ in count");
+  const int64_t n = static_cast<int64_t>(pos_m.size()), e = static_cast<int64_t>(pairs.size());
+  if (!o.UsesModes() || e == 0) return {};
+  torch::NoGradGuard no_grad;
+  auto pos = torch::empty({n, 2}), off = torch::empty({n, 2});
+  for (int64_t i = 0; i < n; ++i)
+    for (int xy = 0; xy < 2; ++xy) {
+      pos[i][xy] = static_cast<float>(pos_m[i][xy]);
+      off[i][xy] = static_cast<float>(offset_m[i][xy]);
+    }
+  internal::Edges edges;
+  edges.agent = torch::empty({e}, torch::kInt64);
+  edges.neighbor = torch::empty({e}, torch::kInt64);
+  for (int64_t k = 0; k < e; ++k) {
+    CheckUser(pairs[k].first >= 0 && pairs[k].second >= 0 && pairs[k].first < n && pairs[k].second < n,
+              "ModeSlices: pair " + std::to_string(k) + " is out of range");
+    edges.agent[k] = pairs[k].first;
+    edges.neighbor[k] = pairs[k].second;
+  }
+  edges.step = torch::zeros({e}, torch::kInt64);
+  auto slices = impl_->net->Slices(internal::EdgeFeatures(edges, pos, off)).contiguous();  // [E, G, R]
+  const int g = o.modes, r = o.mode_dim;
+  Eigen::MatrixXf out(e, g * r);
+  const float* p = slices.data_ptr<float>();
+  for (int64_t k = 0; k < e; ++k)
+    for (int m = 0; m < g; ++m)
+      for (int c = 0; c < r; ++c) out(k, m * r + c) = p[(k * g + o.NetworkMode(m)) * r + c];
+  return out;
+}
+
+double RateReductionOfRows(const Eigen::MatrixXf& rows, const std::vector<int>& mode, int modes, double eps2) {
+  const int64_t m = rows.rows(), d = rows.cols();
+  CheckUser(m >= 2 && static_cast<int64_t>(mode.size()) == m, "RateReductionOfRows: expected two or more rows, one mode each");
+  torch::NoGradGuard no_grad;
+  auto z = torch::empty({m, d}, torch::kDouble);
+  auto pi = torch::zeros({m, modes}, torch::kDouble);
+  auto pz = z.accessor<double, 2>();
+  auto pp = pi.accessor<double, 2>();
+  for (int64_t i = 0; i < m; ++i) {
+    CheckUser(mode[i] >= 0 && mode[i] < modes, "RateReductionOfRows: mode out of range");
+    for (int64_t c = 0; c < d; ++c) pz[i][c] = rows(i, c);
+    pp[i][mode[i]] = 1.0;
+  }
+  return internal::RateReductionOfSlices(z, pi, {m}, eps2).item<double>();
 }
 
 namespace {

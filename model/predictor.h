@@ -91,6 +91,12 @@ class Predictor {
                                          const std::vector<Eigen::Vector2d>& offset_m,
                                          const std::vector<std::pair<int, int>>& pairs) const;
 
+  // Every mode's R-slice of E_hat (paper step 2) for each edge (agent, neighbour) of `pairs`:
+  // [E, G * R], reported mode k's slice in columns [k R, (k + 1) R) (ModelOptions::mode_order).
+  // Empty for a model without modes (v4, lstm).
+  Eigen::MatrixXf ModeSlices(const std::vector<Eigen::Vector2d>& pos_m, const std::vector<Eigen::Vector2d>& offset_m,
+                             const std::vector<std::pair<int, int>>& pairs) const;
+
   // K joint futures of each window (observation part used), plus the K = 1
   // rollout; the same seed gives the same samples. With `edge_rule`, every
   // observed and predicted step takes its edges from it.
@@ -104,6 +110,11 @@ class Predictor {
   explicit Predictor(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// R(Z) - R_c(Z | Pi) of one set of rows (paper Eqs. 5-7) as the social loss takes it: each
+// row L2-normalised, one mode per row (0-based, below `modes`; an empty mode is skipped).
+// Needs at least two rows.
+double RateReductionOfRows(const Eigen::MatrixXf& rows, const std::vector<int>& mode, int modes, double eps2);
 
 // SHA-256 of the bytes of the files, in order, as 64 hex digits.
 std::string ChecksumFiles(const std::vector<std::string>& files);

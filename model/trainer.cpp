@@ -96,7 +96,7 @@ std::string RunFingerprint(const TrainOptions& o, const std::string& trained_on,
     << "--epochs=" << o.epochs << "\n--seed=" << o.seed << "\n--batch=" << o.batch << "\n--lr=" << o.lr
     << "\n--lr-schedule=" << static_cast<int>(o.lr_schedule) << "\n--clip=" << o.clip
     << "\n--free-run=" << o.free_run_max << "/" << o.free_run_warmup << "\n--rotate=" << o.rotate
-    << "\n--late-beta=" << o.late_beta << " from " << o.late_beta_from
+    << "\n--late-beta=" << o.late_beta << " from " << o.late_beta_from << "\n--anchor-epochs=" << o.anchor_epochs
     << "\n--max-windows=" << o.max_windows << "\nthe model options=" << o.model.ToJson()
     << "\nthe epoch it resumes after=" << start_epoch - 1 << "\nthe starting weights=" << weights << "\n";
   return f.str();
@@ -118,6 +118,8 @@ void TrainOptions::Check() const {
   CheckUser(late_beta == 0 || late_beta_from > 0, "--late-beta: needs --late-beta-from EPOCH, the first epoch it weighs");
   CheckUser(late_beta_from == 0 || model.UsesSocialLoss(),
             "--late-beta-from: needs the social loss from the start (--variant v1 with --beta > 0)");
+  CheckUser(anchor_epochs >= 0, "--anchor-epochs: expected an epoch count (0: throughout)");
+  CheckUser(anchor_epochs == 0 || model.anchor > 0, "--anchor-epochs: needs --anchor WEIGHT");
   CheckUser(train_dir.empty() == val_dir.empty(),
             train_dir.empty() ? "--val: needs --train DIR" : "--train: needs --val DIR (the best epoch is chosen on it)");
   model.Check();
@@ -131,6 +133,10 @@ double LearningRateAt(const TrainOptions& o, int epoch) {
 
 double BetaAt(const TrainOptions& o, int epoch) {
   return o.late_beta_from > 0 && epoch >= o.late_beta_from ? o.late_beta : o.model.beta;
+}
+
+double AnchorAt(const TrainOptions& o, int epoch) {
+  return o.anchor_epochs > 0 && epoch > o.anchor_epochs ? 0.0 : o.model.anchor;
 }
 
 EpochReport Train(const TrainOptions& o, const std::function<void(const EpochReport&)>& on_epoch) {
@@ -221,8 +227,8 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
         for (double& r : draws.radians) r = angle(rng);
       }
       draws.free_run = coin(rng) < free_share;
-      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, BetaAt(o, epoch), o.clip,
-                                                            ranks.get(), o.stop_requested && o.stop_requested());
+      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, BetaAt(o, epoch), AnchorAt(o, epoch),
+                                                            o.clip, ranks.get(), o.stop_requested && o.stop_requested());
       CheckUser(!step.stopped, "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
                                    std::to_string(epoch - 1) + " (continue with --resume)");
       sum_norm += step.grad_norm;

@@ -37,6 +37,9 @@ struct TrainOptions {
   // (docs/MODES.md). 0: no schedule.
   int late_beta_from = 0;
   double late_beta = 0.0;
+  // The anchor term (ModelOptions::anchor) weighs in epochs 1..anchor_epochs only (0: throughout),
+  // so that the memberships start from the reference partition and the social term takes over.
+  int anchor_epochs = 0;
   long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
   bool resume = false;
   std::string command;          // stored in checkpoints
@@ -62,6 +65,9 @@ double LearningRateAt(const TrainOptions& o, int epoch);
 // The weight of L_social in L_all throughout `epoch` (1-based): model.beta, or late_beta
 // from late_beta_from on.
 double BetaAt(const TrainOptions& o, int epoch);
+
+// The weight of the anchor term throughout `epoch` (1-based): model.anchor, or 0 after anchor_epochs.
+double AnchorAt(const TrainOptions& o, int epoch);
 
 // Trains, writing a checkpoint every epoch (atomically) and keeping the best
 // on val ADE apart; `on_epoch` sees each epoch's report. Returns the last report.

@@ -16,6 +16,7 @@ modescope_add_library(modescope_viewer
   stats_charts.cpp
   command_report.cpp
   command_agree.cpp
+  command_rate_check.cpp
   command_order_modes.cpp
   command_gallery.cpp
   gallery.cpp

@@ -2,6 +2,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "analysis/reference_partition.h"
 #include "model/distributed/launch.h"
 #include "model/predictor.h"
 #include "model/trainer.h"
@@ -40,6 +41,11 @@ int RunTrain(int argc, char** argv) {
        cxxopts::value(o.late_beta)->default_value("0"))
       ("late-beta-from", "the first epoch trained with --late-beta (0: --beta throughout)",
        cxxopts::value(o.late_beta_from)->default_value("0"))
+      ("anchor", "weight of the anchor term: the cross-entropy of the modes against the reference partition "
+       "(k-means on the training split's edge descriptors, docs/MODES.md)", cxxopts::value<double>()->default_value("0"))
+      ("anchor-epochs", "the anchor term weighs in the first N epochs only (0: throughout)",
+       cxxopts::value(o.anchor_epochs)->default_value("0"))
+      ("reference-seed", "the k-means seed of the reference partition (default: --seed)", cxxopts::value<uint64_t>())
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
   int nproc = 1;
@@ -66,6 +72,18 @@ int RunTrain(int argc, char** argv) {
   }
   CheckUser(o.train_dir.empty() || args.count("set") == 0, "--set and --train: give one (a shipped set or your own split)");
   ApplyModelFlags(args, o.model);
+  o.model.anchor = args["anchor"].as<double>();
+  CheckUser(o.model.anchor >= 0, "--anchor: expected a non-negative weight");
+  CheckUser(o.model.anchor > 0 || args.count("reference-seed") == 0, "--reference-seed: needs --anchor WEIGHT");
+  if (o.model.anchor > 0) {
+    // Fitted on the training split with the model's own neighbourhood, the same on every rank and on resume.
+    const std::string train = o.train_dir.empty() ? o.data_root + "/" + o.set + "/train" : o.train_dir;
+    Neighborhood rule;
+    rule.kind = o.model.neighborhood.kind;
+    rule.radius_m = o.model.neighborhood.radius_m;
+    const uint64_t seed = args.count("reference-seed") ? args["reference-seed"].as<uint64_t>() : o.seed;
+    o.model.reference = FitReferencePartition(EdgeDescriptors(LoadScenes(train), rule), o.model.modes, seed);
+  }
   o.rotate = args.count("rotate") > 0;
   const std::string schedule = args["lr-schedule"].as<std::string>();
   CheckUser(schedule == "constant" || schedule == "cosine",

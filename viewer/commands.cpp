@@ -19,6 +19,7 @@ const std::vector<Command>& Commands() {
       {"modes", RunModes, "per-edge modes and relation indicators for every step, as CSV or JSON lines"},
       {"stats", RunStats, "mode distribution per scenario, mode labels, transitions, per-frame shares"},
       {"agree", RunAgree, "agreement of several models' modes on the same edges (ARI, NMI, relabelling)"},
+      {"rate-check", RunRateCheck, "does the social loss see the modes? rate reduction of the model's partition against random ones"},
       {"order-modes", RunOrderModes, "number a model's modes by the stated rule and store the order"},
       {"gallery", RunGallery, "per mode, the edges the model is most sure of, as contact sheets"},
       {"neighborhoods", RunNeighborhoods, "compare radius and Voronoi neighbourhood rules"},

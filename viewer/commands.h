@@ -31,6 +31,7 @@ int RunStats(int argc, char** argv);
 int RunNeighborhoods(int argc, char** argv);
 int RunReport(int argc, char** argv);
 int RunAgree(int argc, char** argv);
+int RunRateCheck(int argc, char** argv);
 int RunOrderModes(int argc, char** argv);
 int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);

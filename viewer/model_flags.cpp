@@ -21,6 +21,13 @@ void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
       ("eps2", "coding-rate distortion epsilon^2", cxxopts::value<double>()->default_value(s(d.eps2)))
       ("lambda", "weight inside L_social", cxxopts::value<double>()->default_value(s(d.lambda)))
       ("beta", "weight of L_social in L_all", cxxopts::value<double>()->default_value(s(d.beta)))
+      ("social-feature", "Z of L_social: slice (the chosen mode's, the paper's) or shared (the mean of the G slices)",
+       cxxopts::value<std::string>()->default_value(d.social_feature))
+      ("social-membership", "Pi of L_social: sampled (straight-through Gumbel, the paper's), soft (p) or hard (argmax, "
+       "straight-through gradient of p)", cxxopts::value<std::string>()->default_value(d.social_membership))
+      ("social-detach", "stop L_social's gradient at Z, so that only the memberships learn from it")
+      ("balance", "weight of KL(a step's mean membership || uniform) in L_social, against collapse",
+       cxxopts::value<double>()->default_value(s(d.balance)))
       ("log-sigma-min", "floor of log sigma", cxxopts::value<double>()->default_value(s(d.log_sigma_min)))
       ("neighborhood", "radius:METRES or all", cxxopts::value<std::string>()->default_value(d.neighborhood.ToString()));
 }
@@ -37,6 +44,10 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.lambda = a["lambda"].as<double>();
   o.beta = a["beta"].as<double>();
   o.log_sigma_min = a["log-sigma-min"].as<double>();
+  o.social_feature = a["social-feature"].as<std::string>();
+  o.social_membership = a["social-membership"].as<std::string>();
+  o.social_detach = a.count("social-detach") > 0;
+  o.balance = a["balance"].as<double>();
   o.neighborhood = NeighborhoodRule::Parse(a["neighborhood"].as<std::string>());
   if (o.variant == "v3" || o.variant == "v5") o.beta = 0;  // ablations without the social loss
   o.Check();

@@ -4,6 +4,7 @@
 #include "model/internal/edge_head.h"
 #include "model/internal/lstm_sequence.h"
 #include "model/internal/mode_choice.h"
+#include "model/internal/social_term.h"
 
 namespace modescope::internal {
 
@@ -118,6 +119,22 @@ torch::Tensor ModeNetworkImpl::Eta(const torch::Tensor& features, const torch::T
   return eta;
 }
 
+torch::Tensor ModeNetworkImpl::Slices(const torch::Tensor& features) {
+  return torch::relu(edge_embed_(features)).view({features.size(0), o_.modes, o_.mode_dim});
+}
+
+torch::Tensor ModeNetworkImpl::SharedFeature(const torch::Tensor& features) { return Slices(features).mean(1); }
+
+torch::Tensor ModeNetworkImpl::ReferenceLabels(const torch::Tensor& features) const {
+  const ReferencePartition& r = o_.reference;
+  auto f = features.detach().to(torch::kDouble).contiguous();
+  auto labels = torch::empty({f.size(0)}, torch::kLong);
+  const double* x = f.data_ptr<double>();
+  int64_t* out = labels.data_ptr<int64_t>();
+  for (int64_t e = 0; e < f.size(0); ++e) out[e] = r.Label(x + 4 * e);
+  return labels;
+}
+
 torch::Tensor ModeNetworkImpl::MdnLoss(const Mixture& mixture, const torch::Tensor& target) const {
   // Step 8: L_mdn (or MSE for V5) per agent and step; averaged over both by the caller (docs/MODEL.md).
   return o_.MseLoss() ? (MixtureMean(mixture) - target).pow(2).sum(-1) : MixtureNll(mixture, target);
@@ -157,7 +174,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   // From the last observed step on, step by step: each step's edges come from the positions fed in,
   // which in a free-running pass are the model's own predictions. Step 5's inputs are kept per step;
   // the coding rates of all steps are one call at the end.
-  std::vector<torch::Tensor> social_slices, social_modes;
+  std::vector<torch::Tensor> social_slices, social_modes, anchor_terms;
   std::vector<int64_t> social_rows;
   auto social_step = [&](const torch::Tensor& pos, const torch::Tensor& offset) {
     torch::Tensor eta;
@@ -170,15 +187,16 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       }
       return eta;
     }
-    SocialOutput s = Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen,
-                            noise_for(edges));
-    if (share && o_.UsesSocialLoss()) {
-      out.step_slices.push_back(s.slice);
-      out.step_modes.push_back(s.chosen);
-    } else if (o_.UsesSocialLoss() && edges.agent.size(0) >= 2) {
-      social_slices.push_back(s.slice);
-      social_modes.push_back(s.chosen);
-      social_rows.push_back(edges.agent.size(0));
+    auto features = EdgeFeatures(edges, pos, offset);
+    SocialOutput s = Social(features, edges.agent, n, /*training=*/true, ModePick::kArgmax, gen, noise_for(edges));
+    if (o_.anchor > 0 && s.log_p.defined())
+      anchor_terms.push_back(-s.log_p.gather(1, ReferenceLabels(features).unsqueeze(1)).sum());
+    if (o_.UsesSocialLoss() && (share || edges.agent.size(0) >= 2)) {
+      auto z = o_.social_feature == "shared" ? SharedFeature(features) : s.slice;
+      auto pi = SocialMemberships(s.log_p, s.chosen, o_);
+      (share ? out.step_slices : social_slices).push_back(z);
+      (share ? out.step_modes : social_modes).push_back(pi);
+      if (!share) social_rows.push_back(edges.agent.size(0));
     }
     return s.eta;
   };
@@ -228,10 +246,13 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   auto mdn = torch::stack(losses, 1);
   // A share's part of the whole batch's mean: the ranks' parts sum to it.
   out.mdn = share ? mdn.sum() / static_cast<double>(share->batch_agents * (inputs - early)) : mdn.mean();
+  if (o_.anchor > 0) {
+    const double agent_steps = static_cast<double>((share ? share->batch_agents : n) * (inputs - early));
+    out.anchor = anchor_terms.empty() ? torch::zeros({}) : torch::stack(anchor_terms).sum() / agent_steps;
+  }
   if (!social_rows.empty()) {
     // Step 5: the coding-rate reduction of each step's edge features (L2-normalised), averaged over steps.
-    auto per_step = RateReductionOfSlices(torch::cat(social_slices, 0), torch::cat(social_modes, 0), social_rows, o_.eps2);
-    out.social = -o_.lambda * per_step.mean();
+    out.social = SocialTermOverSteps(torch::cat(social_slices, 0), torch::cat(social_modes, 0), social_rows, o_).mean();
   }
   return out;
 }

@@ -21,8 +21,11 @@ struct SocialOutput {
 struct TeacherOutput {
   torch::Tensor mdn;     // scalar, mean over predicted agent-steps (NLL, or MSE for v5)
   torch::Tensor social;  // scalar, L_social = -lambda * mean_t (R - R_c) (0 when unused)
+  // scalar, the anchor term: the cross-entropy of p(G | E) against the reference partition's labels,
+  // summed over the social term's edges, over the batch's predicted agent-steps (undefined when unused).
+  torch::Tensor anchor;
   // With a BatchShare: step 5's inputs of each predicted step, this share's rows only
-  // (possibly none): the chosen slices [E_t, R] and memberships [E_t, G].
+  // (possibly none): the rows Z [E_t, R] and memberships Pi [E_t, G] (social_term.h).
   std::vector<torch::Tensor> step_slices, step_modes;
 };
 
@@ -70,6 +73,16 @@ class ModeNetworkImpl : public torch::nn::Module {
 
   const ModelOptions& options() const { return o_; }
   void set_sample_sigma_scale(double scale) { o_.sample_sigma_scale = scale; }
+
+  // E_hat of each edge, [E, G, R]: every mode's R-slice (paper step 2).
+  torch::Tensor Slices(const torch::Tensor& features);
+
+  // The mean of an edge's G slices of E_hat [E, R]: the social term's shared Z ("shared"), the same
+  // whatever the edge's mode.
+  torch::Tensor SharedFeature(const torch::Tensor& features);
+
+  // The reference partition's label of each edge [E] (ModelOptions::reference).
+  torch::Tensor ReferenceLabels(const torch::Tensor& features) const;
 
  private:
   // One LSTM step of all agents from (pos, offset) [N, 2], edges from b's pairs; returns the head output.

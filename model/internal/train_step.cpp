@@ -3,6 +3,7 @@
 #include "model/distributed/ranks.h"
 #include "model/internal/batch.h"
 #include "model/internal/coding_rate.h"
+#include "model/internal/social_term.h"
 
 namespace modescope::internal {
 
@@ -17,12 +18,13 @@ Batch BatchOf(const std::vector<const Window*>& windows, const BatchDraws& draws
 }
 
 StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
-                     const BatchDraws& draws, double beta, double clip) {
+                     const BatchDraws& draws, double beta, double anchor, double clip) {
   Batch b = BatchOf(windows, draws, 0, windows.size());
   auto gen = MakeGenerator(0);  // unused: the batch's windows carry their noise streams
   auto out = net->ForwardTeacher(b, gen, draws.free_run);
   // Step 9: L_all = L_mdn + beta * L_social.
   auto loss = out.mdn + beta * out.social;
+  if (out.anchor.defined()) loss = loss + anchor * out.anchor;
   optimizer.zero_grad();
   loss.backward();
   StepResult r;
@@ -94,8 +96,8 @@ double SocialOverRanks(const ModelOptions& o, const TeacherOutput& out, int64_t 
   auto grad = torch::zeros_like(received);
   if (!my_rows.empty()) {
     auto all = torch::cat(step_rows, 0);
-    auto values = RateReductionOfSlices(all.narrow(1, 0, o.mode_dim), all.narrow(1, o.mode_dim, o.modes), my_rows, o.eps2);
-    auto loss = -o.lambda * values.sum() / static_cast<double>(included);
+    auto values = SocialTermOverSteps(all.narrow(1, 0, o.mode_dim), all.narrow(1, o.mode_dim, o.modes), my_rows, o);
+    auto loss = values.sum() / static_cast<double>(included);
     grad = torch::autograd::grad({loss}, {received})[0];
     part = loss.item<double>();
   }
@@ -127,8 +129,8 @@ std::pair<size_t, size_t> ShareOf(const std::vector<const Window*>& windows, int
 }
 
 StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
-                         const std::vector<const Window*>& windows, const BatchDraws& draws, double beta, double clip,
-                         Ranks& ranks, bool stop_requested) {
+                         const std::vector<const Window*>& windows, const BatchDraws& draws, double beta,
+                         double anchor, double clip, Ranks& ranks, bool stop_requested) {
   const ModelOptions& o = net->options();
   const auto [lo, hi] = ShareOf(windows, ranks.size(), ranks.rank());
   BatchShare share;
@@ -149,6 +151,7 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   if (out.mdn.defined()) {
     // The MDN term and, through the rows' gradient, this rank's share of beta * L_social.
     auto loss = out.mdn;
+    if (out.anchor.defined()) loss = loss + anchor * out.anchor;  // like the MDN term, a share of the batch's
     if (local_rows.defined() && local_rows.size(0) > 0) loss = loss + beta * (local_rows * row_grad).sum();
     loss.backward();
   }
@@ -180,14 +183,16 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
 }  // namespace
 
 StepResult TrainStep(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
-                     const BatchDraws& draws, double beta, double clip, Ranks* ranks, bool stop_requested) {
-  if (ranks && ranks->size() > 1) return StepOverRanks(net, optimizer, windows, draws, beta, clip, *ranks, stop_requested);
+                     const BatchDraws& draws, double beta, double anchor, double clip, Ranks* ranks,
+                     bool stop_requested) {
+  if (ranks && ranks->size() > 1)
+    return StepOverRanks(net, optimizer, windows, draws, beta, anchor, clip, *ranks, stop_requested);
   StepResult r;
   if (stop_requested) {
     r.stopped = true;
     return r;
   }
-  return StepAlone(net, optimizer, windows, draws, beta, clip);
+  return StepAlone(net, optimizer, windows, draws, beta, anchor, clip);
 }
 
 }  // namespace modescope::internal

@@ -33,8 +33,9 @@ struct StepResult {
 // the one rank that takes that step's coding rates, laid out in one process's
 // order, and the rates' gradients come back to the rows' ranks; the parameter
 // gradients are summed. So W ranks take the step one process would, up to the
-// order of float sums.
+// order of float sums. beta weighs L_social, anchor the anchor term (TeacherOutput).
 StepResult TrainStep(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
-                     const BatchDraws& draws, double beta, double clip, Ranks* ranks, bool stop_requested);
+                     const BatchDraws& draws, double beta, double anchor, double clip, Ranks* ranks,
+                     bool stop_requested);
 
 }  // namespace modescope::internal
