@@ -11,12 +11,17 @@ namespace modescope {
 
 void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborhood* rule,
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row) {
+  ForEachModeRow(scene, [&](int step) { return ModesAtStep(model, scene, step, rule); }, relation, row);
+}
+
+void ForEachModeRow(const Scene& scene, const std::function<FrameModes(int step)>& modes_at,
+                    const RelationOptions& relation, const std::function<void(const ModeRow&)>& row) {
   ModeRow r;
   r.scene = scene.name;
   InteractionClassifier interaction(scene);
   for (int step = 0; step < scene.num_steps; ++step) {
     if (scene.present[step].size() < 2) continue;
-    const FrameModes fm = ModesAtStep(model, scene, step, rule);
+    const FrameModes fm = modes_at(step);
     r.frame = fm.frame;
     r.step = step;
     for (const EdgeMode& e : fm.edges) {

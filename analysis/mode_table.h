@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/frame_modes.h"
 #include "analysis/neighborhood.h"
 #include "analysis/relation.h"
 #include "model/predictor.h"
@@ -26,6 +27,10 @@ struct ModeRow {
 
 // Calls `row` for every edge of every step of `scene`, steps in order.
 void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborhood* rule,
+                    const RelationOptions& relation, const std::function<void(const ModeRow&)>& row);
+
+// The same with the modes of each step from `modes_at` (a model's, or the reference partition's).
+void ForEachModeRow(const Scene& scene, const std::function<FrameModes(int step)>& modes_at,
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row);
 
 std::string ModeCsvHeader(int modes);  // the last column, interaction, is absent in tables before it existed

@@ -50,11 +50,31 @@ ReferencePartition FitReferencePartition(const std::vector<EdgeDescriptor>& desc
   // OpenCV's k-means++ starts draw from its thread's generator: seeded here, so the same seed
   // gives the same centroids.
   cv::theRNG().state = seed == 0 ? 0x9e3779b97f4a7c15ULL : seed;
-  cv::kmeans(data, k, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 200, 1e-6), attempts,
+  const double compactness = cv::kmeans(data, k, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 200, 1e-6), attempts,
              cv::KMEANS_PP_CENTERS, centers);
   for (int m = 0; m < k; ++m)
     for (int c = 0; c < 4; ++c) r.centroids.push_back(centers.at<float>(m, c));
+  r.compactness = compactness / n;
+  // Every edge (i, j) comes with its reverse (j, i), whose descriptor is the negative: the data are
+  // symmetric about 0, so a solution and its mirror image (every centroid negated) fit equally
+  // well, and k-means returns one or the other by chance (measured: ARI 0.25 between the two on
+  // zara1 val at the same inertia). One of the two is kept by a fixed rule: the centroids' plain
+  // sum has a positive first non-zero coordinate.
+  std::array<double, 4> sum{};
+  for (int m = 0; m < k; ++m)
+    for (int c = 0; c < 4; ++c) sum[c] += r.centroids[m * 4 + c];
+  for (int c = 0; c < 4; ++c) {
+    if (std::abs(sum[c]) < 1e-6) continue;
+    if (sum[c] < 0)
+      for (double& v : r.centroids) v = -v;
+    break;
+  }
   return r;
+}
+
+int ReferenceLabel(const ReferencePartition& reference, const FrameModes& f, int agent, int neighbor) {
+  const EdgeDescriptor d = DescriptorOf(f, agent, neighbor);
+  return reference.Label(d.data());
 }
 
 FrameModes ReferenceModesAtStep(const ReferencePartition& reference, const Scene& scene, int step,

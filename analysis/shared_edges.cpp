@@ -1,19 +1,21 @@
 #include "analysis/shared_edges.h"
 
 #include "analysis/frame_modes.h"
+#include "analysis/reference_partition.h"
 #include "model/user_error.h"
 
 namespace modescope {
 
 SharedEdgeModes ModesOnSharedEdges(const std::vector<const Predictor*>& models, const std::vector<std::string>& names,
                                    const std::vector<Scene>& scenes, const Neighborhood* rule,
-                                   const std::function<void(const std::string&, long)>& on_scene) {
+                                   const std::function<void(const std::string&, long)>& on_scene,
+                                   const std::vector<ReferencePartition>& references) {
   for (size_t i = 0; i < models.size(); ++i) {
     CheckUser(models[i]->Options().UsesModes(),
               names[i] + ": variant " + models[i]->Options().variant + " has no interaction modes");
   }
   SharedEdgeModes out;
-  out.modes.resize(models.size());
+  out.modes.resize(models.size() + references.size());
   for (const Scene& scene : scenes) {
     long here = 0;
     for (int step = 0; step < scene.num_steps; ++step) {
@@ -29,6 +31,8 @@ SharedEdgeModes ModesOnSharedEdges(const std::vector<const Predictor*>& models, 
         const auto other = models[i]->EdgeModesOnPairs(fm.pos_m, fm.offset_m, pairs);
         for (const EdgeMode& e : other) out.modes[i].push_back(e.mode);
       }
+      for (size_t r = 0; r < references.size(); ++r)
+        for (const auto& [a, n] : pairs) out.modes[models.size() + r].push_back(ReferenceLabel(references[r], fm, a, n));
       here += static_cast<long>(pairs.size());
     }
     out.edges += here;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/neighborhood.h"
+#include "model/model_options.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 
@@ -14,13 +15,15 @@ namespace modescope {
 
 struct SharedEdgeModes {
   long edges = 0;
-  std::vector<std::vector<int>> modes;  // [model][edge], 0-based, in each model's reported order
+  std::vector<std::vector<int>> modes;  // [model (then the reference)][edge], 0-based, in each model's reported order
 };
 
 // Throws UserError when a model has no modes (variants v4 and lstm). `rule`
 // null: the first model's own rule. `on_scene` sees each scene's name and edge count (progress).
+// Each reference partition's labels of the same edges follow the models' as one more labelling.
 SharedEdgeModes ModesOnSharedEdges(const std::vector<const Predictor*>& models, const std::vector<std::string>& names,
                                    const std::vector<Scene>& scenes, const Neighborhood* rule,
-                                   const std::function<void(const std::string&, long)>& on_scene = {});
+                                   const std::function<void(const std::string&, long)>& on_scene = {},
+                                   const std::vector<ReferencePartition>& references = {});
 
 }  // namespace modescope

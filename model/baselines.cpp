@@ -1,6 +1,10 @@
 #include "model/baselines.h"
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+#include "model/user_error.h"
 
 namespace modescope {
 namespace {
@@ -28,6 +32,35 @@ Futures PredictConstantVelocity(const Window& w, int obs_steps, int pred_steps) 
     for (int t = 0; t < pred_steps; ++t) SetBoth(f, a, t, last + (t + 1) * (last - prev));
   }
   f.most_likely_m = f.pos_m;
+  return f;
+}
+
+Futures PredictSampledConstantVelocity(const Window& w, int obs_steps, int pred_steps, int k, double sigma_deg,
+                                       uint64_t seed) {
+  CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
+  CheckUser(sigma_deg >= 0, "--heading-sigma: expected a non-negative angle in degrees");
+  const Futures cv = PredictConstantVelocity(w, obs_steps, pred_steps);
+  Futures f;
+  f.k = k;
+  f.agents = w.NumAgents();
+  f.pred_steps = pred_steps;
+  f.most_likely_m = cv.pos_m;
+  f.pos_m.resize(static_cast<size_t>(k) * f.agents * pred_steps * 2);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> angle_deg(0.0, 1.0);
+  for (int s = 0; s < k; ++s) {
+    for (int a = 0; a < f.agents; ++a) {
+      const double theta = sigma_deg * angle_deg(rng) * M_PI / 180.0;
+      const Eigen::Vector2d last(w.Pos(a, obs_steps - 1, 0), w.Pos(a, obs_steps - 1, 1));
+      const Eigen::Vector2d prev(w.Pos(a, obs_steps - 2, 0), w.Pos(a, obs_steps - 2, 1));
+      const Eigen::Vector2d v = Eigen::Rotation2Dd(theta) * (last - prev);
+      for (int t = 0; t < pred_steps; ++t) {
+        const Eigen::Vector2d p = last + (t + 1) * v;
+        for (int xy = 0; xy < 2; ++xy)
+          f.pos_m[((static_cast<size_t>(s) * f.agents + a) * pred_steps + t) * 2 + xy] = static_cast<float>(p[xy]);
+      }
+    }
+  }
   return f;
 }
 

@@ -1,6 +1,7 @@
 #include "model/evaluate.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -60,29 +61,97 @@ Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vecto
   return m;
 }
 
-Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch,
-                 const EdgeRule& edge_rule) {
-  std::vector<const Window*> all;
-  std::vector<Futures> futures;
-  // Chunks of at most `batch` windows and about kPairBudget candidate edges over the K
-  // copies: crowded windows (univ: up to 75 agents) would otherwise need gigabytes per step.
+namespace {
+
+// Evaluate's chunks: at most `batch` windows and about kPairBudget candidate edges over the K
+// copies (crowded windows, univ: up to 75 agents, would otherwise need gigabytes per step).
+// Calls chunk(windows, first index) for each.
+void ForEachChunk(const std::vector<Window>& windows, int k, int batch,
+                  const std::function<void(const std::vector<const Window*>&, size_t)>& chunk) {
   constexpr long kPairBudget = 400000;
   for (size_t i = 0; i < windows.size();) {
-    std::vector<const Window*> chunk;
+    std::vector<const Window*> part;
     long pairs = 0;
     size_t j = i;
-    for (; j < windows.size() && static_cast<int>(chunk.size()) < batch; ++j) {
+    for (; j < windows.size() && static_cast<int>(part.size()) < batch; ++j) {
       const long a = windows[j].NumAgents();
-      if (!chunk.empty() && pairs + a * (a - 1) * k > kPairBudget) break;
+      if (!part.empty() && pairs + a * (a - 1) * k > kPairBudget) break;
       pairs += a * (a - 1) * k;
-      chunk.push_back(&windows[j]);
+      part.push_back(&windows[j]);
     }
-    // Each chunk its own seed stream, so results do not depend on what ran before.
-    auto f = model.Sample(chunk, k, seed + i, edge_rule);
-    all.insert(all.end(), chunk.begin(), chunk.end());
-    futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+    chunk(part, i);
     i = j;
   }
+}
+
+}  // namespace
+
+PointMetrics ScorePoint(const std::vector<const Window*>& windows, const std::vector<std::vector<float>>& forecasts,
+                        int obs_steps, int pred_steps) {
+  CheckUser(windows.size() == forecasts.size(), "ScorePoint: one forecast per window expected");
+  PointMetrics m;
+  long agents = 0;
+  for (size_t wi = 0; wi < windows.size(); ++wi) {
+    const Window& w = *windows[wi];
+    const std::vector<float>& f = forecasts[wi];
+    CheckUser(f.size() == static_cast<size_t>(w.NumAgents()) * pred_steps * 2, "ScorePoint: forecast size mismatch");
+    for (int a = 0; a < w.NumAgents(); ++a) {
+      double sum = 0, last = 0;
+      for (int t = 0; t < pred_steps; ++t) {
+        const size_t at = (static_cast<size_t>(a) * pred_steps + t) * 2;
+        last = std::hypot(f[at] - w.Pos(a, obs_steps + t, 0), f[at + 1] - w.Pos(a, obs_steps + t, 1));
+        sum += last;
+      }
+      m.ade += sum / pred_steps;
+      m.fde += last;
+      ++agents;
+    }
+  }
+  if (agents > 0) {
+    m.ade /= agents;
+    m.fde /= agents;
+  }
+  return m;
+}
+
+SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std::vector<Window>& windows, int k,
+                                              uint64_t seed, int batch) {
+  const int obs = model.Options().window.obs_steps, pred = model.Options().window.pred_steps;
+  constexpr size_t n = sizeof(kSingleForecasts) / sizeof(kSingleForecasts[0]);
+  std::vector<const Window*> all;
+  std::vector<Futures> futures;
+  std::vector<std::vector<std::vector<float>>> forecasts(n);
+  ForEachChunk(windows, k, batch, [&](const std::vector<const Window*>& chunk, size_t i) {
+    // The same draws as Evaluate's (seed + i); the mixture-mean rollout draws nothing.
+    const auto sampled = model.Sample(chunk, k, seed + i, {}, SingleForecast::kMode);
+    const auto fed_mean = model.Sample(chunk, 1, seed + i, {}, SingleForecast::kMixtureMean);
+    for (size_t c = 0; c < chunk.size(); ++c) {
+      all.push_back(chunk[c]);
+      futures.push_back(sampled[c]);
+      for (size_t s = 0; s < n; ++s) {
+        const SingleForecast single = kSingleForecasts[s];
+        forecasts[s].push_back(single == SingleForecast::kMode          ? sampled[c].most_likely_m
+                               : single == SingleForecast::kMixtureMean ? fed_mean[c].most_likely_m
+                                                                        : SingleForecastFromSamples(sampled[c], single));
+      }
+    }
+  });
+  SingleForecastMetrics out;
+  out.best_of_k = ScoreFutures(all, futures, obs);
+  for (size_t s = 0; s < n; ++s) out.single.push_back(ScorePoint(all, forecasts[s], obs, pred));
+  return out;
+}
+
+Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch,
+                 const EdgeRule& edge_rule, SingleForecast single) {
+  std::vector<const Window*> all;
+  std::vector<Futures> futures;
+  ForEachChunk(windows, k, batch, [&](const std::vector<const Window*>& chunk, size_t i) {
+    // Each chunk its own seed stream, so results do not depend on what ran before.
+    auto f = model.Sample(chunk, k, seed + i, edge_rule, single);
+    all.insert(all.end(), chunk.begin(), chunk.end());
+    futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+  });
   return ScoreFutures(all, futures, model.Options().window.obs_steps);
 }
 

@@ -15,16 +15,34 @@ struct Metrics {
   double ade_ped = 0, fde_ped = 0;
   // Joint per window (Social GAN): the one sample with the smallest summed error per window.
   double ade_joint = 0, fde_joint = 0;
-  // The K = 1 rollout (most likely component's mean, fed back).
+  // The single forecast (Futures::most_likely_m: by default the most likely component's mean, fed back).
   double ade_k1 = 0, fde_k1 = 0;
 };
 
 // Scores futures[w] against windows[w]'s steps obs_steps.. (metres).
 Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps);
 
+// ADE/FDE (per agent, averaged) of one forecast per agent, [agent][step][xy] per window.
+struct PointMetrics {
+  double ade = 0, fde = 0;
+};
+PointMetrics ScorePoint(const std::vector<const Window*>& windows, const std::vector<std::vector<float>>& forecasts,
+                        int obs_steps, int pred_steps);
+
+// Every single-forecast option's ADE/FDE, in kSingleForecasts' order, from one draw of K samples per
+// window (the draws Evaluate makes with the same k and seed) and the two fed-back rollouts; with
+// the best-of-K metrics of the same draws (Evaluate's, its K = 1 column the mode's).
+struct SingleForecastMetrics {
+  Metrics best_of_k;
+  std::vector<PointMetrics> single;
+};
+SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std::vector<Window>& windows, int k,
+                                              uint64_t seed, int batch = 64);
+
 // Samples K futures of every window (in batches) and scores them.
 // With `edge_rule`, the rollouts take their edges from it instead of the model's rule.
+// `single` makes the K = 1 column (Predictor::Sample).
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch = 64,
-                 const EdgeRule& edge_rule = {});
+                 const EdgeRule& edge_rule = {}, SingleForecast single = SingleForecast::kMode);
 
 }  // namespace modescope

@@ -99,7 +99,7 @@ std::string ModelOptions::ToJson() const {
     j["anchor"] = anchor;
     if (!reference.Empty())
       j["reference"] = {{"mean", reference.mean}, {"scale", reference.scale}, {"centroids", reference.centroids},
-                        {"seed", reference.seed}};
+                        {"seed", reference.seed}, {"compactness", reference.compactness}};
   }
   return j.dump();
 }
@@ -132,6 +132,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
       o.reference.scale = r.at("scale").get<std::vector<double>>();
       o.reference.centroids = r.at("centroids").get<std::vector<double>>();
       o.reference.seed = r.at("seed").get<uint64_t>();
+      o.reference.compactness = r.value("compactness", 0.0);
     }
     o.neighborhood = NeighborhoodRule::Parse(j.at("neighborhood").get<std::string>(), source);
     o.window.obs_steps = j.at("obs_steps");

@@ -26,6 +26,7 @@ struct ReferencePartition {
   std::vector<double> mean, scale;  // 4 each
   std::vector<double> centroids;    // [k][4], standardised
   uint64_t seed = 0;                // the k-means seed it was fitted with
+  double compactness = 0;           // k-means' mean squared distance to the nearest centroid (standardised)
   int Modes() const { return static_cast<int>(centroids.size() / 4); }
   bool Empty() const { return centroids.empty(); }
   // The nearest centroid of a descriptor (dx, dy, du, dv).

@@ -1,5 +1,6 @@
 #include "model/predictor.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -330,8 +331,67 @@ internal::Edges EdgesFromRule(const EdgeRule& rule, const torch::Tensor& pos, co
 
 }  // namespace
 
+SingleForecast ParseSingleForecast(const std::string& name) {
+  for (SingleForecast s : kSingleForecasts)
+    if (name == Name(s)) return s;
+  throw UserError("--single: expected mode, mixture-mean, mean, likely or medoid, got \"" + name + "\"");
+}
+
+const char* Name(SingleForecast s) {
+  switch (s) {
+    case SingleForecast::kMode: return "mode";
+    case SingleForecast::kMixtureMean: return "mixture-mean";
+    case SingleForecast::kSampleMean: return "mean";
+    case SingleForecast::kLikelySample: return "likely";
+    case SingleForecast::kMedoid: return "medoid";
+  }
+  return "mode";
+}
+
+std::vector<float> SingleForecastFromSamples(const Futures& f, SingleForecast single) {
+  CheckUser(single == SingleForecast::kSampleMean || single == SingleForecast::kMedoid ||
+                (single == SingleForecast::kLikelySample &&
+                 f.log_density.size() == static_cast<size_t>(f.k) * f.agents),
+            std::string("the single forecast '") + Name(single) + "' cannot be made from these samples alone");
+  const int k = f.k, n = f.agents, pred = f.pred_steps;
+  std::vector<float> out(static_cast<size_t>(n) * pred * 2, 0.f);
+  for (int a = 0; a < n; ++a) {
+    int pick = -1;
+    if (single == SingleForecast::kLikelySample) {
+      pick = 0;
+      for (int s = 1; s < k; ++s)
+        if (f.log_density[s * n + a] > f.log_density[pick * n + a]) pick = s;
+    } else if (single == SingleForecast::kMedoid) {
+      double best = 0;
+      for (int s = 0; s < k; ++s) {
+        double sum = 0;
+        for (int q = 0; q < k; ++q)
+          for (int t = 0; t < pred; ++t)
+            sum += std::hypot(f.At(s, a, t, 0) - f.At(q, a, t, 0), f.At(s, a, t, 1) - f.At(q, a, t, 1));
+        if (pick < 0 || sum < best) {
+          pick = s;
+          best = sum;
+        }
+      }
+    }
+    for (int t = 0; t < pred; ++t)
+      for (int xy = 0; xy < 2; ++xy) {
+        float v = 0;
+        if (pick >= 0) {
+          v = f.At(pick, a, t, xy);
+        } else {
+          double sum = 0;
+          for (int s = 0; s < k; ++s) sum += f.At(s, a, t, xy);
+          v = static_cast<float>(sum / k);
+        }
+        out[(static_cast<size_t>(a) * pred + t) * 2 + xy] = v;
+      }
+  }
+  return out;
+}
+
 std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
-                                       const EdgeRule& edge_rule) const {
+                                       const EdgeRule& edge_rule, SingleForecast single) const {
   CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
   const ModelOptions& o = impl_->options;
   for (const Window* w : windows) {
@@ -347,10 +407,17 @@ std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows
   }
   auto& net = impl_->net;
   auto [h, c] = net->Encode(b, internal::ModePick::kArgmax, gen);
-  auto most_likely = net->Rollout(b, h, c, /*sampled=*/false, internal::ModePick::kArgmax, gen).contiguous();
+  // The point rollout comes first, so the samples' draws are the same whichever single forecast is asked for.
+  auto most_likely = net->Rollout(b, h, c, /*sampled=*/false, internal::ModePick::kArgmax, gen,
+                                  single == SingleForecast::kMixtureMean)
+                         .contiguous();
   internal::Batch rb = internal::Repeat(b, k);
-  auto samples = net->Rollout(rb, h.repeat({k, 1}), c.repeat({k, 1}), /*sampled=*/true, internal::ModePick::kArgmax, gen)
+  torch::Tensor log_density;
+  auto samples = net->Rollout(rb, h.repeat({k, 1}), c.repeat({k, 1}), /*sampled=*/true, internal::ModePick::kArgmax, gen,
+                              false, &log_density)
                      .contiguous();  // [k*N, pred, 2]
+  log_density = log_density.to(torch::kFloat).contiguous();  // [k*N]
+  const float* pl = log_density.data_ptr<float>();
   const int64_t n = b.NumAgents(), pred = o.window.pred_steps;
   const float* ps = samples.data_ptr<float>();
   const float* pm = most_likely.data_ptr<float>();
@@ -366,7 +433,10 @@ std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows
     for (int s = 0; s < k; ++s) {
       const float* base = ps + (s * n + a0) * pred * 2;
       f.pos_m.insert(f.pos_m.end(), base, base + f.agents * pred * 2);
+      f.log_density.insert(f.log_density.end(), pl + s * n + a0, pl + s * n + a0 + f.agents);
     }
+    if (single != SingleForecast::kMode && single != SingleForecast::kMixtureMean)
+      f.most_likely_m = SingleForecastFromSamples(f, single);
     out.push_back(std::move(f));
   }
   return out;

@@ -33,11 +33,27 @@ struct EdgeMode {
   int mode = 0;              // argmax, 0-based
 };
 
+// How the one forecast of each agent is made (docs/MODEL.md, "A single forecast").
+enum class SingleForecast {
+  kMode,          // "mode": the most probable component's mean at each step, fed back (the paper's V2)
+  kMixtureMean,   // "mixture-mean": the mixture's mean at each step, fed back
+  kSampleMean,    // "mean": the mean of the K sampled futures (the predictive mean)
+  kLikelySample,  // "likely": the sample with the largest density under the model's own mixtures
+  kMedoid,        // "medoid": the sample with the least summed ADE to the other samples
+};
+// Parses a name above; throws UserError naming --single.
+SingleForecast ParseSingleForecast(const std::string& name);
+const char* Name(SingleForecast s);
+constexpr SingleForecast kSingleForecasts[] = {SingleForecast::kMode, SingleForecast::kMixtureMean,
+                                               SingleForecast::kSampleMean, SingleForecast::kLikelySample,
+                                               SingleForecast::kMedoid};
+
 // K sampled futures of every agent of a window.
 struct Futures {
   int k = 0, agents = 0, pred_steps = 0;
   std::vector<float> pos_m;          // [k][agent][step][xy]
-  std::vector<float> most_likely_m;  // [agent][step][xy], the K = 1 rollout
+  std::vector<float> most_likely_m;  // [agent][step][xy], the single (K = 1) forecast, by Sample's `single`
+  std::vector<float> log_density;    // [k][agent]: each sample's log density under the model (empty for baselines)
   float At(int sample, int agent, int step, int xy) const {
     return pos_m[((static_cast<size_t>(sample) * agents + agent) * pred_steps + step) * 2 + xy];
   }
@@ -45,6 +61,10 @@ struct Futures {
     return most_likely_m[(static_cast<size_t>(agent) * pred_steps + step) * 2 + xy];
   }
 };
+
+// The single forecast of each agent [agent][step][xy] made from f's K samples: kSampleMean,
+// kLikelySample (needs f.log_density) or kMedoid; the others need the model (Predictor::Sample).
+std::vector<float> SingleForecastFromSamples(const Futures& f, SingleForecast single);
 
 // A neighbourhood the model cannot compute itself (Voronoi, in analysis/): the
 // ordered edges (agent, neighbour) among one window's agents at one step, from
@@ -97,11 +117,11 @@ class Predictor {
   Eigen::MatrixXf ModeSlices(const std::vector<Eigen::Vector2d>& pos_m, const std::vector<Eigen::Vector2d>& offset_m,
                              const std::vector<std::pair<int, int>>& pairs) const;
 
-  // K joint futures of each window (observation part used), plus the K = 1
-  // rollout; the same seed gives the same samples. With `edge_rule`, every
-  // observed and predicted step takes its edges from it.
+  // K joint futures of each window (observation part used), plus the single
+  // forecast made as `single` says; the same seed gives the same samples. With
+  // `edge_rule`, every observed and predicted step takes its edges from it.
   std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
-                              const EdgeRule& edge_rule = {}) const;
+                              const EdgeRule& edge_rule = {}, SingleForecast single = SingleForecast::kMode) const;
 
   struct Impl;
   Impl& impl() { return *impl_; }

@@ -10,6 +10,7 @@
 
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
+#include "analysis/reference_partition.h"
 #include "model/atomic_file.h"
 #include "model/user_error.h"
 #include "viewer/commands.h"
@@ -29,22 +30,50 @@ void AddRelationFlags(cxxopts::Options& opts, RelationOptions& r) {
       ("standing-mps", "slower than this is standing", cxxopts::value(r.standing_mps)->default_value("0.1"));
 }
 
-// Streams every edge of every scene under `data` to `row`, with a progress line per scene.
-void StreamModes(const std::string& data, const std::string& model_path, const std::string& neighborhood,
-                 const RelationOptions& rel, const SceneOptions& scene_options, int* modes,
-                 const std::function<void(const ModeRow&)>& row) {
+// The reference partition instead of a model (--reference TRAIN): k-means fitted on TRAIN's edges.
+struct ReferenceFlags {
+  std::string fit;  // the data the k-means is fitted on
+  uint64_t seed = 1;
+  int modes = 3;
+};
+
+void AddReferenceFlags(cxxopts::Options& opts, ReferenceFlags& r) {
+  opts.add_options("Reference partition (instead of --model; docs/MODES.md)")
+      ("reference", "label the edges with k-means on the standardised edge descriptors [dp, dv], fitted on this file "
+       "or folder (a training split)", cxxopts::value(r.fit))
+      ("reference-seed", "the k-means seed", cxxopts::value(r.seed)->default_value("1"))
+      ("reference-modes", "clusters (the models' mode count)", cxxopts::value(r.modes)->default_value("3"));
+}
+
+// Streams every edge of every scene under `data` to `row`, with a progress line per scene: a
+// model's modes, or with reference.fit the reference partition's.
+void StreamModes(const std::string& data, const std::string& model_path, const ReferenceFlags& reference,
+                 const std::string& neighborhood, const RelationOptions& rel, const SceneOptions& scene_options,
+                 int* modes, const std::function<void(const ModeRow&)>& row) {
   SetComputeThreads(1);
-  const Predictor model = Predictor::Load(model_path);
-  *modes = model.Options().modes;
-  Neighborhood rule;
-  rule.kind = model.Options().neighborhood.kind;
-  rule.radius_m = model.Options().neighborhood.radius_m;
+  std::unique_ptr<Predictor> model;
+  ReferencePartition partition;
+  Neighborhood rule;  // the model's own, radius:4 for the reference
+  if (reference.fit.empty()) {
+    model = std::make_unique<Predictor>(Predictor::Load(model_path));
+    *modes = model->Options().modes;
+    rule.kind = model->Options().neighborhood.kind;
+    rule.radius_m = model->Options().neighborhood.radius_m;
+  }
   if (!neighborhood.empty()) rule = Neighborhood::Parse(neighborhood);
+  if (!model) {
+    partition = FitReferencePartition(EdgeDescriptors(LoadScenes(reference.fit, scene_options), rule), reference.modes,
+                                      reference.seed);
+    *modes = reference.modes;
+  }
   const auto files = ListSceneFiles(data);
   for (size_t i = 0; i < files.size(); ++i) {
     const Scene scene = LoadScene(files[i], scene_options);
     long edges = 0;
-    ForEachModeRow(model, scene, &rule, rel, [&](const ModeRow& r) {
+    auto modes_at = [&](int step) {
+      return model ? ModesAtStep(*model, scene, step, &rule) : ReferenceModesAtStep(partition, scene, step, rule);
+    };
+    ForEachModeRow(scene, modes_at, rel, [&](const ModeRow& r) {
       ++edges;
       row(r);
     });
@@ -60,7 +89,9 @@ int RunModes(int argc, char** argv) {
   std::string data, model, out, format = "csv", neighborhood;
   RelationOptions rel;
   SceneFlags scene;
+  ReferenceFlags reference;
   AddSceneFlags(opts, scene);
+  AddReferenceFlags(opts, reference);
   opts.add_options()
       ("data", "trajectory file or folder", cxxopts::value(data))
       ("model", "checkpoint", cxxopts::value(model))
@@ -71,11 +102,15 @@ int RunModes(int argc, char** argv) {
   AddRelationFlags(opts, rel);
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope modes --data assets/data/eth_ucy/zara1/test --model "
-                 "assets/models/zara1-v1.pt --out modes.csv\n";
+    std::cout << opts.help() << "\nExamples:\n  modescope modes --data assets/data/eth_ucy/zara1/test --model "
+                 "assets/models/zara1-v1.pt --out modes.csv\n"
+                 "  modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train "
+                 "--reference-seed 1 --out reference.csv   (then stats --modes reference.csv)\n";
     return 0;
   }
-  CheckUser(!data.empty() && !model.empty() && !out.empty(), "modes: --data, --model and --out are required");
+  CheckUser(!data.empty() && !out.empty(), "modes: --data and --out are required");
+  CheckUser(model.empty() != reference.fit.empty(), "modes: give --model FILE or --reference TRAIN (not both)");
+  CheckUser(reference.modes >= 1, "--reference-modes: expected at least 1");
   CheckUser(format == "csv" || format == "jsonl", "--format: expected csv or jsonl, got \"" + format + "\"");
   rel.Check();
   const std::string tmp = TemporaryPathFor(out);
@@ -84,7 +119,7 @@ int RunModes(int argc, char** argv) {
   int modes = 0;
   bool header = false;
   try {
-    StreamModes(data, model, neighborhood, rel, SceneOptionsOf(scene), &modes, [&](const ModeRow& r) {
+    StreamModes(data, model, reference, neighborhood, rel, SceneOptionsOf(scene), &modes, [&](const ModeRow& r) {
       if (!header && format == "csv") file << ModeCsvHeader(modes);
       header = true;
       file << (format == "csv" ? ToCsv(r) : ToJsonLine(r));
@@ -157,7 +192,7 @@ int RunStats(int argc, char** argv) {
     CheckUser(!model.empty(), "stats: --data needs --model");
     std::unique_ptr<ModeStatsBuilder> b;
     int modes = 0;
-    StreamModes(data, model, neighborhood, rel, SceneOptionsOf(scene), &modes, [&](const ModeRow& r) {
+    StreamModes(data, model, ReferenceFlags{}, neighborhood, rel, SceneOptionsOf(scene), &modes, [&](const ModeRow& r) {
       if (!b) b = std::make_unique<ModeStatsBuilder>(modes, so);
       b->Add(r);
     });

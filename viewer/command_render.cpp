@@ -13,6 +13,7 @@
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/commands.h"
+#include "viewer/model_flags.h"
 #include "viewer/interrupt.h"
 #include "viewer/scene_flags.h"
 #include "viewer/scene_view.h"
@@ -49,6 +50,7 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("dpi", "raster output at DPI for a view pixel of one point (same as --scale DPI/72)", cxxopts::value(a.dpi))
       ("out", "output file", cxxopts::value(a.out))
       ("h,help", "show this help");
+  AddSingleForecastFlag(opts);
   AddSceneFlags(opts, a.scene, "data-fps");
 }
 
@@ -58,6 +60,7 @@ std::pair<Scene, Predictor> Prepare(ViewArgs& a, const cxxopts::ParseResult& arg
   CheckUser(!a.model.empty(), "--model CKPT is required");
   CheckUser(!a.out.empty(), "--out FILE is required");
   a.view.ParseSize(a.size);
+  a.view.single = SingleForecastOf(args);
   // On a photo the view keeps the photo's aspect unless --size says otherwise.
   a.view.size_from_image = !a.view.background.empty() && args.count("size") == 0;
   if (args.count("dpi")) {

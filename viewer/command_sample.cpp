@@ -26,6 +26,7 @@ int RunSample(int argc, char** argv) {
       ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
       ("h,help", "show this help");
   AddSampleSpreadFlag(opts);
+  AddSingleForecastFlag(opts);
   auto args = opts.parse(argc, argv);
   if (args.count("help")) {
     std::cout << opts.help() << "\nExample: modescope sample --model assets/models/zara1-v1.pt "
@@ -38,11 +39,12 @@ int RunSample(int argc, char** argv) {
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
   ApplySampleSpreadFlag(args, model);
+  const SingleForecast single = SingleForecastOf(args);
   const Scene scene = LoadScene(data);
   WindowOptions w = model.Options().window;
   w.min_agents = 1;
   const Window window = WindowEndingObservationAt(scene, frame, w);
-  const Futures f = model.Sample({&window}, k, seed)[0];
+  const Futures f = model.Sample({&window}, k, seed, {}, single)[0];
   nlohmann::json agents = nlohmann::json::array();
   for (int a = 0; a < f.agents; ++a) {
     nlohmann::json past = nlohmann::json::array(), truth = nlohmann::json::array(), ml = nlohmann::json::array();
@@ -60,7 +62,7 @@ int RunSample(int argc, char** argv) {
                       {"samples", samples}});
   }
   nlohmann::json j = {{"data", data},     {"frame", frame},   {"first_frame", window.start_frame},
-                      {"k", k},           {"seed", seed},     {"obs_steps", w.obs_steps},
+                      {"k", k},           {"seed", seed},     {"obs_steps", w.obs_steps}, {"single", Name(single)},
                       {"pred_steps", w.pred_steps}, {"step_s", scene.options.step_s}, {"agents", agents}};
   if (out.empty()) std::cout << j.dump() << "\n";
   else WriteFileAtomically(out, j.dump() + "\n");

@@ -53,6 +53,19 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.Check();
 }
 
+void AddSingleForecastFlag(cxxopts::Options& opts) {
+  opts.add_options()("single",
+                     "how the one forecast (K = 1) is made: mode (the most probable component's mean, fed back), "
+                     "mixture-mean (the mixture's mean, fed back), mean (of the K samples), likely (the sample the "
+                     "model finds most probable), medoid (the sample closest to the others); docs/MODEL.md. eval also "
+                     "takes all: every one from the same draws",
+                     cxxopts::value<std::string>()->default_value("mode"));
+}
+
+SingleForecast SingleForecastOf(const cxxopts::ParseResult& args) {
+  return ParseSingleForecast(args["single"].as<std::string>());
+}
+
 void AddSampleSpreadFlag(cxxopts::Options& opts) {
   opts.add_options()("sample-sigma-scale",
                      "multiply each drawn offset's sigma by this (default: the checkpoint's, 1 as trained)",

@@ -17,6 +17,10 @@ void ApplyModelFlags(const cxxopts::ParseResult& args, ModelOptions& o);
 void AddSampleSpreadFlag(cxxopts::Options& opts);
 void ApplySampleSpreadFlag(const cxxopts::ParseResult& args, Predictor& model);
 
+// --single, for the commands that make one forecast (eval, sample, the views).
+void AddSingleForecastFlag(cxxopts::Options& opts);
+SingleForecast SingleForecastOf(const cxxopts::ParseResult& args);
+
 // "1h 02m", "3m 10s", "12s".
 std::string FormatDuration(double seconds);
 

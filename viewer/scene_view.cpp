@@ -341,7 +341,7 @@ void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
     }
     if (have_window) {
       c.BeginLayer("fan");
-      const Futures f = model_.Sample({&win}, o_.k, o_.seed)[0];
+      const Futures f = model_.Sample({&win}, o_.k, o_.seed, {}, o_.single)[0];
       for (int a = 0; a < f.agents; ++a) {
         if (o_.agent >= 0 && win.ped_ids[a] != o_.agent) continue;
         const Eigen::Vector2f start(win.Pos(a, w.obs_steps - 1, 0), win.Pos(a, w.obs_steps - 1, 1));

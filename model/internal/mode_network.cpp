@@ -285,7 +285,7 @@ std::pair<torch::Tensor, torch::Tensor> ModeNetworkImpl::Encode(const Batch& b, 
 }
 
 torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::Tensor c, bool sampled, ModePick pick,
-                                       at::Generator& gen) {
+                                       at::Generator& gen, bool mixture_mean, torch::Tensor* log_density) {
   const int64_t obs = o_.window.obs_steps, pred = o_.window.pred_steps;
   auto pos = b.pos.select(1, obs - 1);
   // The state after the last observed step already predicts the first future offset.
@@ -294,8 +294,12 @@ torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::T
   for (int64_t t = 0; t < pred; ++t) {
     auto mixture = SplitMixture(raw, o_.components, o_.log_sigma_min);
     torch::Tensor offset;
-    if (o_.MseLoss()) offset = MixtureMean(mixture);
+    if (o_.MseLoss() || (!sampled && mixture_mean)) offset = MixtureMean(mixture);
     else offset = sampled ? SampleMixture(mixture, gen, o_.sample_sigma_scale) : MostLikelyMean(mixture);
+    if (log_density) {
+      auto ll = -MixtureNll(mixture, offset);
+      *log_density = t == 0 ? ll : *log_density + ll;
+    }
     pos = pos + offset;
     out.push_back(pos);
     if (t + 1 < pred) raw = Step(pos, offset, b, h, c, pick, gen);

@@ -66,10 +66,12 @@ class ModeNetworkImpl : public torch::nn::Module {
   std::pair<torch::Tensor, torch::Tensor> Encode(const Batch& b, ModePick pick, at::Generator& gen);
 
   // Rolls the decoder forward jointly for all agents of b from state (h, c):
-  // sampled = draw an offset from the mixture each step, else the most likely mean.
-  // Returns predicted positions [N, pred, 2].
+  // sampled = draw an offset from the mixture each step, else a point of it fed back (the
+  // most probable component's mean, or with mixture_mean the mixture's mean). With
+  // log_density, a sampled rollout also gives each agent's log density of its drawn offsets
+  // under the mixtures as learned (sum over steps) [N]. Returns predicted positions [N, pred, 2].
   torch::Tensor Rollout(const Batch& b, torch::Tensor h, torch::Tensor c, bool sampled, ModePick pick,
-                        at::Generator& gen);
+                        at::Generator& gen, bool mixture_mean = false, torch::Tensor* log_density = nullptr);
 
   const ModelOptions& options() const { return o_; }
   void set_sample_sigma_scale(double scale) { o_.sample_sigma_scale = scale; }

@@ -89,6 +89,36 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   CHECK(Lines(test::Head(two + "/train.log", 10)) == 2);
 }
 
+TEST_CASE("the social-term options train alike on one process and two ranks", "[cli][distributed]") {
+  // The shared Z with soft memberships, the balance term and the anchor to the reference
+  // partition: the coding rates and the balance are the step owner's, the anchor each rank's share.
+  test::TempDir dir;
+  const std::string flags = " --social-feature shared --social-membership soft --balance 0.5 --anchor 1";
+  const std::string one = dir.Path("one"), two = dir.Path("two"), zero = dir.Path("zero");
+  const Run r1 = Modescope(kThreeSteps + flags + " --out " + one, dir);
+  INFO(r1.err);
+  REQUIRE(r1.code == 0);
+  const Run r2 = Modescope(kThreeSteps + flags + " --nproc 2 --out " + two, dir);
+  INFO(r2.err);
+  REQUIRE(r2.code == 0);
+  REQUIRE(Modescope("train --set zara1 --epochs 1 --max-windows 1 --val-k 2 --seed 4 --lr 1e-30 --out " + zero, dir).code == 0);
+  const auto w1 = Weights(one + "/last.pt"), w2 = Weights(two + "/last.pt"), w0 = Weights(zero + "/last.pt");
+  double apart2 = 0, moved2 = 0;
+  for (size_t i = 0; i < w1.size(); ++i) {
+    apart2 += (w1[i] - w2[i]).pow(2).sum().item<double>();
+    moved2 += (w1[i] - w0[i]).pow(2).sum().item<double>();
+  }
+  INFO("moved " << std::sqrt(moved2) << ", apart " << std::sqrt(apart2));
+  CHECK(std::sqrt(moved2) > 1.0);
+  CHECK(std::sqrt(apart2) < 1e-3 * std::sqrt(moved2));
+  // The checkpoint says how it was trained, reference partition included.
+  const ModelOptions o = Predictor::Load(two + "/last.pt").Options();
+  CHECK(o.social_feature == "shared");
+  CHECK(o.social_membership == "soft");
+  CHECK(o.balance == 0.5);
+  CHECK(o.reference.Modes() == 3);
+}
+
 TEST_CASE("a run across machines, here two ranks on one, equals the local run", "[cli][distributed]") {
   test::TempDir dir;
   const std::string port = std::to_string(FreePort());

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "model/baselines.h"
 #include "model/evaluate.h"
@@ -72,4 +73,45 @@ TEST_CASE("ADE/FDE: both best-of-K conventions on hand-made predictions", "[mode
   CHECK(m.ade_k1 == Approx(1.0));
   CHECK(m.agents == 2);
   CHECK(m.windows == 1);
+}
+
+TEST_CASE("Baselines: sampled constant velocity (Schöller et al. 2020)", "[model]") {
+  const Window w = StraightWalk({{0, 0, 0.4f, 0.1f}, {5, 2, -0.3f, 0.25f}});
+  const Futures cv = PredictConstantVelocity(w, 8, 12);
+  SECTION("sigma 0 gives constant velocity exactly, in every sample") {
+    const Futures f = PredictSampledConstantVelocity(w, 8, 12, 7, 0.0, 3);
+    REQUIRE(f.k == 7);
+    for (int s = 0; s < f.k; ++s)
+      for (int a = 0; a < f.agents; ++a)
+        for (int t = 0; t < 12; ++t)
+          for (int xy = 0; xy < 2; ++xy) CHECK(f.At(s, a, t, xy) == cv.pos_m[(a * 12 + t) * 2 + xy]);
+    CHECK(f.most_likely_m == cv.pos_m);
+  }
+  SECTION("K samples of a straight walker hold a future close to the truth, closer with more samples") {
+    // The best of K headings misses by about |v| * 12 * min_s |theta_s| at the end.
+    const Metrics m1 = ScoreFutures({&w}, {PredictSampledConstantVelocity(w, 8, 12, 1, 25.0, 5)}, 8);
+    const Metrics m20 = ScoreFutures({&w}, {PredictSampledConstantVelocity(w, 8, 12, 20, 25.0, 5)}, 8);
+    const Metrics m200 = ScoreFutures({&w}, {PredictSampledConstantVelocity(w, 8, 12, 200, 25.0, 5)}, 8);
+    CHECK(m20.fde_ped < m1.fde_ped);
+    CHECK(m200.fde_ped <= m20.fde_ped);
+    // 200 draws of N(0, 25 deg): the smallest |theta| is about 0.2 deg; 5 m of walk -> under 0.1 m.
+    CHECK(m200.fde_ped < 0.1);
+    CHECK(m20.ade_k1 == Approx(0).margin(1e-5));  // the single forecast is constant velocity itself
+  }
+  SECTION("the spread grows with sigma, and the same seed gives the same draws") {
+    auto spread = [&](double sigma) {
+      const Futures f = PredictSampledConstantVelocity(w, 8, 12, 50, sigma, 9);
+      double sum = 0;
+      for (int s = 0; s < f.k; ++s)
+        sum += std::hypot(f.At(s, 0, 11, 0) - cv.pos_m[22], f.At(s, 0, 11, 1) - cv.pos_m[23]);
+      return sum / f.k;
+    };
+    CHECK(spread(5) < spread(25));
+    CHECK(spread(25) < spread(60));
+    // Mean |end - cv end| = 2 |v| 12 E|sin(theta / 2)|, about |v| 12 E|theta| = |v| 12 sigma sqrt(2 / pi).
+    const double speed = std::hypot(0.4, 0.1), sigma = 5 * M_PI / 180;
+    CHECK(spread(5) == Approx(speed * 12 * sigma * std::sqrt(2 / M_PI)).epsilon(0.15));
+    const Futures a = PredictSampledConstantVelocity(w, 8, 12, 5, 25, 2), b = PredictSampledConstantVelocity(w, 8, 12, 5, 25, 2);
+    CHECK(a.pos_m == b.pos_m);
+  }
 }

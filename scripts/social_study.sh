@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Issue 23's screen (docs/MODES.md, "Social terms that see the partition"): the shipped recipe
+# (40 epochs, --rotate, calibrated on val, modes ordered) with each setting's social-term flags.
+#   scripts/social_study.sh train SETTING SEED [SET]   train one run into runs/study23/SET-SETTING-sSEED/
+#   scripts/social_study.sh measure [SET]              measure every finished run into docs/results/study23/,
+#                                                      and copy its checkpoint to assets/models/study/
+# Settings are judged on val; test is reported beside.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
+ms=build/viewer/modescope
+data=assets/data/eth_ucy
+out=docs/results/study23
+settings="shared anchor"
+
+flags_of() {
+  case "$1" in
+    # Z shared by all modes, the term's gradient stopped at Z, soft memberships, balanced.
+    shared) echo "--social-feature shared --social-membership soft --social-detach --balance 1" ;;
+    # The same, with the memberships pulled towards the reference partition in the first 10 epochs.
+    anchor) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10" ;;
+    *) echo "social_study.sh: unknown setting '$1' (shared, anchor)" >&2; exit 2 ;;
+  esac
+}
+
+if [ "${1:-}" = train ]; then
+  setting=$2 seed=$3 set=${4:-zara1}
+  flags=$(flags_of "$setting")
+  name=$set-$setting-s$seed dir=runs/study23/$set-$setting-s$seed
+  mkdir -p runs/study23
+  resume=""; [ -f "$dir/last.pt" ] && resume=--resume
+  # shellcheck disable=SC2086  # flags are words
+  $ms train --set "$set" --epochs 40 --seed "$seed" --rotate $flags --out "$dir" $resume 2> "runs/study23/$name.train.err"
+  $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
+  $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" > "$dir/order.json" 2> /dev/null
+  echo "$name: trained"
+  exit 0
+fi
+
+[ "${1:-}" = measure ] || { echo "usage: social_study.sh train SETTING SEED [SET] | measure [SET]" >&2; exit 2; }
+set=${2:-zara1}
+mkdir -p "$out" assets/models/study
+# One run (or the shipped model): eval with every single forecast, stats (association), rate-check, on val and test.
+measure() {  # measure NAME CHECKPOINT
+  local name=$1 ckpt=$2
+  [ "$out/$name.test-association.json" -nt "$ckpt" ] && return 0
+  for split in val test; do
+    $ms eval --model "$ckpt" --set "$set" --split "$split" --k 20 --single all --out "$out/$name.$split.json" > /dev/null
+    $ms stats --data "$data/$set/$split" --model "$ckpt" --out "runs/study23/stats-$name-$split" 2> /dev/null
+    cp "runs/study23/stats-$name-$split/association.json" "$out/$name.$split-association.json"
+    cp "runs/study23/stats-$name-$split/scenario_modes.csv" "$out/$name.$split-scenario_modes.csv"
+  done
+  $ms rate-check --model "$ckpt" --data "$data/$set/val" --json --out "$out/$name.val-rate-check.json" > /dev/null
+}
+measure "$set-shipped" "assets/models/$set-v1.pt"
+for setting in $settings; do
+  models=()
+  for seed in 1 2 3; do
+    name=$set-$setting-s$seed dir=runs/study23/$name
+    [ -f "$dir/ordered.pt" ] || continue
+    cp "$dir/ordered.pt" "assets/models/study/$name.pt"
+    cp "$dir/train.log" "assets/models/study/$name.train.log"
+    measure "$name" "$dir/ordered.pt"
+    models+=(--model "$dir/ordered.pt")
+  done
+  [ ${#models[@]} -ge 2 ] || continue
+  # The seeds against each other and against the reference partition with seeds 1-3.
+  for split in val test; do
+    $ms agree "${models[@]}" --data "$data/$set/$split" --reference "$data/$set/train" \
+      --reference-seed 1 --reference-seed 2 --reference-seed 3 --json --out "$out/agree-$set-$setting-$split.json" > /dev/null 2>&1
+  done
+done
+# The reference partition itself: its association with the scenarios (seed 1), as a modes table.
+for split in val test; do
+  f=$out/$set-reference-s1.$split-association.json
+  [ -f "$f" ] && continue
+  $ms modes --data "$data/$set/$split" --reference "$data/$set/train" --reference-seed 1 \
+    --out "runs/study23/$set-reference-s1-$split.csv" 2> /dev/null
+  $ms stats --modes "runs/study23/$set-reference-s1-$split.csv" --out "runs/study23/stats-$set-reference-s1-$split" 2> /dev/null
+  cp "runs/study23/stats-$set-reference-s1-$split/association.json" "$f"
+done
+# The shipped model against the reference (the default recipe's place beside it).
+for split in val test; do
+  $ms agree --model "assets/models/$set-v1.pt" --data "$data/$set/$split" --reference "$data/$set/train" \
+    --reference-seed 1 --reference-seed 2 --reference-seed 3 --json --out "$out/agree-$set-shipped-reference-$split.json" > /dev/null 2>&1
+done
+echo "social study: -> $out/"
