@@ -15,6 +15,7 @@
 #include "analysis/mode_table.h"
 #include "analysis/neighborhood_compare.h"
 #include "analysis/rule_accuracy.h"
+#include "analysis/rate_reduction_check.h"
 #include "model/atomic_file.h"
 #include "model/baselines.h"
 #include "model/evaluate.h"
@@ -128,17 +129,23 @@ int RunReport(int argc, char** argv) {
   const std::vector<Scene> scenes = LoadScenes(test_dir);
   for (const Window& w : windows) ptrs.push_back(&w);
   const Metrics m = Evaluate(model, windows, k, seed);
-  std::vector<Futures> cv, kf;
-  for (const Window& w : windows) {
-    cv.push_back(PredictConstantVelocity(w, 8, 12));
-    kf.push_back(PredictKalman(w, 8, 12));
+  std::vector<Futures> cv, kf, cvs;
+  const WindowOptions& wo = model.Options().window;
+  for (size_t i = 0; i < windows.size(); ++i) {
+    cv.push_back(PredictConstantVelocity(windows[i], wo.obs_steps, wo.pred_steps));
+    kf.push_back(PredictKalman(windows[i], wo.obs_steps, wo.pred_steps));
+    cvs.push_back(PredictSampledConstantVelocity(windows[i], wo.obs_steps, wo.pred_steps, k, 25.0, seed + i));
   }
-  const Metrics mcv = ScoreFutures(ptrs, cv, 8), mkf = ScoreFutures(ptrs, kf, 8);
+  const Metrics mcv = ScoreFutures(ptrs, cv, wo.obs_steps), mkf = ScoreFutures(ptrs, kf, wo.obs_steps);
+  const Metrics mcvs = ScoreFutures(ptrs, cvs, wo.obs_steps);
   html << "<h2>Accuracy (ADE / FDE in metres, " << m.windows << " windows, " << m.agents << " agents)</h2>\n<table>"
        << "<tr><th>method</th><th>best-of-" << k << " per pedestrian</th><th>best-of-" << k
        << " joint per window</th><th>K = 1</th></tr>\n"
        << "<tr><td>model</td><td>" << F3(m.ade_ped) << " / " << F3(m.fde_ped) << "</td><td>" << F3(m.ade_joint) << " / "
        << F3(m.fde_joint) << "</td><td>" << F3(m.ade_k1) << " / " << F3(m.fde_k1) << "</td></tr>\n"
+       << "<tr><td>sampled constant velocity (heading &sigma; 25&deg;, Sch&ouml;ller et al. 2020)</td><td>"
+       << F3(mcvs.ade_ped) << " / " << F3(mcvs.fde_ped) << "</td><td>" << F3(mcvs.ade_joint) << " / " << F3(mcvs.fde_joint)
+       << "</td><td>" << F3(mcvs.ade_k1) << " / " << F3(mcvs.fde_k1) << "</td></tr>\n"
        << "<tr><td>constant velocity</td><td colspan=3>" << F3(mcv.ade_ped) << " / " << F3(mcv.fde_ped) << "</td></tr>\n"
        << "<tr><td>Kalman filter</td><td colspan=3>" << F3(mkf.ade_ped) << " / " << F3(mkf.fde_ped) << "</td></tr></table>\n";
 
@@ -171,6 +178,20 @@ int RunReport(int argc, char** argv) {
        << (std::filesystem::exists(out + "/shifts.png") ? "<img src=\"shifts.png\" alt=\"mode shifts\">\n" : "")
        << "<img src=\"timeline.png\" alt=\"mode shares over time\">\n"
        << MarkdownTablesToHtml(ReadText(out + "/stats.md"));
+
+  // 3a. Beside Fig. 5: does the social loss see this partition? (rate-check)
+  std::cerr << "report: rate check\n";
+  {
+    RateCheckOptions ro;
+    ro.eps2 = model.Options().eps2;
+    ro.seed = seed;
+    const RateCheck rc = CheckRateReduction(model, scenes, nullptr, ro);
+    WriteFileAtomically(out + "/rate-check.json", ToJson(rc));
+    html << "<h3>Does the social loss see the partition?</h3>\n<p>Per test step, the coding-rate reduction of the "
+            "model's own modes against random partitions with the same mode counts (<code>modescope rate-check</code>, "
+            "<a href=\"rate-check.json\">rate-check.json</a>).</p>\n"
+         << MarkdownTablesToHtml(ToMarkdown(rc));
+  }
 
   // 3b. The mode gallery: per mode, the edges the model is most sure of.
   std::cerr << "report: gallery\n";
