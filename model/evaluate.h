@@ -31,7 +31,7 @@ PointMetrics ScorePoint(const std::vector<const Window*>& windows, const std::ve
 
 // Every single-forecast option's ADE/FDE, in kSingleForecasts' order, from one draw of K samples per
 // window (the draws Evaluate makes with the same k and seed) and the two fed-back rollouts; with
-// the best-of-K metrics of the same draws (Evaluate's, its K = 1 column the mode's).
+// the best-of-K metrics of the same draws (Evaluate's, its K = 1 column the default single forecast's).
 struct SingleForecastMetrics {
   Metrics best_of_k;
   std::vector<PointMetrics> single;
@@ -43,6 +43,6 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
 // With `edge_rule`, the rollouts take their edges from it instead of the model's rule.
 // `single` makes the K = 1 column (Predictor::Sample).
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch = 64,
-                 const EdgeRule& edge_rule = {}, SingleForecast single = SingleForecast::kMode);
+                 const EdgeRule& edge_rule = {}, SingleForecast single = kDefaultSingleForecast);
 
 }  // namespace modescope

@@ -41,6 +41,9 @@ enum class SingleForecast {
   kLikelySample,  // "likely": the sample with the largest density under the model's own mixtures
   kMedoid,        // "medoid": the sample with the least summed ADE to the other samples
 };
+// The default: of the five, the mixture's mean fed back has the best single-forecast ADE on the
+// val split of all five sets (docs/RESULTS.md, "A single forecast"); the paper's V2 is kMode.
+constexpr SingleForecast kDefaultSingleForecast = SingleForecast::kMixtureMean;
 // Parses a name above; throws UserError naming --single.
 SingleForecast ParseSingleForecast(const std::string& name);
 const char* Name(SingleForecast s);
@@ -121,7 +124,7 @@ class Predictor {
   // forecast made as `single` says; the same seed gives the same samples. With
   // `edge_rule`, every observed and predicted step takes its edges from it.
   std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
-                              const EdgeRule& edge_rule = {}, SingleForecast single = SingleForecast::kMode) const;
+                              const EdgeRule& edge_rule = {}, SingleForecast single = kDefaultSingleForecast) const;
 
   struct Impl;
   Impl& impl() { return *impl_; }

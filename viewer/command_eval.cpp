@@ -67,7 +67,7 @@ int RunEval(int argc, char** argv) {
   // "all": every option's K = 1 from the same draws (the K = 1 column is then the mode's).
   const bool all_singles = args["single"].as<std::string>() == "all";
   CheckUser(!all_singles || baseline.empty(), "--single all: needs --model");
-  const SingleForecast single = all_singles ? SingleForecast::kMode : SingleForecastOf(args);
+  const SingleForecast single = all_singles ? kDefaultSingleForecast : SingleForecastOf(args);
   double single_sum[2 * sizeof(kSingleForecasts) / sizeof(kSingleForecasts[0])] = {};
   CheckUser(split == "test" || split == "val" || split == "train", "--split: expected test, val or train, got \"" + split + "\"");
   const bool all = args.count("all") > 0;

@@ -55,11 +55,11 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
 
 void AddSingleForecastFlag(cxxopts::Options& opts) {
   opts.add_options()("single",
-                     "how the one forecast (K = 1) is made: mode (the most probable component's mean, fed back), "
-                     "mixture-mean (the mixture's mean, fed back), mean (of the K samples), likely (the sample the "
+                     "how the one forecast (K = 1) is made: mode (the most probable component's mean, fed back; the "
+                     "paper's V2), mixture-mean (the mixture's mean, fed back; best on val), mean (of the K samples), likely (the sample the "
                      "model finds most probable), medoid (the sample closest to the others); docs/MODEL.md. eval also "
                      "takes all: every one from the same draws",
-                     cxxopts::value<std::string>()->default_value("mode"));
+                     cxxopts::value<std::string>()->default_value(Name(kDefaultSingleForecast)));
 }
 
 SingleForecast SingleForecastOf(const cxxopts::ParseResult& args) {

@@ -19,7 +19,7 @@ struct ViewOptions {
   std::string view = "modes";  // modes | edges | fan | both
   int agent = -1;              // pedestrian id; -1: all agents
   int k = 20;                  // sampled futures in fans
-  SingleForecast single = SingleForecast::kMode;  // the fan's thick line
+  SingleForecast single = kDefaultSingleForecast;  // the fan's thick line
   int width = 1280, height = 720;
   uint64_t seed = 1;
   int trail_steps = 8;         // past steps drawn behind each pedestrian
