@@ -1,0 +1,54 @@
+#!/usr/bin/python3
+"""Prints docs/MODES.md's tables of issue 23's screen from docs/results/study23/ (written by
+scripts/social_study.sh measure): per run accuracy, association, collapse and rate-check; per
+setting the seed agreement and the agreement with the reference partition."""
+import csv, json, os, sys
+
+out = "docs/results/study23"
+set_ = sys.argv[1] if len(sys.argv) > 1 else "zara1"
+
+def load(name):
+    p = os.path.join(out, name)
+    return json.load(open(p)) if os.path.exists(p) else None
+
+def empty_modes(name, split):
+    p = os.path.join(out, f"{name}.{split}-scenario_modes.csv")
+    if not os.path.exists(p):
+        return "?"
+    counts = {}
+    for row in csv.DictReader(open(p)):
+        counts[row["mode"]] = counts.get(row["mode"], 0) + int(float(row.get("edges", row.get("count", 0)) or 0))
+    return sum(1 for c in counts.values() if c == 0)
+
+runs = [f"{set_}-shipped"] + [f"{set_}-{s}-s{i}" for s in ("shared", "anchor") for i in (1, 2, 3)]
+print("| run | val best-of-20 | val K = 1 | test best-of-20 | test K = 1 | V val (p) | V test (p) | labels val / test | rate-check ratio val |")
+print("|---|---|---|---|---|---|---|---|---|")
+for r in runs:
+    v, t = load(f"{r}.val.json"), load(f"{r}.test.json")
+    if not v or not t:
+        continue
+    av, at = load(f"{r}.val-association.json"), load(f"{r}.test-association.json")
+    rc = load(f"{r}.val-rate-check.json")
+    sv, st = v["sets"][0], t["sets"][0]
+    k1 = lambda s: s["single_forecasts"]["mixture-mean"] if "single_forecasts" in s else {"ade": s["ade_k1"], "fde": s["fde_k1"]}
+    print(f"| {r} | {sv['ade_per_pedestrian']:.3f}/{sv['fde_per_pedestrian']:.3f} | {k1(sv)['ade']:.3f}/{k1(sv)['fde']:.3f} "
+          f"| {st['ade_per_pedestrian']:.3f}/{st['fde_per_pedestrian']:.3f} | {k1(st)['ade']:.3f}/{k1(st)['fde']:.3f} "
+          f"| {av['scenario']['cramers_v']:.3f} ({av['scenario']['p_value']:.3f}) | {at['scenario']['cramers_v']:.3f} ({at['scenario']['p_value']:.3f}) "
+          f"| {', '.join(av['labels'])} / {', '.join(at['labels'])} "
+          f"| {rc['own']['ratio']:.2f} ({rc['own']['ratio_lo']:.2f}-{rc['own']['ratio_hi']:.2f}) |" if rc else "| - |")
+for split in ("val", "test"):
+    ref = load(f"{set_}-reference-s1.{split}-association.json")
+    if ref:
+        print(f"\nreference partition (k-means seed 1) {split}: V {ref['scenario']['cramers_v']:.3f} (p {ref['scenario']['p_value']:.3f}), labels {ref['labels']}")
+for setting in ("shared", "anchor", "shipped-reference"):
+    for split in ("val", "test"):
+        a = load(f"agree-{set_}-{setting}-{split}.json")
+        if not a:
+            continue
+        print(f"\nagree {setting} {split}: {a['edges']} edges")
+        for p in a["pairs"]:
+            def short(n):
+                if n.startswith("reference"):
+                    return "reference seed " + n.rsplit(" ", 1)[-1].rstrip(")")
+                return n.split("/")[-2] if n.endswith("ordered.pt") else os.path.basename(n)
+            print(f"  {short(p['a'])} - {short(p['b'])}: ARI {p['ari']:.3f}")
