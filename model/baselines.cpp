@@ -64,6 +64,14 @@ Futures PredictSampledConstantVelocity(const Window& w, int obs_steps, int pred_
   return f;
 }
 
+std::vector<Futures> PredictSampledConstantVelocity(const std::vector<Window>& windows, int obs_steps, int pred_steps,
+                                                    int k, double sigma_deg, uint64_t seed) {
+  std::vector<Futures> out;
+  for (size_t i = 0; i < windows.size(); ++i)
+    out.push_back(PredictSampledConstantVelocity(windows[i], obs_steps, pred_steps, k, sigma_deg, seed + i));
+  return out;
+}
+
 Futures PredictKalman(const Window& w, int obs_steps, int pred_steps, const KalmanOptions& o) {
   Futures f = Empty(w, pred_steps);
   // State [x, y, vx, vy] per step (velocity in metres per step).

@@ -3,6 +3,7 @@
 // constant-velocity Kalman filter (Eigen), one future each (K = 1), and sampled
 // constant velocity, K futures.
 #include <cstdint>
+#include <vector>
 
 #include "model/predictor.h"
 #include "model/window.h"
@@ -23,6 +24,13 @@ Futures PredictConstantVelocity(const Window& w, int obs_steps, int pred_steps);
 // (most_likely_m) is constant velocity. sigma 0 gives K copies of constant velocity.
 Futures PredictSampledConstantVelocity(const Window& w, int obs_steps, int pred_steps, int k, double sigma_deg,
                                        uint64_t seed);
+
+// Their paper's heading spread, the default of `eval --baseline cv-sampled` and the report.
+constexpr double kHeadingSigmaDeg = 25.0;
+
+// The same for every window, window i drawing from seed + i: its draws do not depend on the others.
+std::vector<Futures> PredictSampledConstantVelocity(const std::vector<Window>& windows, int obs_steps, int pred_steps,
+                                                    int k, double sigma_deg, uint64_t seed);
 
 // Filters the observed positions with a constant-velocity model, then predicts.
 Futures PredictKalman(const Window& w, int obs_steps, int pred_steps, const KalmanOptions& o = {});

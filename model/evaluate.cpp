@@ -122,18 +122,20 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
   std::vector<Futures> futures;
   std::vector<std::vector<std::vector<float>>> forecasts(n);
   ForEachChunk(windows, k, batch, [&](const std::vector<const Window*>& chunk, size_t i) {
-    // The same draws as Evaluate's (seed + i); the mixture-mean rollout draws nothing.
+    // The same draws as Evaluate's (seed + i), with the default's point rollout; the other fed-back
+    // rollout (mode or mixture-mean) draws nothing, so one K = 1 call gives it.
     const auto sampled = model.Sample(chunk, k, seed + i, {}, kDefaultSingleForecast);
-    const auto fed_mode = model.Sample(chunk, 1, seed + i, {}, SingleForecast::kMode);
-    const auto fed_mean = model.Sample(chunk, 1, seed + i, {}, SingleForecast::kMixtureMean);
+    const SingleForecast other_fed = kDefaultSingleForecast == SingleForecast::kMode ? SingleForecast::kMixtureMean
+                                                                                      : SingleForecast::kMode;
+    const auto fed_other = model.Sample(chunk, 1, seed + i, {}, other_fed);
     for (size_t c = 0; c < chunk.size(); ++c) {
       all.push_back(chunk[c]);
       futures.push_back(sampled[c]);
       for (size_t s = 0; s < n; ++s) {
         const SingleForecast single = kSingleForecasts[s];
-        forecasts[s].push_back(single == SingleForecast::kMode          ? fed_mode[c].most_likely_m
-                               : single == SingleForecast::kMixtureMean ? fed_mean[c].most_likely_m
-                                                                        : SingleForecastFromSamples(sampled[c], single));
+        forecasts[s].push_back(single == kDefaultSingleForecast ? sampled[c].most_likely_m
+                               : single == other_fed            ? fed_other[c].most_likely_m
+                                                                : SingleForecastFromSamples(sampled[c], single));
       }
     }
   });

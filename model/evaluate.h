@@ -15,7 +15,7 @@ struct Metrics {
   double ade_ped = 0, fde_ped = 0;
   // Joint per window (Social GAN): the one sample with the smallest summed error per window.
   double ade_joint = 0, fde_joint = 0;
-  // The single forecast (Futures::most_likely_m: by default the most likely component's mean, fed back).
+  // The single forecast (Futures::most_likely_m, made as Evaluate's `single` says).
   double ade_k1 = 0, fde_k1 = 0;
 };
 

@@ -180,15 +180,9 @@ Predictor Predictor::Load(const std::string& path) {
 
 namespace {
 
-// Mode distributions of the edges (pair_i[k], pair_j[k]) that pass `rule`.
-std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelOptions& o,
-                                        const std::vector<Eigen::Vector2d>& pos_m,
-                                        const std::vector<Eigen::Vector2d>& offset_m, const torch::Tensor& pair_i,
-                                        const torch::Tensor& pair_j, const NeighborhoodRule& rule) {
-  CheckUser(pos_m.size() == offset_m.size(), "EdgeModes: positions and offsets differ in count");
-  std::vector<EdgeMode> result;
-  if (pos_m.size() < 2 || pair_i.size(0) == 0 || !o.UsesModes()) return result;
-  torch::NoGradGuard no_grad;
+// Positions and offsets of the given agents as float tensors [N, 2].
+std::pair<torch::Tensor, torch::Tensor> PositionsAndOffsets(const std::vector<Eigen::Vector2d>& pos_m,
+                                                            const std::vector<Eigen::Vector2d>& offset_m) {
   const int64_t n = static_cast<int64_t>(pos_m.size());
   auto pos = torch::empty({n, 2});
   auto off = torch::empty({n, 2});
@@ -200,6 +194,38 @@ std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelO
       po[i][xy] = static_cast<float>(offset_m[i][xy]);
     }
   }
+  return {pos, off};
+}
+
+// The pairs' agent and neighbour indices [P] each; throws UserError, naming `who`, for a pair
+// out of range among `agents` or of an agent with itself.
+std::pair<torch::Tensor, torch::Tensor> PairIndices(const std::vector<std::pair<int, int>>& pairs, size_t agents,
+                                                    const char* who) {
+  const int64_t n = static_cast<int64_t>(pairs.size());
+  auto pi = torch::empty({n}, torch::kInt64), pj = torch::empty({n}, torch::kInt64);
+  int64_t* a = pi.data_ptr<int64_t>();
+  int64_t* b = pj.data_ptr<int64_t>();
+  for (int64_t k = 0; k < n; ++k) {
+    CheckUser(pairs[k].first >= 0 && pairs[k].second >= 0 && pairs[k].first < static_cast<int>(agents) &&
+                  pairs[k].second < static_cast<int>(agents) && pairs[k].first != pairs[k].second,
+              std::string(who) + ": pair " + std::to_string(k) + " is out of range");
+    a[k] = pairs[k].first;
+    b[k] = pairs[k].second;
+  }
+  return {pi, pj};
+}
+
+// Mode distributions of the edges (pair_i[k], pair_j[k]) that pass `rule`.
+std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelOptions& o,
+                                        const std::vector<Eigen::Vector2d>& pos_m,
+                                        const std::vector<Eigen::Vector2d>& offset_m, const torch::Tensor& pair_i,
+                                        const torch::Tensor& pair_j, const NeighborhoodRule& rule) {
+  CheckUser(pos_m.size() == offset_m.size(), "EdgeModes: positions and offsets differ in count");
+  std::vector<EdgeMode> result;
+  if (pos_m.size() < 2 || pair_i.size(0) == 0 || !o.UsesModes()) return result;
+  torch::NoGradGuard no_grad;
+  const int64_t n = static_cast<int64_t>(pos_m.size());
+  const auto [pos, off] = PositionsAndOffsets(pos_m, offset_m);
   auto edges = internal::EdgesOverSteps(pos, pair_i, pair_j, torch::Tensor(), rule);
   const int64_t e = edges.agent.size(0);
   if (e == 0) return result;
@@ -238,17 +264,7 @@ std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& p
 std::vector<EdgeMode> Predictor::EdgeModesOnPairs(const std::vector<Eigen::Vector2d>& pos_m,
                                                   const std::vector<Eigen::Vector2d>& offset_m,
                                                   const std::vector<std::pair<int, int>>& pairs) const {
-  const int64_t n = static_cast<int64_t>(pairs.size());
-  auto pi = torch::empty({n}, torch::kInt64), pj = torch::empty({n}, torch::kInt64);
-  int64_t* a = pi.data_ptr<int64_t>();
-  int64_t* b = pj.data_ptr<int64_t>();
-  for (int64_t k = 0; k < n; ++k) {
-    CheckUser(pairs[k].first >= 0 && pairs[k].second >= 0 && pairs[k].first < static_cast<int>(pos_m.size()) &&
-                  pairs[k].second < static_cast<int>(pos_m.size()) && pairs[k].first != pairs[k].second,
-              "EdgeModesOnPairs: pair " + std::to_string(k) + " is out of range");
-    a[k] = pairs[k].first;
-    b[k] = pairs[k].second;
-  }
+  const auto [pi, pj] = PairIndices(pairs, pos_m.size(), "EdgeModesOnPairs");
   NeighborhoodRule all;
   all.kind = "all";
   return ModesOfCandidates(impl_->net, impl_->options, pos_m, offset_m, pi, pj, all);
@@ -259,24 +275,12 @@ Eigen::MatrixXf Predictor::ModeSlices(const std::vector<Eigen::Vector2d>& pos_m,
                                       const std::vector<std::pair<int, int>>& pairs) const {
   const ModelOptions& o = impl_->options;
   CheckUser(pos_m.size() == offset_m.size(), "ModeSlices: positions and offsets differ in count");
-  const int64_t n = static_cast<int64_t>(pos_m.size()), e = static_cast<int64_t>(pairs.size());
+  const int64_t e = static_cast<int64_t>(pairs.size());
   if (!o.UsesModes() || e == 0) return {};
   torch::NoGradGuard no_grad;
-  auto pos = torch::empty({n, 2}), off = torch::empty({n, 2});
-  for (int64_t i = 0; i < n; ++i)
-    for (int xy = 0; xy < 2; ++xy) {
-      pos[i][xy] = static_cast<float>(pos_m[i][xy]);
-      off[i][xy] = static_cast<float>(offset_m[i][xy]);
-    }
+  const auto [pos, off] = PositionsAndOffsets(pos_m, offset_m);
   internal::Edges edges;
-  edges.agent = torch::empty({e}, torch::kInt64);
-  edges.neighbor = torch::empty({e}, torch::kInt64);
-  for (int64_t k = 0; k < e; ++k) {
-    CheckUser(pairs[k].first >= 0 && pairs[k].second >= 0 && pairs[k].first < n && pairs[k].second < n,
-              "ModeSlices: pair " + std::to_string(k) + " is out of range");
-    edges.agent[k] = pairs[k].first;
-    edges.neighbor[k] = pairs[k].second;
-  }
+  std::tie(edges.agent, edges.neighbor) = PairIndices(pairs, pos_m.size(), "ModeSlices");
   edges.step = torch::zeros({e}, torch::kInt64);
   auto slices = impl_->net->Slices(internal::EdgeFeatures(edges, pos, off)).contiguous();  // [E, G, R]
   const int g = o.modes, r = o.mode_dim;

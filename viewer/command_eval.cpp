@@ -30,13 +30,13 @@ int RunEval(int argc, char** argv) {
   std::string model_path, set, split, baseline, data_root = AssetsDir() + "/data/eth_ucy", out, test_dir;
   int k = 20;
   uint64_t seed = 1;
-  double heading_sigma = 25;
+  double heading_sigma = kHeadingSigmaDeg;
   opts.add_options()
       ("model", "checkpoint; with --all, {set} in the name is replaced by each set", cxxopts::value(model_path))
       ("baseline", "cv, kalman or cv-sampled (K headings around constant velocity) instead of a model",
        cxxopts::value(baseline))
       ("heading-sigma", "cv-sampled: the standard deviation of each sample's heading change, degrees",
-       cxxopts::value(heading_sigma)->default_value("25"))
+       cxxopts::value(heading_sigma)->default_value(std::to_string(static_cast<int>(kHeadingSigmaDeg))))
       ("set", "eth, hotel, univ, zara1 or zara2", cxxopts::value(set)->default_value("zara1"))
       ("split", "test, val or train", cxxopts::value(split)->default_value("test"))
       ("all", "the five sets and their average")
@@ -64,7 +64,7 @@ int RunEval(int argc, char** argv) {
             "--baseline: expected cv, kalman or cv-sampled, got \"" + baseline + "\"");
   CheckUser(heading_sigma >= 0, "--heading-sigma: expected a non-negative angle in degrees");
   CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
-  // "all": every option's K = 1 from the same draws (the K = 1 column is then the mode's).
+  // "all": every option's K = 1 from the same draws (the K = 1 column is then the default's).
   const bool all_singles = args["single"].as<std::string>() == "all";
   CheckUser(!all_singles || baseline.empty(), "--single all: needs --model");
   const SingleForecast single = all_singles ? kDefaultSingleForecast : SingleForecastOf(args);
@@ -115,15 +115,14 @@ int RunEval(int argc, char** argv) {
       const auto windows = BuildFolderWindows(t.folder, w);
       std::vector<const Window*> ptrs;
       std::vector<Futures> futures;
-      for (size_t i = 0; i < windows.size(); ++i) {
-        const Window& win = windows[i];
+      for (const Window& win : windows) {
         ptrs.push_back(&win);
-        if (baseline == "cv-sampled")  // each window its own stream: a window's draws do not depend on the others
-          futures.push_back(PredictSampledConstantVelocity(win, w.obs_steps, w.pred_steps, k, heading_sigma, seed + i));
-        else
+        if (baseline != "cv-sampled")
           futures.push_back(baseline == "cv" ? PredictConstantVelocity(win, w.obs_steps, w.pred_steps)
                                              : PredictKalman(win, w.obs_steps, w.pred_steps));
       }
+      if (baseline == "cv-sampled")
+        futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, k, heading_sigma, seed);
       m = ScoreFutures(ptrs, futures, w.obs_steps);
     }
     const double v[6] = {m.ade_ped, m.fde_ped, m.ade_joint, m.fde_joint, m.ade_k1, m.fde_k1};

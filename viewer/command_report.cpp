@@ -129,13 +129,14 @@ int RunReport(int argc, char** argv) {
   const std::vector<Scene> scenes = LoadScenes(test_dir);
   for (const Window& w : windows) ptrs.push_back(&w);
   const Metrics m = Evaluate(model, windows, k, seed);
-  std::vector<Futures> cv, kf, cvs;
+  std::vector<Futures> cv, kf;
   const WindowOptions& wo = model.Options().window;
-  for (size_t i = 0; i < windows.size(); ++i) {
-    cv.push_back(PredictConstantVelocity(windows[i], wo.obs_steps, wo.pred_steps));
-    kf.push_back(PredictKalman(windows[i], wo.obs_steps, wo.pred_steps));
-    cvs.push_back(PredictSampledConstantVelocity(windows[i], wo.obs_steps, wo.pred_steps, k, 25.0, seed + i));
+  for (const Window& w : windows) {
+    cv.push_back(PredictConstantVelocity(w, wo.obs_steps, wo.pred_steps));
+    kf.push_back(PredictKalman(w, wo.obs_steps, wo.pred_steps));
   }
+  const std::vector<Futures> cvs =
+      PredictSampledConstantVelocity(windows, wo.obs_steps, wo.pred_steps, k, kHeadingSigmaDeg, seed);
   const Metrics mcv = ScoreFutures(ptrs, cv, wo.obs_steps), mkf = ScoreFutures(ptrs, kf, wo.obs_steps);
   const Metrics mcvs = ScoreFutures(ptrs, cvs, wo.obs_steps);
   html << "<h2>Accuracy (ADE / FDE in metres, " << m.windows << " windows, " << m.agents << " agents)</h2>\n<table>"
