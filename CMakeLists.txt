@@ -1,8 +1,9 @@
 # modescope: learn, compute and show pedestrian interaction modes.
 #
 # One library per folder; dependencies run one way only:
-#   viewer -> analysis -> model      (model is the only place that knows LibTorch)
-#   viewer -> renderer               (renderer knows no model and no LibTorch)
+#   viewer -> analysis -> model -> base   (model is the only place that knows LibTorch)
+#   viewer -> renderer -> base            (renderer knows no model and no LibTorch)
+# base (errors, atomic files and folders, reading files, digests) is under every layer.
 cmake_minimum_required(VERSION 3.25)
 project(modescope VERSION 0.1 LANGUAGES C CXX)
 
@@ -29,6 +30,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 include(cmake/modescope_helpers.cmake)
 
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(analysis)
 add_subdirectory(renderer)

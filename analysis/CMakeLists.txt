@@ -4,7 +4,11 @@ modescope_add_library(modescope_analysis
   audit.cpp
   audit_format.cpp
   frame_modes.cpp
+  frame_content.cpp
   neighborhood.cpp
+  html.cpp
+  accuracy_table.cpp
+  agreement_table.cpp
   neighborhood_compare.cpp
   rule_accuracy.cpp
   relation.cpp
@@ -16,7 +20,6 @@ modescope_add_library(modescope_analysis
   interaction_types.cpp
   shared_edges.cpp
   mode_gallery.cpp
-  scene_calibration.cpp
   rate_reduction_check.cpp
   reference_partition.cpp
 )

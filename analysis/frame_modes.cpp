@@ -28,11 +28,8 @@ FrameModes ModesAtStep(const Predictor& model, const Scene& scene, int step, con
   if (step < 0 || step >= scene.num_steps) return f;
   if (!rule) {
     f.edges = model.EdgeModes(f.pos_m, f.offset_m);
-  } else if (rule->kind == "radius" || rule->kind == "all") {
-    NeighborhoodRule r;
-    r.kind = rule->kind;
-    r.radius_m = rule->radius_m;
-    f.edges = model.EdgeModes(f.pos_m, f.offset_m, &r);
+  } else if (rule->IsModelRule()) {
+    f.edges = model.EdgeModes(f.pos_m, f.offset_m, rule);
   } else {
     f.edges = model.EdgeModesOnPairs(f.pos_m, f.offset_m, NeighborPairs(*rule, f.pos_m));
   }

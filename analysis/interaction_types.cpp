@@ -23,17 +23,6 @@ bool Within(double angle, double centre, double range) {
 
 }  // namespace
 
-const char* Name(InteractionType t) {
-  switch (t) {
-    case InteractionType::kStatic: return "static";
-    case InteractionType::kLinear: return "linear";
-    case InteractionType::kLeaderFollower: return "leader-follower";
-    case InteractionType::kCollisionAvoidance: return "collision-avoidance";
-    case InteractionType::kGroup: return "group";
-    default: return "other";
-  }
-}
-
 InteractionClassifier::InteractionClassifier(const Scene& scene, const InteractionOptions& o) : scene_(scene), o_(o) {}
 
 std::vector<bool> InteractionClassifier::Path(int ped, int first, int count, std::vector<Eigen::Vector2d>* pos) const {

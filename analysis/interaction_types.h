@@ -7,6 +7,7 @@
 // window whose observation ends at the edge's step (8 observed + 12 predicted
 // steps), and the interaction is judged against the edge's neighbour only.
 #include <map>
+#include <array>
 #include <vector>
 
 #include "model/scene.h"
@@ -15,7 +16,10 @@ namespace modescope {
 
 enum class InteractionType { kStatic, kLinear, kLeaderFollower, kCollisionAvoidance, kGroup, kOther };
 constexpr int kInteractionTypes = 6;
-const char* Name(InteractionType t);  // static, linear, leader-follower, collision-avoidance, group, other
+// The enum's one name table, in enumerator order (TrajNet++'s types I-IV and their sub-types).
+inline constexpr std::array<const char*, kInteractionTypes> kInteractionTypeNames = {
+    "static", "linear", "leader-follower", "collision-avoidance", "group", "other"};
+inline const char* Name(InteractionType t) { return kInteractionTypeNames[static_cast<int>(t)]; }
 
 struct InteractionOptions {
   int obs_steps = 8, pred_steps = 12;

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <string>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 namespace {

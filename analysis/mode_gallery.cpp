@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

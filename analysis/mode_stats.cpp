@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "analysis/interaction_types.h"
-#include "model/atomic_file.h"
-#include "model/user_error.h"
+#include "base/atomic_file.h"
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -187,13 +187,10 @@ std::string IntervalText(const Interval& iv) {
 
 }  // namespace
 
-void WriteModeStats(const ModeStats& s, const std::string& dir) {
+std::string WriteModeStats(const ModeStats& s, const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   CheckUser(std::filesystem::is_directory(dir), dir + ": cannot create output folder");
-  const char* scen[] = {"A", "B", "C", "D", "none"};
-  const char* dirs[] = {"same", "opposite", "crossing", "standing"};
-  const char* poss[] = {"front", "back", "side", "unknown"};
   char buf[160];
   std::ostringstream md;
   const int level = static_cast<int>(std::lround(100 * s.options.bootstrap.level));
@@ -204,7 +201,7 @@ void WriteModeStats(const ModeStats& s, const std::string& dir) {
         "receding, far. Each cell: edges of the mode, its share of the scenario's edges, and the interval of that share.\n\n";
   std::vector<std::vector<long>> scenario_counts(s.modes, std::vector<long>(5));
   for (int m = 0; m < s.modes; ++m) std::copy(s.scenario[m].begin(), s.scenario[m].end(), scenario_counts[m].begin());
-  const std::vector<std::string> scenario_names(scen, scen + 5);
+  const std::vector<std::string> scenario_names(kScenarioNames.begin(), kScenarioNames.end());
   WriteShareTable(md, scenario_counts, s.scenario_ci, scenario_names, s.labels, dir + "/scenario_modes.csv", "scenario");
   md << "\nLabels: " << kLabelRule << ".\n\n";
   WriteAssociation(md, "scenario", s.scenario_association);
@@ -254,10 +251,10 @@ void WriteModeStats(const ModeStats& s, const std::string& dir) {
   std::ostringstream sh;
   sh << "from,to,count,mean_d_distance_m,ci_low_d_distance_m,ci_high_d_distance_m,mean_d_rel_speed_mps,"
         "ci_low_d_rel_speed_mps,ci_high_d_rel_speed_mps,direction_changed_share,position_changed_share";
-  for (const char* a : poss) sh << ",position_before_" << a;
-  for (const char* a : poss) sh << ",position_after_" << a;
-  for (const char* a : dirs) sh << ",direction_before_" << a;
-  for (const char* a : dirs) sh << ",direction_after_" << a;
+  for (const char* a : kPositionNames) sh << ",position_before_" << a;
+  for (const char* a : kPositionNames) sh << ",position_after_" << a;
+  for (const char* a : kDirectionNames) sh << ",direction_before_" << a;
+  for (const char* a : kDirectionNames) sh << ",direction_after_" << a;
   sh << "\n";
   md << "\n## What changes when the mode changes (paper Fig. 7)\n\nMeans with their bootstrap interval in brackets.\n\n| a → b | n | Δ distance m | Δ rel. speed m/s | "
         "direction changed | position changed | front before → after | back before → after |\n|---|---|---|---|---|---|---|---|\n";
@@ -308,6 +305,7 @@ void WriteModeStats(const ModeStats& s, const std::string& dir) {
   WriteFileAtomically(dir + "/timeline.csv", tl.str());
   md << "\nPer-frame shares of each mode: timeline.csv. Tables as CSV: scenario_modes.csv, transitions.csv, shifts.csv.\n";
   WriteFileAtomically(dir + "/stats.md", md.str());
+  return md.str();
 }
 
 }  // namespace modescope

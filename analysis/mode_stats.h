@@ -78,7 +78,8 @@ class ModeStatsBuilder {
 std::vector<std::string> LabelModes(const std::vector<std::vector<Interval>>& share);
 
 // Writes scenario_modes.csv, interaction_modes.csv, transitions.csv, shifts.csv,
-// timeline.csv, association.json and the readable stats.md (all atomically) into `dir`.
-void WriteModeStats(const ModeStats& s, const std::string& dir);
+// timeline.csv, association.json and the readable stats.md (all atomically) into `dir`;
+// returns stats.md's text (the report shows it as HTML without reading it back).
+std::string WriteModeStats(const ModeStats& s, const std::string& dir);
 
 }  // namespace modescope

@@ -1,11 +1,14 @@
 #include "analysis/mode_table.h"
 
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "analysis/frame_modes.h"
 #include "analysis/interaction_types.h"
-#include "model/user_error.h"
+#include "analysis/reference_partition.h"
+#include "base/read_file.h"
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -34,6 +37,38 @@ void ForEachModeRow(const Scene& scene, const std::function<FrameModes(int step)
       r.interaction = interaction.TypeAt(step, r.agent, r.neighbor);
       row(r);
     }
+  }
+}
+
+void StreamModeRows(const std::string& data, const ModeSource& source, const RelationOptions& relation,
+                    const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                    const std::function<void(const ModeRow&)>& row,
+                    const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  std::unique_ptr<Predictor> model;
+  ReferencePartition partition;
+  Neighborhood rule;  // the model's own, radius:4 for the reference
+  if (source.reference_fit.empty()) {
+    model = std::make_unique<Predictor>(Predictor::Load(source.model_path));
+    rule = model->Options().neighborhood;
+  }
+  if (!source.neighborhood.empty()) rule = Neighborhood::Parse(source.neighborhood);
+  if (!model) {
+    partition = FitReferencePartition(EdgeDescriptors(LoadScenes(source.reference_fit, scene_options), rule),
+                                      source.reference_modes, source.reference_seed);
+  }
+  on_modes(model ? model->Options().modes : source.reference_modes);
+  const auto files = ListSceneFiles(data);
+  for (size_t i = 0; i < files.size(); ++i) {
+    const Scene scene = LoadScene(files[i], scene_options);
+    long edges = 0;
+    auto modes_at = [&](int step) {
+      return model ? ModesAtStep(*model, scene, step, &rule) : ReferenceModesAtStep(partition, scene, step, rule);
+    };
+    ForEachModeRow(scene, modes_at, relation, [&](const ModeRow& r) {
+      ++edges;
+      row(r);
+    });
+    if (on_scene) on_scene(i, files.size(), scene.name, edges);
   }
 }
 
@@ -93,26 +128,37 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
     throw UserError(where + ": expected numbers in the step, frame, id, probability and distance columns");
   }
   CheckUser(r.mode >= 0 && r.mode < modes, where + ": mode out of range");
-  auto pick = [&](const std::string& v, std::initializer_list<const char*> names, const char* what) {
-    int k = 0;
-    for (const char* n : names) {
-      if (v == n) return k;
-      ++k;
-    }
+  auto pick = [&](const std::string& v, const auto& names, const char* what) {
+    for (size_t k = 0; k < names.size(); ++k)
+      if (v == names[k]) return static_cast<int>(k);
     // A damaged field can be very long or binary: quote at most 40 printable characters of it.
     std::string shown;
     for (char c : v.substr(0, 40)) shown += (c >= 32 && c < 127) ? c : '?';
     throw UserError(where + ": unknown " + std::string(what) + " \"" + shown + (v.size() > 40 ? "...\"" : "\""));
   };
-  r.rel.direction = static_cast<Direction>(pick(f[8 + modes], {"same", "opposite", "crossing", "standing"}, "direction"));
-  r.rel.position = static_cast<Position>(pick(f[9 + modes], {"front", "back", "side", "unknown"}, "position"));
-  r.rel.approaching = pick(f[10 + modes], {"receding", "approaching"}, "approach") == 1;
-  r.rel.scenario = static_cast<Scenario>(pick(f[11 + modes], {"A", "B", "C", "D", "none"}, "scenario"));
+  r.rel.direction = static_cast<Direction>(pick(f[8 + modes], kDirectionNames, "direction"));
+  r.rel.position = static_cast<Position>(pick(f[9 + modes], kPositionNames, "position"));
+  r.rel.approaching = pick(f[10 + modes], std::array<const char*, 2>{"receding", "approaching"}, "approach") == 1;
+  r.rel.scenario = static_cast<Scenario>(pick(f[11 + modes], kScenarioNames, "scenario"));
   if (f.size() == expected && f[12 + modes] != "-") {
-    r.interaction = pick(f[12 + modes],
-                         {"static", "linear", "leader-follower", "collision-avoidance", "group", "other"}, "interaction");
+    r.interaction = pick(f[12 + modes], kInteractionTypeNames, "interaction");
   }
   return r;
+}
+
+void ReadModeCsv(const std::string& path, const std::function<void(int modes)>& on_modes,
+                 const std::function<void(const ModeRow&)>& row) {
+  std::istringstream in(ReadWholeFile(path, "the modes table"));
+  std::string line;
+  CheckUser(static_cast<bool>(std::getline(in, line)) && line.rfind("scene,step,frame,agent,neighbor,p1", 0) == 0,
+            path + ":1: expected the header of a `modescope modes` CSV");
+  int modes = 0;
+  while (line.find(",p" + std::to_string(modes + 1) + ",") != std::string::npos) ++modes;
+  CheckUser(modes >= 1, path + ":1: no probability columns p1, p2, ...");
+  on_modes(modes);
+  for (int lineno = 2; std::getline(in, line); ++lineno) {
+    if (!line.empty()) row(ParseModeCsv(line, modes, path + ":" + std::to_string(lineno)));
+  }
 }
 
 }  // namespace modescope

@@ -33,11 +33,34 @@ void ForEachModeRow(const Predictor& model, const Scene& scene, const Neighborho
 void ForEachModeRow(const Scene& scene, const std::function<FrameModes(int step)>& modes_at,
                     const RelationOptions& relation, const std::function<void(const ModeRow&)>& row);
 
+// Where a table's modes come from: a model's checkpoint, or the reference partition
+// (k-means on the edge descriptors, analysis/reference_partition.h) fitted on a training split.
+struct ModeSource {
+  std::string model_path;
+  std::string reference_fit;  // instead of model_path
+  uint64_t reference_seed = 1;
+  int reference_modes = 3;
+  std::string neighborhood;   // a rule's text; empty: the model's own (radius:4 for the reference)
+};
+
+// Every edge of every scene under `data` (a file or folder), scene by scene in order:
+// `on_modes` once with the mode count before any row, `row` per edge, `on_scene` after each
+// scene with its index, the scene count, its name and its edge count (progress).
+void StreamModeRows(const std::string& data, const ModeSource& source, const RelationOptions& relation,
+                    const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                    const std::function<void(const ModeRow&)>& row,
+                    const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+
 std::string ModeCsvHeader(int modes);  // the last column, interaction, is absent in tables before it existed
 std::string ToCsv(const ModeRow& r);
 std::string ToJsonLine(const ModeRow& r);
 
 // Parses a line of our own CSV (after the header); throws UserError naming file and line.
 ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where);
+
+// Reads a table `modes` wrote as CSV: `on_modes` once with the mode count its header names,
+// then `row` per row in file order. Throws UserError naming the file and line at fault.
+void ReadModeCsv(const std::string& path, const std::function<void(int modes)>& on_modes,
+                 const std::function<void(const ModeRow&)>& row);
 
 }  // namespace modescope

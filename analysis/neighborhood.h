@@ -1,20 +1,13 @@
 #pragma once
-// Neighbourhood rules for per-frame modes: the model's own (radius, all) and
-// the Voronoi rules that need CGAL (voronoi, voronoi+radius:R).
+// The neighbour pairs of a rule (model/neighborhood.h) at one step, Voronoi rules included
+// (CGAL, analysis/voronoi/): what analysis hands the network as explicit edges.
 #include <Eigen/Core>
-#include <string>
 #include <utility>
 #include <vector>
 
-namespace modescope {
+#include "model/neighborhood.h"
 
-struct Neighborhood {
-  std::string kind = "radius";  // radius | all | voronoi | voronoi+radius
-  double radius_m = 4.0;
-  // "radius:4", "all", "voronoi", "voronoi+radius:4"; throws UserError naming --neighborhood.
-  static Neighborhood Parse(const std::string& text);
-  std::string ToString() const;
-};
+namespace modescope {
 
 // The ordered pairs (i, j), i != j, that the rule makes neighbours.
 std::vector<std::pair<int, int>> NeighborPairs(const Neighborhood& rule, const std::vector<Eigen::Vector2d>& pos_m);

@@ -1,5 +1,8 @@
 #include "analysis/neighborhood_compare.h"
 
+#include <cstdio>
+#include <sstream>
+
 #include <algorithm>
 
 #include "analysis/frame_modes.h"
@@ -44,6 +47,41 @@ std::vector<RuleSummary> CompareNeighborhoods(const std::vector<Scene>& scenes, 
     out[r].jaccard_with_first = uni[r] ? static_cast<double>(inter[r]) / uni[r] : 1.0;
   }
   return out;
+}
+
+std::string NeighborhoodTableMarkdown(const std::vector<RuleSummary>& summary, const std::vector<RuleAccuracy>& accuracy) {
+  if (summary.empty()) return "";
+  const size_t modes = summary[0].mode_counts.size();
+  const bool scored = !accuracy.empty() && accuracy.size() == summary.size();
+  std::ostringstream md;
+  md << "| rule | edges | neighbours per agent | Jaccard with " << summary[0].rule << " |";
+  for (size_t m = 0; m < modes; ++m) md << " mode " << m + 1 << " |";
+  if (scored) md << " ADE/FDE per ped. | ADE/FDE joint | ADE/FDE K=1 |";
+  md << "\n|---|---|---|---|";
+  for (size_t m = 0; m < modes; ++m) md << "---|";
+  if (scored) md << "---|---|---|";
+  md << "\n";
+  char buf[128];
+  for (size_t i = 0; i < summary.size(); ++i) {
+    const RuleSummary& r = summary[i];
+    std::snprintf(buf, sizeof buf, "| %s | %ld | %.2f | %.3f |", r.rule.c_str(), r.edges, r.neighbors_per_agent,
+                  r.jaccard_with_first);
+    md << buf;
+    long total = 0;
+    for (long c : r.mode_counts) total += c;
+    for (long c : r.mode_counts) {
+      std::snprintf(buf, sizeof buf, " %.1f%% |", total ? 100.0 * c / total : 0.0);
+      md << buf;
+    }
+    if (scored) {
+      const Metrics& m = accuracy[i].metrics;
+      std::snprintf(buf, sizeof buf, " %.3f/%.3f | %.3f/%.3f | %.3f/%.3f |", m.ade_ped, m.fde_ped, m.ade_joint,
+                    m.fde_joint, m.ade_k1, m.fde_k1);
+      md << buf;
+    }
+    md << "\n";
+  }
+  return md.str();
 }
 
 }  // namespace modescope

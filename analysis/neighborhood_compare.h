@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/neighborhood.h"
+#include "analysis/rule_accuracy.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 
@@ -21,5 +22,10 @@ struct RuleSummary {
 
 std::vector<RuleSummary> CompareNeighborhoods(const std::vector<Scene>& scenes, const std::vector<Neighborhood>& rules,
                                               const Predictor* model);
+
+// The comparison as one Markdown table (the neighborhoods command prints it, the report shows it
+// as HTML): a row per rule, the mode shares when the summaries have them, the accuracy columns
+// when `accuracy` has one entry per rule.
+std::string NeighborhoodTableMarkdown(const std::vector<RuleSummary>& summary, const std::vector<RuleAccuracy>& accuracy);
 
 }  // namespace modescope

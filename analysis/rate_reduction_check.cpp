@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "analysis/frame_modes.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -41,34 +41,6 @@ Relation Relate(const Eigen::Vector2d& pi, const Eigen::Vector2d& vi, const Eige
   else if (r.direction == Direction::kSame && close) r.scenario = Scenario::kB;
   else if (r.direction == Direction::kOpposite && !r.approaching && !close) r.scenario = Scenario::kD;
   return r;
-}
-
-const char* Name(Direction d) {
-  switch (d) {
-    case Direction::kSame: return "same";
-    case Direction::kOpposite: return "opposite";
-    case Direction::kCrossing: return "crossing";
-    default: return "standing";
-  }
-}
-
-const char* Name(Position p) {
-  switch (p) {
-    case Position::kFront: return "front";
-    case Position::kBack: return "back";
-    case Position::kSide: return "side";
-    default: return "unknown";
-  }
-}
-
-const char* Name(Scenario s) {
-  switch (s) {
-    case Scenario::kA: return "A";
-    case Scenario::kB: return "B";
-    case Scenario::kC: return "C";
-    case Scenario::kD: return "D";
-    default: return "none";
-  }
 }
 
 }  // namespace modescope

@@ -1,7 +1,9 @@
 #pragma once
 // Relation indicators of an edge (agent i -> neighbour j) and the paper's
-// interaction scenarios A-D (SPEC.md, "Per-edge modes and their interpretation").
+// interaction scenarios of its Fig. 5: A close and head-on, B close and the same
+// direction, C far and head-on, D far and the same direction (close: under close_m).
 #include <Eigen/Core>
+#include <array>
 #include <string>
 
 namespace modescope {
@@ -31,8 +33,13 @@ struct Relation {
 Relation Relate(const Eigen::Vector2d& pos_i, const Eigen::Vector2d& off_i, const Eigen::Vector2d& pos_j,
                 const Eigen::Vector2d& off_j, double step_s, const RelationOptions& o = {});
 
-const char* Name(Direction d);
-const char* Name(Position p);
-const char* Name(Scenario s);  // "A".."D", "none"
+// One name table per enum, in enumerator order: Name() prints from it, the modes table's
+// reader parses with it (analysis/mode_table.cpp).
+inline constexpr std::array<const char*, 4> kDirectionNames = {"same", "opposite", "crossing", "standing"};
+inline constexpr std::array<const char*, 4> kPositionNames = {"front", "back", "side", "unknown"};
+inline constexpr std::array<const char*, 5> kScenarioNames = {"A", "B", "C", "D", "none"};
+inline const char* Name(Direction d) { return kDirectionNames[static_cast<int>(d)]; }
+inline const char* Name(Position p) { return kPositionNames[static_cast<int>(p)]; }
+inline const char* Name(Scenario s) { return kScenarioNames[static_cast<int>(s)]; }
 
 }  // namespace modescope

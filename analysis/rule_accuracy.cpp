@@ -5,10 +5,10 @@ namespace modescope {
 std::vector<RuleAccuracy> AccuracyUnderRules(const Predictor& model, const std::vector<Window>& windows,
                                              const std::vector<Neighborhood>& rules, int k, uint64_t seed,
                                              const Metrics* own_rule) {
-  const NeighborhoodRule& own = model.Options().neighborhood;
+  const Neighborhood& own = model.Options().neighborhood;
   std::vector<RuleAccuracy> out;
   for (const Neighborhood& rule : rules) {
-    const bool native = rule.kind == own.kind && (rule.kind == "all" || rule.radius_m == own.radius_m);
+    const bool native = rule == own;
     if (native && own_rule) {
       out.push_back({rule.ToString(), *own_rule});
       continue;

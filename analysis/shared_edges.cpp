@@ -2,7 +2,7 @@
 
 #include "analysis/frame_modes.h"
 #include "analysis/reference_partition.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

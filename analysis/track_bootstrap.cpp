@@ -6,7 +6,7 @@
 #include <random>
 
 #include "analysis/mode_agreement.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 namespace {

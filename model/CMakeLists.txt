@@ -2,8 +2,6 @@
 # evaluation, baselines, checkpoints. The only target that knows LibTorch;
 # headers under internal/ include it and are for model/ and its tests only.
 modescope_add_library(modescope_model
-  atomic_file.cpp
-  digest.cpp
   scene.cpp
   formats/fields.cpp
   formats/trajectory_file.cpp
@@ -13,10 +11,11 @@ modescope_add_library(modescope_model
   formats/ndjson_format.cpp
   formats/vsp_format.cpp
   window.cpp
+  neighborhood.cpp
   model_options.cpp
   predictor.cpp
   evaluate.cpp
-  calibrate.cpp
+  sigma_calibration.cpp
   baselines.cpp
   trainer.cpp
   bench.cpp
@@ -37,7 +36,7 @@ modescope_add_library(modescope_model
   internal/mode_network.cpp
   internal/social_term.cpp
 )
-target_link_libraries(modescope_model PUBLIC Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_link_libraries(modescope_model PUBLIC modescope_base Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
 # Data-parallel training (distributed/): c10d's Gloo process group (its headers need USE_C10D_GLOO, which
 # the torch target defines) has inline parts that need Gloo's own library (libgloo-dev).

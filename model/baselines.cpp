@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "model/atomic_file.h"
+#include "base/atomic_file.h"
 #include "model/distributed/ranks.h"
 #include "model/internal/predictor_impl.h"
 #include "model/internal/train_step.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

@@ -1,6 +1,6 @@
 #pragma once
 // ADE / FDE of predicted futures against a window's ground truth, best-of-K
-// in both conventions (SPEC.md, "Evaluation").
+// in both conventions (docs/RESULTS.md, "Table 1": per pedestrian and joint per window).
 #include <vector>
 
 #include "model/predictor.h"

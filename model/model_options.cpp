@@ -3,34 +3,9 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
-
-NeighborhoodRule NeighborhoodRule::Parse(const std::string& text, const std::string& option) {
-  NeighborhoodRule r;
-  if (text == "all") {
-    r.kind = "all";
-    return r;
-  }
-  if (text == "radius") return r;
-  if (text.rfind("radius:", 0) == 0) {
-    try {
-      size_t used = 0;
-      r.radius_m = std::stod(text.substr(7), &used);
-      if (used == text.size() - 7 && r.radius_m > 0) return r;
-    } catch (const std::exception&) {
-    }
-  }
-  throw UserError(option + ": expected radius:METRES or all, got \"" + text + "\"");
-}
-
-std::string NeighborhoodRule::ToString() const {
-  if (kind == "all") return "all";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "radius:%g", radius_m);
-  return buf;
-}
 
 int ReferencePartition::Label(const double* x) const {
   int best = 0;
@@ -134,7 +109,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
       o.reference.seed = r.at("seed").get<uint64_t>();
       o.reference.compactness = r.value("compactness", 0.0);
     }
-    o.neighborhood = NeighborhoodRule::Parse(j.at("neighborhood").get<std::string>(), source);
+    o.neighborhood = Neighborhood::ParseModelRule(j.at("neighborhood").get<std::string>(), source);
     o.window.obs_steps = j.at("obs_steps");
     o.window.pred_steps = j.at("pred_steps");
     o.window.min_agents = j.at("min_agents");

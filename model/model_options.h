@@ -1,22 +1,15 @@
 #pragma once
-// Every hyperparameter of the interaction-mode model (SPEC.md, "The model"),
-// with the defaults there. The same struct is stored in each checkpoint.
+// Every hyperparameter of the interaction-mode model (docs/MODEL.md), with the
+// paper's defaults and ours where it is silent ("Where we filled the paper's gaps").
+// The same struct is stored in each checkpoint.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "model/neighborhood.h"
 #include "model/window.h"
 
 namespace modescope {
-
-// The neighbourhood rule that makes the edge mask at each step.
-struct NeighborhoodRule {
-  std::string kind = "radius";  // radius | all
-  double radius_m = 4.0;
-  // Parses "radius:4", "radius" or "all"; throws UserError naming `option`.
-  static NeighborhoodRule Parse(const std::string& text, const std::string& option = "--neighborhood");
-  std::string ToString() const;
-};
 
 // A plain clustering of the edges (docs/MODES.md, "The reference partition"): k-means
 // centroids on the standardised edge descriptors [dp, dv] (agent minus neighbour: position
@@ -67,7 +60,7 @@ struct ModelOptions {
   // network's mode mode_order[k]; empty means the network's own order. A pure
   // relabelling (docs/MODEL.md, "Mode order"): futures and losses do not change.
   std::vector<int> mode_order;
-  NeighborhoodRule neighborhood;
+  Neighborhood neighborhood;  // the model's own rule: radius or all
   WindowOptions window;
 
   bool UsesModes() const { return variant == "v1" || variant == "v3" || variant == "v5"; }

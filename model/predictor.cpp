@@ -8,11 +8,12 @@
 #include <map>
 #include <sstream>
 
-#include "model/atomic_file.h"
-#include "model/digest.h"
+#include "base/atomic_file.h"
+#include "base/digest.h"
+#include "base/read_file.h"
+#include "base/user_error.h"
 #include "model/internal/coding_rate.h"
 #include "model/internal/predictor_impl.h"
-#include "model/user_error.h"
 
 namespace modescope {
 
@@ -111,13 +112,7 @@ void Predictor::Save(const std::string& path) const {
 Predictor Predictor::Load(const std::string& path) {
   std::error_code ec;
   CheckUser(std::filesystem::is_regular_file(path, ec), path + ": no such checkpoint file");
-  std::string bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    CheckUser(static_cast<bool>(in), path + ": cannot open for reading");
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    CheckUser(!in.bad(), path + ": read error");
-  }
+  const std::string bytes = ReadWholeFile(path, "the checkpoint");
   CheckUser(bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == 'K', path + ": not a modescope checkpoint (not a zip archive)");
   const std::string damaged = path + ": damaged checkpoint (truncated or corrupt; it cannot be trusted)";
   auto impl = std::make_unique<Impl>();
@@ -219,7 +214,7 @@ std::pair<torch::Tensor, torch::Tensor> PairIndices(const std::vector<std::pair<
 std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelOptions& o,
                                         const std::vector<Eigen::Vector2d>& pos_m,
                                         const std::vector<Eigen::Vector2d>& offset_m, const torch::Tensor& pair_i,
-                                        const torch::Tensor& pair_j, const NeighborhoodRule& rule) {
+                                        const torch::Tensor& pair_j, const Neighborhood& rule) {
   CheckUser(pos_m.size() == offset_m.size(), "EdgeModes: positions and offsets differ in count");
   std::vector<EdgeMode> result;
   if (pos_m.size() < 2 || pair_i.size(0) == 0 || !o.UsesModes()) return result;
@@ -253,7 +248,7 @@ std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelO
 
 std::vector<EdgeMode> Predictor::EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
                                            const std::vector<Eigen::Vector2d>& offset_m,
-                                           const NeighborhoodRule* rule) const {
+                                           const Neighborhood* rule) const {
   internal::Batch all;
   all.first_agent = {0, static_cast<int>(pos_m.size())};
   internal::MakePairs(all);
@@ -265,8 +260,8 @@ std::vector<EdgeMode> Predictor::EdgeModesOnPairs(const std::vector<Eigen::Vecto
                                                   const std::vector<Eigen::Vector2d>& offset_m,
                                                   const std::vector<std::pair<int, int>>& pairs) const {
   const auto [pi, pj] = PairIndices(pairs, pos_m.size(), "EdgeModesOnPairs");
-  NeighborhoodRule all;
-  all.kind = "all";
+  Neighborhood all;
+  all.kind = NeighborhoodKind::kAll;
   return ModesOfCandidates(impl_->net, impl_->options, pos_m, offset_m, pi, pj, all);
 }
 

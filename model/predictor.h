@@ -106,7 +106,7 @@ class Predictor {
   // `rule` overrides the model's own neighbourhood rule when given.
   std::vector<EdgeMode> EdgeModes(const std::vector<Eigen::Vector2d>& pos_m,
                                   const std::vector<Eigen::Vector2d>& offset_m,
-                                  const NeighborhoodRule* rule = nullptr) const;
+                                  const Neighborhood* rule = nullptr) const;
 
   // The same for an explicit edge set (ordered pairs of indices), e.g. Voronoi
   // neighbours computed elsewhere; no neighbourhood rule is applied.

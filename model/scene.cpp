@@ -10,8 +10,9 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "base/read_file.h"
+#include "base/user_error.h"
 #include "model/formats/trajectory_file.h"
-#include "model/user_error.h"
 
 namespace modescope {
 namespace {
@@ -108,11 +109,7 @@ Scene LoadScene(const std::string& path, const SceneOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw UserError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw UserError(path + ": is a folder, expected a trajectory file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(path + ": cannot open for reading");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw UserError(path + ": read error");
-  return ParseScene(text, path, options);
+  return ParseScene(ReadWholeFile(path, "the trajectory file"), path, options);
 }
 
 std::vector<std::string> ListSceneFiles(const std::string& path) {

@@ -9,15 +9,15 @@
 #include <random>
 #include <sstream>
 
-#include "model/atomic_file.h"
-#include "model/evaluate.h"
-#include "model/digest.h"
+#include "base/atomic_file.h"
+#include "base/digest.h"
+#include "base/user_error.h"
 #include "model/distributed/ranks.h"
+#include "model/evaluate.h"
 #include "model/internal/predictor_impl.h"
 #include "model/internal/train_step.h"
 #include "model/predictor.h"
 #include "model/scene.h"
-#include "model/user_error.h"
 
 namespace modescope {
 namespace {
@@ -28,6 +28,20 @@ std::vector<Window> LoadWindows(const std::string& folder, const WindowOptions& 
   std::vector<Window> windows = BuildFolderWindows(folder, w);
   if (max_windows > 0 && static_cast<long>(windows.size()) > max_windows) windows.resize(max_windows);
   return windows;
+}
+
+// The optimizer's state as bytes, built in memory so that the file is written through the one
+// checked writer: LibTorch's own file writer throws from its destructor on a full disk.
+std::string SerializedOptimizer(const torch::optim::Optimizer& optimizer, const std::string& path) {
+  std::ostringstream bytes;
+  try {
+    torch::serialize::OutputArchive archive;
+    optimizer.save(archive);
+    archive.save_to(bytes);
+  } catch (const c10::Error&) {
+    throw UserError(path + ": cannot serialise the optimizer's state");
+  }
+  return bytes.str();
 }
 
 const char* const kLogHeader = "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best\n";
@@ -259,8 +273,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
       model.Save(best_path);
     }
     const std::string opt_path = OptimizerPath(o.out_dir, epoch);
-    torch::save(optimizer, TemporaryPathFor(opt_path));
-    CommitTemporary(TemporaryPathFor(opt_path), opt_path);
+    WriteFileAtomically(opt_path, SerializedOptimizer(optimizer, opt_path));
     log += LogLine(report);
     WriteFileAtomically(log_path, log);
     model.Save(last_path);  // the commit point of the epoch

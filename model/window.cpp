@@ -1,6 +1,6 @@
 #include "model/window.h"
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 namespace {

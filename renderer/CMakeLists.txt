@@ -1,6 +1,7 @@
 # renderer: one drawing interface (canvas.h) with three backends (OSMesa raster,
-# SVG, Cairo PDF), the world-to-view mapping (top view or camera homography),
-# charts, PNG and video sinks. Knows no model and no LibTorch.
+# SVG, Cairo PDF), camera geometry in camera/ (the world-to-view mapping of a top
+# view or a photo, the homography and its fit from point pairs), charts, PNG and
+# video sinks. Knows no model and no LibTorch.
 find_file(MODESCOPE_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
 modescope_add_library(modescope_renderer
   gl_context.cpp
@@ -10,11 +11,12 @@ modescope_add_library(modescope_renderer
   pdf_canvas.cpp
   font_metrics.cpp
   figure_file.cpp
-  homography.cpp
-  camera.cpp
+  camera/homography.cpp
+  camera/homography_fit.cpp
+  camera/camera.cpp
   chart.cpp
   image_sink.cpp
   video_sink.cpp
 )
-target_link_libraries(modescope_renderer PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::CAIRO OpenSSL::Crypto)
+target_link_libraries(modescope_renderer PUBLIC modescope_base Eigen3::Eigen ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::CAIRO OpenSSL::Crypto)
 target_compile_definitions(modescope_renderer PRIVATE GL_GLEXT_PROTOTYPES MODESCOPE_FONT_PATH="${MODESCOPE_FONT}")

@@ -1,7 +1,7 @@
 #include "renderer/canvas.h"
 
 #include <algorithm>
-#include <stdexcept>
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -24,7 +24,7 @@ void Canvas::DrawArrow(Vec2 from, Vec2 to, float w, float head, const Color& c) 
 
 void CheckCanvasSize(int width, int height) {
   if (width < 1 || height < 1 || width > 3840 || height > 2160) {
-    throw std::runtime_error("--size: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. 3840x2160");
+    throw UserError("--size: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. 3840x2160");
   }
 }
 

@@ -60,7 +60,7 @@ class Canvas {
   virtual void BeginLayer(const std::string& name) { (void)name; }
 };
 
-// Every backend's drawing size: throws std::runtime_error naming --size outside 1x1 .. 3840x2160.
+// Every backend's drawing size: throws UserError naming --size outside 1x1 .. 3840x2160.
 void CheckCanvasSize(int width, int height);
 
 // Decodes one UTF-8 code point at text[i], advancing i.

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
+#include "base/user_error.h"
 
 namespace modescope {
 namespace {
@@ -21,7 +21,7 @@ double NiceStep(double max, int n) {
 
 BarChartLayout DrawBarChart(Canvas& c, const BarChart& ch) {
   if (ch.values.size() != ch.groups.size() || ch.colors.size() < ch.series.size()) {
-    throw std::runtime_error("chart: values must have one row per group and colours one per series");
+    throw UserError("chart: values must have one row per group and colours one per series");
   }
   const float w = static_cast<float>(c.width()), h = static_cast<float>(c.height());
   const float unit = h / 30.0f, text = unit * 0.8f;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "base/atomic_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/pdf_canvas.h"
 #include "renderer/raster_canvas.h"
@@ -23,13 +24,13 @@ void WriteFigure(const std::string& path, int width, int height, float scale, co
     case FigureFormat::kSvg: {
       SvgCanvas canvas(width, height);
       draw(canvas);
-      WriteOutputFile(path, canvas.Finish());
+      WriteFileAtomically(path, canvas.Finish());
       return;
     }
     case FigureFormat::kPdf: {
       PdfCanvas canvas(width, height);
       draw(canvas);
-      WriteOutputFile(path, canvas.Finish());
+      WriteFileAtomically(path, canvas.Finish());
       return;
     }
     case FigureFormat::kRaster: {

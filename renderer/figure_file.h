@@ -13,7 +13,7 @@ enum class FigureFormat { kRaster, kSvg, kPdf };
 FigureFormat FigureFormatOf(const std::string& path);
 
 // Draws `draw` once on the backend for `path` (width x height pixels or points)
-// and writes the file atomically. Throws std::runtime_error naming the path.
+// and writes the file atomically. Throws UserError naming the path.
 void WriteFigure(const std::string& path, int width, int height, float scale,
                  const std::function<void(Canvas&)>& draw);
 

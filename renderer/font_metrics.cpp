@@ -4,8 +4,8 @@
 #include FT_FREETYPE_H
 
 #include <map>
-#include <stdexcept>
 
+#include "base/user_error.h"
 #include "renderer/canvas.h"
 
 namespace modescope {
@@ -17,10 +17,10 @@ struct FontMetrics::Impl {
 };
 
 FontMetrics::FontMetrics(const std::string& font_path) : impl_(std::make_unique<Impl>()) {
-  if (FT_Init_FreeType(&impl_->ft)) throw std::runtime_error("renderer: cannot initialise FreeType");
+  if (FT_Init_FreeType(&impl_->ft)) throw UserError("renderer: cannot initialise FreeType");
   if (FT_New_Face(impl_->ft, font_path.c_str(), 0, &impl_->face)) {
     FT_Done_FreeType(impl_->ft);
-    throw std::runtime_error(font_path + ": cannot load font");
+    throw UserError(font_path + ": cannot load font");
   }
 }
 

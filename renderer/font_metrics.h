@@ -8,7 +8,7 @@ namespace modescope {
 
 class FontMetrics {
  public:
-  // Throws std::runtime_error naming the font when it cannot be loaded.
+  // Throws UserError naming the font when it cannot be loaded.
   explicit FontMetrics(const std::string& font_path);
   ~FontMetrics();
   FontMetrics(const FontMetrics&) = delete;

@@ -5,9 +5,9 @@
 #include <GL/glext.h>
 
 #include <cstring>
-#include <stdexcept>
 #include <string>
 #include <vector>
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -20,18 +20,18 @@ struct GlContext::State {
 GlContext::GlContext(int width, int height, int samples)
     : s_(std::make_unique<State>()), width_(width), height_(height), samples_(samples) {
   if (width < 1 || height < 1 || width > kMaxWidth || height > kMaxHeight) {
-    throw std::runtime_error("--size/--scale: " + std::to_string(width) + "x" + std::to_string(height) +
+    throw UserError("--size/--scale: " + std::to_string(width) + "x" + std::to_string(height) +
                              " pixels is outside 1x1 .. " + std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight));
   }
   const int attribs[] = {OSMESA_FORMAT,      OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,  OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   s_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!s_->ctx) throw std::runtime_error("renderer: cannot create an OSMesa OpenGL 3.3 core context");
+  if (!s_->ctx) throw UserError("renderer: cannot create an OSMesa OpenGL 3.3 core context");
   // The default framebuffer is never drawn to; a 1x1 backing store makes the context current.
   s_->backing.resize(4);
   if (!OSMesaMakeCurrent(s_->ctx, s_->backing.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     OSMesaDestroyContext(s_->ctx);
-    throw std::runtime_error("renderer: cannot make the OSMesa context current");
+    throw UserError("renderer: cannot make the OSMesa context current");
   }
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -52,7 +52,7 @@ GlContext::GlContext(int width, int height, int samples)
   const bool resolve_ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   if (!msaa_ok || !resolve_ok) {
     OSMesaDestroyContext(s_->ctx);
-    throw std::runtime_error("renderer: cannot allocate a " + std::to_string(width) + "x" + std::to_string(height) +
+    throw UserError("renderer: cannot allocate a " + std::to_string(width) + "x" + std::to_string(height) +
                              " multisample framebuffer");
   }
   Bind();

@@ -12,7 +12,7 @@ class GlContext {
  public:
   static constexpr int kMaxWidth = 8192, kMaxHeight = 8192;  // pixels, after --scale;
 
-  // Throws std::runtime_error naming the size when it is out of range or
+  // Throws UserError naming the size when it is out of range or
   // when no context can be had.
   GlContext(int width, int height, int samples = 4);
   ~GlContext();

@@ -3,7 +3,7 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
-#include <stdexcept>
+#include "base/user_error.h"
 
 namespace modescope {
 namespace {
@@ -161,7 +161,7 @@ std::string PdfCanvas::Finish() {
   cairo_show_page(impl_->cr);
   cairo_surface_finish(impl_->surface);
   if (cairo_surface_status(impl_->surface) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(std::string("pdf: ") + cairo_status_to_string(cairo_surface_status(impl_->surface)));
+    throw UserError(std::string("pdf: ") + cairo_status_to_string(cairo_surface_status(impl_->surface)));
   }
   std::string out = std::move(impl_->bytes);
   impl_->Start();

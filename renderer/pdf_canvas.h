@@ -10,7 +10,7 @@ namespace modescope {
 
 class PdfCanvas : public Canvas {
  public:
-  // Throws std::runtime_error for a bad size.
+  // Throws UserError for a bad size.
   PdfCanvas(int width, int height);
   ~PdfCanvas() override;
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <stdexcept>
 
+#include "base/user_error.h"
 #include "renderer/gl_context.h"
 
 namespace modescope {
@@ -68,7 +68,7 @@ GLuint Compile(GLenum type, const char* src) {
   if (!ok) {
     char log[1024];
     glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
+    throw UserError(std::string("renderer: shader does not compile: ") + log);
   }
   return s;
 }
@@ -108,10 +108,10 @@ struct RasterCanvas::Impl {
 
   Impl(int w, int h, float s, const std::string& font)
       : gl(static_cast<int>(std::lround(w * s)), static_cast<int>(std::lround(h * s))), width(w), height(h), scale(s) {
-    if (FT_Init_FreeType(&ft)) throw std::runtime_error("renderer: cannot initialise FreeType");
+    if (FT_Init_FreeType(&ft)) throw UserError("renderer: cannot initialise FreeType");
     if (FT_New_Face(ft, font.c_str(), 0, &face)) {
       FT_Done_FreeType(ft);
-      throw std::runtime_error(font + ": cannot load font");
+      throw UserError(font + ": cannot load font");
     }
     program = glCreateProgram();
     glAttachShader(program, Compile(GL_VERTEX_SHADER, kVertexShader));
@@ -232,7 +232,7 @@ namespace {
 // Checked before the GL context is made (the member initialiser needs the width).
 int CheckedSize(int width, int height, float scale) {
   CheckCanvasSize(width, height);
-  if (!(scale >= 0.25f && scale <= 8.0f)) throw std::runtime_error("--scale: expected 0.25 .. 8, got " + std::to_string(scale));
+  if (!(scale >= 0.25f && scale <= 8.0f)) throw UserError("--scale: expected 0.25 .. 8, got " + std::to_string(scale));
   return width;
 }
 }  // namespace

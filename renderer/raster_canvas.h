@@ -12,7 +12,7 @@ namespace modescope {
 
 class RasterCanvas : public Canvas {
  public:
-  // Throws std::runtime_error for a bad size or scale, no GL context or an unreadable font.
+  // Throws UserError for a bad size or scale, no GL context or an unreadable font.
   RasterCanvas(int width, int height, float scale = 1.0f, const std::string& font_path = DefaultFontPath());
   ~RasterCanvas() override;
 

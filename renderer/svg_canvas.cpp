@@ -8,8 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
-#include <stdexcept>
 
+#include "base/user_error.h"
 #include "renderer/font_metrics.h"
 
 namespace modescope {
@@ -146,7 +146,7 @@ void SvgCanvas::DrawImage(const Image& image, Vec2 tl, Vec2 size, float opacity)
   cv::Mat rgba(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data())), bgra;
   cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
   std::vector<uchar> png;
-  if (!cv::imencode(".png", bgra, png)) throw std::runtime_error("svg: cannot encode an embedded image");
+  if (!cv::imencode(".png", bgra, png)) throw UserError("svg: cannot encode an embedded image");
   impl_->body << "<image x=\"" << Num(tl.x()) << "\" y=\"" << Num(tl.y()) << "\" width=\"" << Num(size.x())
               << "\" height=\"" << Num(size.y()) << "\" preserveAspectRatio=\"none\"";
   if (opacity < 1) impl_->body << " opacity=\"" << Num(opacity) << "\"";

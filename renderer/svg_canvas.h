@@ -12,7 +12,7 @@ namespace modescope {
 
 class SvgCanvas : public Canvas {
  public:
-  // Throws std::runtime_error for a bad size or an unreadable font (used for text widths).
+  // Throws UserError for a bad size or an unreadable font (used for text widths).
   SvgCanvas(int width, int height, const std::string& font_path = DefaultFontPath());
   ~SvgCanvas() override;
 

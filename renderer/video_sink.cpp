@@ -3,9 +3,8 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-#include <stdexcept>
-
-#include "renderer/image_sink.h"
+#include "base/atomic_file.h"
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -23,14 +22,15 @@ VideoSink::VideoSink(const std::string& path, double fps, int width, int height)
   int fourcc = 0;
   if (ext == ".mp4") fourcc = cv::VideoWriter::fourcc('a', 'v', 'c', '1');
   else if (ext == ".avi") fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-  else throw std::runtime_error(path + ": expected a .mp4 or .avi video file name");
-  if (fps <= 0) throw std::runtime_error("--fps: expected a positive frame rate");
+  else throw UserError(path + ": expected a .mp4 or .avi video file name");
+  if (fps <= 0) throw UserError("--fps: expected a positive frame rate");
   impl_->path = path;
-  impl_->tmp = TemporaryPathBeside(path);
+  impl_->tmp = TemporaryPathFor(path);
+  TestHookBeforeWrite(path);
   impl_->width = width;
   impl_->height = height;
   if (!impl_->writer.open(impl_->tmp, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height))) {
-    throw std::runtime_error(path + ": cannot open video for writing");
+    throw UserError(path + ": cannot open video for writing");
   }
 }
 
@@ -44,7 +44,7 @@ VideoSink::~VideoSink() {
 
 void VideoSink::Write(const Image& frame) {
   if (frame.width != impl_->width || frame.height != impl_->height) {
-    throw std::runtime_error(impl_->path + ": frame size differs from the video's");
+    throw UserError(impl_->path + ": frame size differs from the video's");
   }
   cv::Mat rgba(frame.height, frame.width, CV_8UC4, const_cast<std::uint8_t*>(frame.rgba.data()));
   cv::Mat bgr;
@@ -64,14 +64,10 @@ void VideoSink::Close() {
     const double count = check.isOpened() ? check.get(cv::CAP_PROP_FRAME_COUNT) : -1;
     if (!check.isOpened() || static_cast<long>(count + 0.5) != frames_) {
       fs::remove(impl_->tmp, ec);
-      throw std::runtime_error(impl_->path + ": cannot write video (it came out incomplete: disk full?)");
+      throw UserError(impl_->path + ": cannot write video (it came out incomplete: disk full?)");
     }
   }
-  fs::rename(impl_->tmp, impl_->path, ec);
-  if (ec) {
-    fs::remove(impl_->tmp, ec);
-    throw std::runtime_error(impl_->path + ": cannot write video (" + ec.message() + ")");
-  }
+  CommitTemporary(impl_->tmp, impl_->path);
 }
 
 }  // namespace modescope

@@ -10,7 +10,7 @@ namespace modescope {
 
 class VideoSink {
  public:
-  // Throws std::runtime_error naming the path for an unknown extension or an unwritable file.
+  // Throws UserError naming the path for an unknown extension or an unwritable file.
   VideoSink(const std::string& path, double fps, int width, int height);
   ~VideoSink();  // without Close(), the temporary file is removed
   void Write(const Image& frame);

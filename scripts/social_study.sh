@@ -8,18 +8,21 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
-ms=build/viewer/modescope
+# MODESCOPE names a frozen copy of the binary, so that a rebuild does not change a queue of runs midway.
+ms=${MODESCOPE:-build/viewer/modescope}
 data=assets/data/eth_ucy
 out=docs/results/study23
-settings="shared anchor"
+settings="default shared anchor"
 
 flags_of() {
   case "$1" in
+    # The shipped recipe as it stands (the paper's term), the baseline every setting is judged against.
+    default) echo "" ;;
     # Z shared by all modes, the term's gradient stopped at Z, soft memberships, balanced.
     shared) echo "--social-feature shared --social-membership soft --social-detach --balance 1" ;;
     # The same, with the memberships pulled towards the reference partition in the first 10 epochs.
     anchor) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10" ;;
-    *) echo "social_study.sh: unknown setting '$1' (shared, anchor)" >&2; exit 2 ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor)" >&2; exit 2 ;;
   esac
 }
 

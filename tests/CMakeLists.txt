@@ -3,9 +3,15 @@
 add_library(modescope_catch_main STATIC catch_main.cpp)
 target_link_libraries(modescope_catch_main PUBLIC Catch2::Catch2)
 
+# base/: the writers and readers every layer uses; no LibTorch, so this process starts at once.
+modescope_add_test(test_base
+  TAGS base
+  SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp
+  LIBS modescope_base Eigen3::Eigen)
+
 modescope_add_test(test_model
   TAGS data model
-  SOURCES model/scene_test.cpp model/window_test.cpp model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/social_term_test.cpp model/single_forecast_test.cpp model/lstm_sequence_test.cpp model/fast_linalg_test.cpp
+  SOURCES model/scene_test.cpp model/window_test.cpp model/neighborhood_test.cpp model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/social_term_test.cpp model/single_forecast_test.cpp model/lstm_sequence_test.cpp model/fast_linalg_test.cpp
           model/evaluate_test.cpp model/mode_order_test.cpp model/checkpoint_test.cpp model/formats_test.cpp
   LIBS modescope_model torch)
 target_precompile_headers(test_model REUSE_FROM modescope_model)
@@ -15,6 +21,7 @@ modescope_add_test(test_analysis
   SOURCES analysis/audit_test.cpp analysis/relation_test.cpp analysis/voronoi_test.cpp
           analysis/rule_accuracy_test.cpp analysis/mode_agreement_test.cpp analysis/track_bootstrap_test.cpp
           analysis/interaction_types_test.cpp analysis/mode_order_test.cpp analysis/rate_reduction_check_test.cpp
+          analysis/mode_stats_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
   LIBS modescope_analysis)
 
 # Seeded mutations of real files through every reader (tests/fuzz/mutate.h); the checkpoint reader's are in
@@ -26,12 +33,12 @@ modescope_add_test(test_fuzz
 
 modescope_add_test(test_renderer
   TAGS renderer
-  SOURCES renderer/canvas_test.cpp
+  SOURCES renderer/canvas_test.cpp renderer/homography_fit_test.cpp
   LIBS modescope_renderer)
 
 modescope_add_test(test_viewer
   TAGS viewer
-  SOURCES viewer/scene_view_test.cpp viewer/scene_calibration_test.cpp viewer/figure_test.cpp
+  SOURCES viewer/scene_view_test.cpp viewer/scene_camera_test.cpp viewer/figure_test.cpp
   LIBS modescope_viewer)
 
 modescope_add_test(test_cli

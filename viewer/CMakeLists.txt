@@ -1,20 +1,23 @@
 # viewer: the `modescope` command; composes views from analysis, model and renderer.
 modescope_add_library(modescope_viewer
   commands.cpp
+  command_help.cpp
   command_audit.cpp
   command_train.cpp
   command_eval.cpp
-  command_calibrate.cpp
+  command_calibrate_sigma.cpp
   command_sample.cpp
   command_bench.cpp
   model_flags.cpp
   scene_flags.cpp
   scene_view.cpp
-  scene_backdrop.cpp
+  scene_camera.cpp
   command_render.cpp
   command_modes.cpp
+  command_neighborhoods.cpp
   stats_charts.cpp
   command_report.cpp
+  report.cpp
   command_agree.cpp
   command_rate_check.cpp
   command_order_modes.cpp
@@ -22,7 +25,7 @@ modescope_add_library(modescope_viewer
   gallery.cpp
   interrupt.cpp
   command_convert.cpp
-  command_calibrate_scene.cpp
+  command_calibrate_camera.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

@@ -2,8 +2,9 @@
 #include <iostream>
 
 #include "analysis/audit.h"
-#include "model/atomic_file.h"
-#include "model/user_error.h"
+#include "base/atomic_file.h"
+#include "base/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 #include "viewer/scene_flags.h"
 
@@ -30,10 +31,9 @@ int RunAudit(int argc, char** argv) {
   opts.parse_positional({"paths"});
   opts.positional_help("PATH...");
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope audit assets/data/eth_ucy --out audit.md\n";
+  if (HelpShown(opts, args, {
+                     "modescope audit assets/data/eth_ucy --out audit.md"}))
     return 0;
-  }
   CheckUser(args.count("paths") > 0, "audit: expected at least one PATH (see modescope audit --help)");
   CheckUser(format == "md" || format == "json", "--format: expected md or json, got \"" + format + "\"");
   o.keep_going = args.count("keep-going") > 0;

@@ -8,15 +8,16 @@
 #include <fstream>
 #include <iostream>
 
+#include "base/atomic_file.h"
+#include "base/user_error.h"
 #include "model/bench.h"
-#include "model/atomic_file.h"
 #include "model/distributed/launch.h"
 #include "model/predictor.h"
 #include "model/scene.h"
-#include "model/user_error.h"
-#include "viewer/commands.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
+#include "viewer/command_help.h"
+#include "viewer/commands.h"
 #include "viewer/model_flags.h"
 #include "viewer/scene_view.h"
 
@@ -95,110 +96,128 @@ int BenchRender(const std::string& model_path, const ModelOptions& options, int 
   return 0;
 }
 
+// What every bench reads: its options and the windows it times.
+struct BenchArgs {
+  std::string folder, model_path, trace, rates_out;
+  int repeats = 5, windows = 400, k = 20, nproc = 1, batch = 8;
+  RankOptions ranks;
+  ModelOptions model;
+  std::vector<Window> ws;
+  long agents = 0;
+};
+
+// One rank of `bench train --nproc N`: rank 0 writes its passes' windows/s for the launcher.
+int BenchTrainRank(BenchArgs& a) {
+  a.ranks.world_size = a.nproc;
+  const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", &a.ranks, /*warmup=*/1);
+  if (a.ranks.rank == 0) {
+    std::string text;
+    for (double r : rates) text += std::to_string(r) + "\n";
+    WriteFileAtomically(a.rates_out, text);
+  }
+  return 0;
+}
+
+// One process and N ranks on the same windows, each after a warm-up pass, one process
+// before and after the ranks so that a drifting machine shows in its spread.
+int BenchTrainRanks(BenchArgs& a, int argc, char** argv) {
+  const auto before = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", nullptr, /*warmup=*/1);
+  const std::string out = std::filesystem::temp_directory_path() / ("modescope-bench-rates-" + std::to_string(::getpid()));
+  std::vector<std::string> rank_args(argv, argv + argc);
+  rank_args.insert(rank_args.end(), {"--rates-out", out});
+  LaunchLocalRanks(rank_args, a.nproc);
+  std::vector<double> multi;
+  {
+    std::ifstream in(out);
+    for (double r; in >> r;) multi.push_back(r);
+  }
+  std::filesystem::remove(out);
+  CheckUser(!multi.empty(), "bench train --nproc: rank 0 reported no passes");
+  auto single = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", nullptr, /*warmup=*/1);
+  single.insert(single.end(), before.begin(), before.end());
+  std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes each after a warm-up\n",
+              a.ws.size(), a.agents, a.folder.c_str(), a.model.variant.c_str(), a.batch, a.repeats);
+  std::printf("  1 process: windows/s median %.1f (min %.1f, max %.1f; passes before and after the ranks)\n",
+              Median(single), *std::min_element(single.begin(), single.end()),
+              *std::max_element(single.begin(), single.end()));
+  std::printf("  %d ranks:   windows/s median %.1f (min %.1f, max %.1f)\n", a.nproc, Median(multi),
+              *std::min_element(multi.begin(), multi.end()), *std::max_element(multi.begin(), multi.end()));
+  std::printf("  speed-up %.2fx\n", Median(multi) / Median(single));
+  return 0;
+}
+
+int BenchTrain(BenchArgs& a) {
+  const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, a.trace);
+  std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes\n", a.ws.size(), a.agents,
+              a.folder.c_str(), a.model.variant.c_str(), a.batch, a.repeats);
+  std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
+              *std::min_element(rates.begin(), rates.end()), *std::max_element(rates.begin(), rates.end()),
+              2785.0 / Median(rates));
+  return 0;
+}
+
+int BenchSample(BenchArgs& a) {
+  const Predictor p = a.model_path.empty() ? Predictor(a.model, 1) : Predictor::Load(a.model_path);
+  std::vector<const Window*> ptrs;
+  for (const Window& w : a.ws) ptrs.push_back(&w);
+  std::vector<double> rates;
+  for (int r = 0; r < a.repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < ptrs.size(); i += 64) {
+      std::vector<const Window*> chunk(ptrs.begin() + i, ptrs.begin() + std::min(ptrs.size(), i + 64));
+      p.Sample(chunk, a.k, r);
+    }
+    rates.push_back(a.ws.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("bench sample: %zu windows (%ld agents) of %s, K = %d, batches of 64 windows, %d passes\n", a.ws.size(),
+              a.agents, a.folder.c_str(), a.k, a.repeats);
+  std::printf("  windows/s median %.1f (K = %d rollouts each: %.0f agent-rollouts/s)\n", Median(rates), a.k,
+              Median(rates) * a.k * a.agents / a.ws.size());
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
                                            "`bench sample` (K-sample rollouts of windows per second) or `bench render` (frames per second).");
-  std::string what, folder, model_path, trace, rates_out;
-  int repeats = 5, windows = 400, k = 20, nproc = 1, batch = 8;
-  RankOptions ranks;
-  ModelOptions model;
+  std::string what;
+  BenchArgs a;
   opts.add_options()
       ("what", "train or sample", cxxopts::value(what))
-      ("data", "split folder", cxxopts::value(folder))
-      ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(model_path))
-      ("windows", "windows per pass", cxxopts::value(windows)->default_value("400"))
-      ("repeats", "passes; the median is reported", cxxopts::value(repeats)->default_value("5"))
-      ("trace", "bench train: one more pass under the autograd profiler, as a Chrome trace JSON", cxxopts::value(trace))
-      ("k", "samples per window for bench sample", cxxopts::value(k)->default_value("20"))
-      ("batch", "bench train: windows per step", cxxopts::value(batch)->default_value("8"))
+      ("data", "split folder", cxxopts::value(a.folder))
+      ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(a.model_path))
+      ("windows", "windows per pass", cxxopts::value(a.windows)->default_value("400"))
+      ("repeats", "passes; the median is reported", cxxopts::value(a.repeats)->default_value("5"))
+      ("trace", "bench train: one more pass under the autograd profiler, as a Chrome trace JSON", cxxopts::value(a.trace))
+      ("k", "samples per window for bench sample", cxxopts::value(a.k)->default_value("20"))
+      ("batch", "bench train: windows per step", cxxopts::value(a.batch)->default_value("8"))
       ("nproc", "bench train: also with N local ranks (train --nproc), against one process in the same run",
-       cxxopts::value(nproc)->default_value("1"))
-      ("rank", "set by --nproc for its ranks", cxxopts::value(ranks.rank)->default_value("0"))
-      ("store-file", "set by --nproc for its ranks", cxxopts::value(ranks.store_file))
-      ("rates-out", "set by --nproc: where rank 0 writes its passes' windows/s", cxxopts::value(rates_out))
+       cxxopts::value(a.nproc)->default_value("1"))
+      ("rank", "set by --nproc for its ranks", cxxopts::value(a.ranks.rank)->default_value("0"))
+      ("store-file", "set by --nproc for its ranks", cxxopts::value(a.ranks.store_file))
+      ("rates-out", "set by --nproc: where rank 0 writes its passes' windows/s", cxxopts::value(a.rates_out))
       ("h,help", "show this help");
-  AddModelFlags(opts, model);
+  AddModelFlags(opts, a.model);
   opts.parse_positional({"what"});
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExamples: modescope bench train    modescope bench sample --k 20\n";
+  if (HelpShown(opts, args, {
+                     "modescope bench train",
+                     "modescope bench sample --k 20"}))
     return 0;
-  }
   CheckUser(what == "train" || what == "sample" || what == "render",
             "bench: expected `train`, `sample` or `render`, got \"" + what + "\"");
-  ApplyModelFlags(args, model);
+  ApplyModelFlags(args, a.model);
   SetComputeThreads(1);
-  if (what == "render") return BenchRender(model_path, model, repeats);
-  if (folder.empty()) folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
-  const auto ws = FolderWindows(folder, model.window, windows);
-  CheckUser(!ws.empty(), folder + ": no windows");
-  long agents = 0;
-  for (const Window& w : ws) agents += w.NumAgents();
-  if (what == "train" && !ranks.store_file.empty()) {  // one rank of `bench train --nproc N`
-    ranks.world_size = nproc;
-    const auto rates = TimeTrainingPasses(model, ws, batch, repeats, 1, "", &ranks, /*warmup=*/1);
-    if (ranks.rank == 0) {
-      std::string text;
-      for (double r : rates) text += std::to_string(r) + "\n";
-      WriteFileAtomically(rates_out, text);
-    }
-    return 0;
-  }
-  if (what == "train" && nproc > 1) {
-    // One process and N ranks on the same windows, each after a warm-up pass, one process
-    // before and after the ranks so that a drifting machine shows in its spread.
-    const auto before = TimeTrainingPasses(model, ws, batch, repeats, 1, "", nullptr, /*warmup=*/1);
-    const std::string out = std::filesystem::temp_directory_path() / ("modescope-bench-rates-" + std::to_string(::getpid()));
-    std::vector<std::string> rank_args(argv, argv + argc);
-    rank_args.insert(rank_args.end(), {"--rates-out", out});
-    LaunchLocalRanks(rank_args, nproc);
-    std::vector<double> multi;
-    {
-      std::ifstream in(out);
-      for (double r; in >> r;) multi.push_back(r);
-    }
-    std::filesystem::remove(out);
-    CheckUser(!multi.empty(), "bench train --nproc: rank 0 reported no passes");
-    auto single = TimeTrainingPasses(model, ws, batch, repeats, 1, "", nullptr, /*warmup=*/1);
-    single.insert(single.end(), before.begin(), before.end());
-    std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes each after a warm-up\n",
-                ws.size(), agents, folder.c_str(), model.variant.c_str(), batch, repeats);
-    std::printf("  1 process: windows/s median %.1f (min %.1f, max %.1f; passes before and after the ranks)\n",
-                Median(single), *std::min_element(single.begin(), single.end()),
-                *std::max_element(single.begin(), single.end()));
-    std::printf("  %d ranks:   windows/s median %.1f (min %.1f, max %.1f)\n", nproc, Median(multi),
-                *std::min_element(multi.begin(), multi.end()), *std::max_element(multi.begin(), multi.end()));
-    std::printf("  speed-up %.2fx\n", Median(multi) / Median(single));
-    return 0;
-  }
-  if (what == "train") {
-    const auto rates = TimeTrainingPasses(model, ws, batch, repeats, 1, trace);
-    std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes\n", ws.size(), agents,
-                folder.c_str(), model.variant.c_str(), batch, repeats);
-    std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
-                *std::min_element(rates.begin(), rates.end()), *std::max_element(rates.begin(), rates.end()),
-                2785.0 / Median(rates));
-    return 0;
-  }
-  const Predictor p = model_path.empty() ? Predictor(model, 1) : Predictor::Load(model_path);
-  std::vector<const Window*> ptrs;
-  for (const Window& w : ws) ptrs.push_back(&w);
-  std::vector<double> rates;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (size_t i = 0; i < ptrs.size(); i += 64) {
-      std::vector<const Window*> chunk(ptrs.begin() + i, ptrs.begin() + std::min(ptrs.size(), i + 64));
-      p.Sample(chunk, k, r);
-    }
-    rates.push_back(ws.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::printf("bench sample: %zu windows (%ld agents) of %s, K = %d, batches of 64 windows, %d passes\n", ws.size(),
-              agents, folder.c_str(), k, repeats);
-  std::printf("  windows/s median %.1f (K = %d rollouts each: %.0f agent-rollouts/s)\n", Median(rates), k,
-              Median(rates) * k * agents / ws.size());
-  return 0;
+  if (what == "render") return BenchRender(a.model_path, a.model, a.repeats);
+  if (a.folder.empty()) a.folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
+  a.ws = FolderWindows(a.folder, a.model.window, a.windows);
+  CheckUser(!a.ws.empty(), a.folder + ": no windows");
+  for (const Window& w : a.ws) a.agents += w.NumAgents();
+  if (what == "train" && !a.ranks.store_file.empty()) return BenchTrainRank(a);
+  if (what == "train" && a.nproc > 1) return BenchTrainRanks(a, argc, argv);
+  if (what == "train") return BenchTrain(a);
+  return BenchSample(a);
 }
 
 }  // namespace modescope

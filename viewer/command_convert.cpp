@@ -4,9 +4,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "model/atomic_file.h"
+#include "base/atomic_file.h"
+#include "base/read_file.h"
+#include "base/user_error.h"
 #include "model/formats/trajectory_file.h"
-#include "model/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 
 namespace modescope {
@@ -25,20 +27,15 @@ int RunConvert(int argc, char** argv) {
   opts.parse_positional({"files"});
   opts.positional_help("IN OUT");
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope convert crowds_zara01.txt crowds_zara01.ndjson\n";
+  if (HelpShown(opts, args, {
+                     "modescope convert crowds_zara01.txt crowds_zara01.ndjson"}))
     return 0;
-  }
   CheckUser(args.count("files") && args["files"].as<std::vector<std::string>>().size() == 2,
             "convert: expected IN and OUT (modescope convert --help)");
   const auto files = args["files"].as<std::vector<std::string>>();
   const std::string& in_path = files[0];
   const std::string& out_path = files[1];
-  std::ifstream in(in_path, std::ios::binary);
-  CheckUser(static_cast<bool>(in), in_path + ": cannot open for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  const TrajectoryFile file = ReadTrajectory(text.str(), in_path, FormatOf(in_path, from, "--from"));
+  const TrajectoryFile file = ReadTrajectory(ReadWholeFile(in_path, "the trajectory file"), in_path, FormatOf(in_path, from, "--from"));
   const TrajectoryFormat out_format = FormatOf(out_path, to, "--to");
   WriteFileAtomically(out_path, WriteTrajectory(file, out_format));
   long unknown = 0;

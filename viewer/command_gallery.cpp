@@ -2,7 +2,9 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
-#include "model/user_error.h"
+#include "base/output_folder.h"
+#include "base/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 #include "viewer/gallery.h"
 #include "viewer/scene_view.h"
@@ -33,11 +35,9 @@ int RunGallery(int argc, char** argv) {
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(so.dim)->default_value("0.3"))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope gallery --model assets/models/zara1-v1.pt --data "
-                 "assets/data/eth_ucy/zara1/test --out gallery/\n";
+  if (HelpShown(opts, args, {
+                     "modescope gallery --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --out gallery/"}))
     return 0;
-  }
   CheckUser(!model_path.empty() && !data.empty() && !out.empty(), "gallery: --model, --data and --out are required");
   ViewOptions sized;
   sized.ParseSize(size);
@@ -53,7 +53,9 @@ int RunGallery(int argc, char** argv) {
   SetComputeThreads(1);
   const Predictor model = Predictor::Load(model_path);
   const std::vector<Scene> scenes = LoadScenes(data);
-  WriteGallery(model, scenes, out, go, so);
+  OutputFolder folder(out);  // the sheets and their index land together or not at all
+  WriteGallery(model, scenes, folder.path(), go, so);
+  folder.Commit();
   return 0;
 }
 

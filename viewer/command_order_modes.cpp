@@ -8,7 +8,8 @@
 #include "analysis/frame_modes.h"
 #include "analysis/mode_order.h"
 #include "analysis/relation.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 
 namespace modescope {
@@ -31,10 +32,9 @@ int RunOrderModes(int argc, char** argv) {
       ("json", "print JSON")
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope order-modes --model runs/zara1/best.pt --out zara1-v1.pt\n";
+  if (HelpShown(opts, args, {
+                     "modescope order-modes --model runs/zara1/best.pt --out zara1-v1.pt"}))
     return 0;
-  }
   CheckUser(!model_path.empty(), "order-modes: --model FILE is required");
   CheckUser(!out.empty(), "order-modes: --out FILE is required");
   CheckUser(stride >= 1, "--stride: expected at least 1");

@@ -5,8 +5,9 @@
 #include <memory>
 
 #include "analysis/rate_reduction_check.h"
-#include "model/atomic_file.h"
-#include "model/user_error.h"
+#include "base/atomic_file.h"
+#include "base/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 
 namespace modescope {
@@ -32,11 +33,9 @@ int RunRateCheck(int argc, char** argv) {
       ("out", "also write the output to FILE", cxxopts::value(out))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help()
-              << "\nExample: modescope rate-check --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test\n";
+  if (HelpShown(opts, args, {
+                     "modescope rate-check --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test"}))
     return 0;
-  }
   CheckUser(!model_path.empty(), "rate-check: --model FILE is required");
   CheckUser(!data.empty(), "rate-check: --data FILE|FOLDER is required");
   SetComputeThreads(1);

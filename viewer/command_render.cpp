@@ -8,13 +8,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 #include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
-#include "viewer/model_flags.h"
 #include "viewer/interrupt.h"
+#include "viewer/model_flags.h"
 #include "viewer/scene_flags.h"
 #include "viewer/scene_view.h"
 
@@ -104,12 +105,10 @@ int RunRender(int argc, char** argv) {
   AddViewFlags(opts, a, "modes");
   opts.add_options()("frame", "frame id (for fans: the last observed step)", cxxopts::value(frame));
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope render --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
-                 "--model assets/models/zara1-v1.pt --frame 800 --agent 17 --view both --out fig.png\n"
-                 "         modescope render ... --background scene --out fig.pdf   (on the camera image, vector)\n";
+  if (HelpShown(opts, args, {
+                     "modescope render --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --model assets/models/zara1-v1.pt --frame 800 --agent 17 --view both --out fig.png",
+                     "modescope render ... --background scene --out fig.pdf   (on the camera image, vector)"}))
     return 0;
-  }
   CheckUser(args.count("frame") > 0, "--frame F is required");
   auto [scene, model] = Prepare(a, args);
   SceneViewer viewer(scene, model, a.view);
@@ -129,11 +128,9 @@ int RunVideo(int argc, char** argv) {
       ("to", "last frame id (default: the scene's last)", cxxopts::value(to))
       ("fps", "frames per second of the video", cxxopts::value(fps)->default_value("10"));
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope video --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
-                 "--model assets/models/zara1-v1.pt --from 0 --to 2000 --out zara1.mp4\n";
+  if (HelpShown(opts, args, {
+                     "modescope video --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --model assets/models/zara1-v1.pt --from 0 --to 2000 --out zara1.mp4"}))
     return 0;
-  }
   CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster, "--out: a video is .mp4 or .avi, got " + a.out);
   // From the start: a Ctrl-C while loading must not kill the process once the sink has a temporary file.
   CatchInterrupts();
@@ -146,13 +143,7 @@ int RunVideo(int argc, char** argv) {
     if ((from < 0 || f >= from) && (to < 0 || f <= to)) frames.push_back(f);
   }
   CheckUser(!frames.empty(), "--from/--to: no frame with pedestrians in that range of " + scene.name);
-  VideoSink sink = [&]() {
-    try {
-      return VideoSink(a.out, fps, width, height);
-    } catch (const std::runtime_error& e) {
-      throw UserError(e.what());
-    }
-  }();
+  VideoSink sink(a.out, fps, width, height);
   for (size_t i = 0; i < frames.size(); ++i) {
     // The sink's destructor removes the unfinished file.
     CheckUser(!Interrupted(), "video: interrupted at frame " + std::to_string(i + 1) + " of " +
@@ -176,11 +167,9 @@ int RunSheet(int argc, char** argv) {
       ("count", "number of frames when --frames is not given", cxxopts::value(count)->default_value("6"))
       ("cols", "tiles per row", cxxopts::value(cols)->default_value("3"));
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope sheet --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
-                 "--model assets/models/zara1-v1.pt --view edges --count 6 --size 640x360 --out sheet.png\n";
+  if (HelpShown(opts, args, {
+                     "modescope sheet --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --model assets/models/zara1-v1.pt --view edges --count 6 --size 640x360 --out sheet.png"}))
     return 0;
-  }
   CheckUser(cols >= 1 && count >= 1, "--cols/--count: expected positive numbers");
   CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster,
             "--out: a contact sheet is an image (.png); for SVG or PDF write single views with `modescope render`");

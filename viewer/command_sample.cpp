@@ -2,10 +2,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "model/atomic_file.h"
+#include "base/atomic_file.h"
+#include "base/user_error.h"
 #include "model/predictor.h"
 #include "model/scene.h"
-#include "model/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 #include "viewer/model_flags.h"
 
@@ -28,11 +29,9 @@ int RunSample(int argc, char** argv) {
   AddSampleSpreadFlag(opts);
   AddSingleForecastFlag(opts);
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExample: modescope sample --model assets/models/zara1-v1.pt "
-                 "--data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --frame 800 --k 20\n";
+  if (HelpShown(opts, args, {
+                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --frame 800 --k 20"}))
     return 0;
-  }
   CheckUser(!model_path.empty(), "sample: --model FILE is required");
   CheckUser(!data.empty(), "sample: --data FILE is required");
   CheckUser(args.count("frame") > 0, "sample: --frame F is required");

@@ -3,21 +3,20 @@
 #include <iostream>
 
 #include "analysis/reference_partition.h"
+#include "base/user_error.h"
 #include "model/distributed/launch.h"
 #include "model/predictor.h"
 #include "model/trainer.h"
-#include "model/user_error.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 #include "viewer/interrupt.h"
 #include "viewer/model_flags.h"
 
 namespace modescope {
 
-int RunTrain(int argc, char** argv) {
-  cxxopts::Options opts("modescope train", "Train the interaction-mode model on a leave-one-out ETH/UCY set.");
-  TrainOptions o;
-  o.data_root = AssetsDir() + "/data/eth_ucy";
-  std::string seed_text;
+namespace {
+
+void AddTrainFlags(cxxopts::Options& opts, TrainOptions& o, int& nproc) {
   opts.add_options()
       ("set", "eth, hotel, univ, zara1 or zara2 (trains on SET/train, selects on SET/val)", cxxopts::value(o.set)->default_value("zara1"))
       ("data-root", "folder holding the sets", cxxopts::value(o.data_root))
@@ -48,7 +47,6 @@ int RunTrain(int argc, char** argv) {
       ("reference-seed", "the k-means seed of the reference partition (default: --seed)", cxxopts::value<uint64_t>())
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
-  int nproc = 1;
   opts.add_options("Data-parallel training (docs/DISTRIBUTED.md; Gloo has no authentication: trusted networks only)")
       ("nproc", "train with N local processes (ranks), each taking its share of every batch",
        cxxopts::value(nproc)->default_value("1"))
@@ -61,15 +59,10 @@ int RunTrain(int argc, char** argv) {
        cxxopts::value(o.ranks.bind))
       ("store-file", "set by --nproc for its ranks", cxxopts::value(o.ranks.store_file));
   AddModelFlags(opts, o.model);
-  auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help() << "\nExamples:\n  modescope train --set zara1 --epochs 40 --out runs/zara1-v1\n"
-                 "  modescope train --train my-data/train --val my-data/val --epochs 40 --out runs/mine\n"
-                 "  modescope train --set zara1 --epochs 40 --nproc 2 --out runs/zara1-2p\n"
-                 "  modescope train ... --world-size 2 --rank 0 --master 10.0.0.1:29500   (on 10.0.0.1)\n"
-                 "  modescope train ... --world-size 2 --rank 1 --master 10.0.0.1:29500   (on the other machine)\n";
-    return 0;
-  }
+}
+
+// The flags cxxopts cannot bind directly, checked; the reference partition fitted when anchoring.
+void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
   CheckUser(o.train_dir.empty() || args.count("set") == 0, "--set and --train: give one (a shipped set or your own split)");
   ApplyModelFlags(args, o.model);
   o.model.anchor = args["anchor"].as<double>();
@@ -78,9 +71,7 @@ int RunTrain(int argc, char** argv) {
   if (o.model.anchor > 0) {
     // Fitted on the training split with the model's own neighbourhood, the same on every rank and on resume.
     const std::string train = o.train_dir.empty() ? o.data_root + "/" + o.set + "/train" : o.train_dir;
-    Neighborhood rule;
-    rule.kind = o.model.neighborhood.kind;
-    rule.radius_m = o.model.neighborhood.radius_m;
+    const Neighborhood& rule = o.model.neighborhood;
     const uint64_t seed = args.count("reference-seed") ? args["reference-seed"].as<uint64_t>() : o.seed;
     o.model.reference = FitReferencePartition(EdgeDescriptors(LoadScenes(train), rule), o.model.modes, seed);
   }
@@ -90,6 +81,31 @@ int RunTrain(int argc, char** argv) {
             "--lr-schedule: expected constant or cosine, got '" + schedule + "'");
   o.lr_schedule = schedule == "cosine" ? TrainOptions::LrSchedule::kCosine : TrainOptions::LrSchedule::kConstant;
   o.resume = args.count("resume") > 0;
+}
+
+void PrintEpoch(const EpochReport& r) {  // rank 0's epochs only
+  std::fprintf(stderr, "epoch %4d  mdn %8.4f  social %8.4f  |grad| %7.2f  val ADE %.3f FDE %.3f  %5.1fs  ETA %s%s\n",
+               r.epoch, r.mdn, r.social, r.grad_norm, r.val_ade, r.val_fde, r.seconds, FormatDuration(r.eta_s).c_str(),
+               r.best ? "  *best" : "");
+}
+
+}  // namespace
+
+int RunTrain(int argc, char** argv) {
+  cxxopts::Options opts("modescope train", "Train the interaction-mode model on a leave-one-out ETH/UCY set.");
+  TrainOptions o;
+  o.data_root = AssetsDir() + "/data/eth_ucy";
+  int nproc = 1;
+  AddTrainFlags(opts, o, nproc);
+  auto args = opts.parse(argc, argv);
+  if (HelpShown(opts, args, {
+                     "modescope train --set zara1 --epochs 40 --out runs/zara1-v1",
+                     "modescope train --train my-data/train --val my-data/val --epochs 40 --out runs/mine",
+                     "modescope train --set zara1 --epochs 40 --nproc 2 --out runs/zara1-2p",
+                     "modescope train ... --world-size 2 --rank 0 --master 10.0.0.1:29500   (on 10.0.0.1)",
+                     "modescope train ... --world-size 2 --rank 1 --master 10.0.0.1:29500   (on the other machine)"}))
+    return 0;
+  ApplyTrainFlags(args, o);
   const bool launched_rank = !o.ranks.store_file.empty();
   CheckUser(nproc >= 1, "--nproc: expected at least 1, got " + std::to_string(nproc));
   CheckUser(nproc == 1 || args.count("world-size") == 0, "--nproc and --world-size: give one (local ranks, or a run across machines)");
@@ -105,11 +121,7 @@ int RunTrain(int argc, char** argv) {
   SetComputeThreads(1);
   CatchInterrupts();
   o.stop_requested = Interrupted;
-  Train(o, [](const EpochReport& r) {  // rank 0's epochs only
-    std::fprintf(stderr, "epoch %4d  mdn %8.4f  social %8.4f  |grad| %7.2f  val ADE %.3f FDE %.3f  %5.1fs  ETA %s%s\n",
-                 r.epoch, r.mdn, r.social, r.grad_norm, r.val_ade, r.val_fde, r.seconds,
-                 FormatDuration(r.eta_s).c_str(), r.best ? "  *best" : "");
-  });
+  Train(o, PrintEpoch);
   return 0;
 }
 

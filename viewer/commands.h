@@ -20,7 +20,7 @@ const std::vector<Command>& Commands();
 int RunAudit(int argc, char** argv);
 int RunTrain(int argc, char** argv);
 int RunEval(int argc, char** argv);
-int RunCalibrate(int argc, char** argv);
+int RunCalibrateSigma(int argc, char** argv);
 int RunSample(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunRender(int argc, char** argv);
@@ -35,7 +35,7 @@ int RunRateCheck(int argc, char** argv);
 int RunOrderModes(int argc, char** argv);
 int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);
-int RunCalibrateScene(int argc, char** argv);
+int RunCalibrateCamera(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

@@ -8,8 +8,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "model/atomic_file.h"
-#include "model/user_error.h"
+#include "base/atomic_file.h"
+#include "base/user_error.h"
 #include "renderer/image_sink.h"
 #include "viewer/scene_view.h"
 
@@ -42,11 +42,7 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
 
   const int tw = so.tile_width, th = so.tile_height, caption_h = std::max(24, th / 9);
   std::unique_ptr<RasterCanvas> caption;
-  try {
-    caption = std::make_unique<RasterCanvas>(tw, caption_h);
-  } catch (const std::runtime_error& e) {
-    throw UserError(e.what());
-  }
+  caption = std::make_unique<RasterCanvas>(tw, caption_h);
   std::vector<std::string> written;
   nlohmann::json index = nlohmann::json::array();
   for (int m = 0; m < g; ++m) {

@@ -8,7 +8,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 #include "viewer/commands.h"
 
 namespace {

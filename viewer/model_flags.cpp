@@ -48,7 +48,7 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.social_membership = a["social-membership"].as<std::string>();
   o.social_detach = a.count("social-detach") > 0;
   o.balance = a["balance"].as<double>();
-  o.neighborhood = NeighborhoodRule::Parse(a["neighborhood"].as<std::string>());
+  o.neighborhood = Neighborhood::ParseModelRule(a["neighborhood"].as<std::string>());
   if (o.variant == "v3" || o.variant == "v5") o.beta = 0;  // ablations without the social loss
   o.Check();
 }

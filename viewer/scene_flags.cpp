@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/frame_content.h"
 #include "analysis/frame_modes.h"
 #include "analysis/voronoi/voronoi.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
 #include "renderer/figure_file.h"
 #include "viewer/commands.h"
 
@@ -80,11 +81,7 @@ SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewO
     base_camera_ = Camera::Fit(lo_m_, hi_m_, o_.width, o_.height, /*margin_px=*/std::min(o_.width, o_.height) * 0.08f);
   }
   camera_ = base_camera_;
-  try {
-    canvas_ = std::make_unique<RasterCanvas>(o_.width, o_.height, o_.scale);
-  } catch (const std::runtime_error& e) {
-    throw UserError(e.what());
-  }
+  canvas_ = std::make_unique<RasterCanvas>(o_.width, o_.height, o_.scale);
 }
 
 SceneViewer::~SceneViewer() = default;
@@ -262,39 +259,41 @@ void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
   }
 }
 
-Image SceneViewer::Render(int frame, bool strict) {
-  Draw(frame, *canvas_, strict);
+FrameContent SceneViewer::Compute(int frame, bool strict) const {
+  FrameRequest r;
+  r.agent = o_.agent;
+  r.trail_steps = o_.trail_steps;
+  r.edges = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
+  r.fan = o_.view == "fan" || o_.view == "both";
+  r.k = o_.k;
+  r.seed = o_.seed;
+  r.single = o_.single;
+  r.rule = rule_.get();
+  r.strict = strict;
+  return ComputeFrame(scene_, model_, frame, r);
+}
+
+Image SceneViewer::Render(int frame, bool strict) { return Render(Compute(frame, strict)); }
+
+Image SceneViewer::Render(const FrameContent& content) {
+  Draw(content, *canvas_);
   return canvas_->Finish();
 }
 
 void SceneViewer::Write(int frame, const std::string& path) {
-  try {
-    WriteFigure(path, o_.width, o_.height, o_.scale, [&](Canvas& c) { Draw(frame, c, /*strict=*/true); });
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const UserError*>(&e)) throw;
-    throw UserError(e.what());
-  }
+  const FrameContent content = Compute(frame, /*strict=*/true);
+  WriteFigure(path, o_.width, o_.height, o_.scale, [&](Canvas& c) { Draw(content, c); });
 }
 
-void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
-  CheckUser((frame - scene_.first_frame) % scene_.options.frame_step == 0 && frame >= scene_.first_frame,
-            "--frame: " + std::to_string(frame) + " is not on the frame grid of " + scene_.name);
-  const int step = (frame - scene_.first_frame) / scene_.options.frame_step;
-  CheckUser(!strict || (step < scene_.num_steps && !scene_.present[step].empty()),
-            "--frame: nobody is present in " + scene_.name + " at frame " + std::to_string(frame));
-  const FrameModes fm = ModesAtStep(model_, scene_, step, rule_.get());
-  const int agent = o_.agent >= 0 ? fm.IndexOf(o_.agent) : -1;
-  CheckUser(!strict || o_.agent < 0 || agent >= 0,
-            "--agent: pedestrian " + std::to_string(o_.agent) + " is not present in " + scene_.name + " at frame " +
-                std::to_string(frame));
+void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
+  const FrameModes& fm = content.modes;
+  const int agent = content.agent;
   // Following: centred on the agent where present, else where it was last seen.
-  if (o_.follow_m > 0 && agent >= 0) {
-    camera_ = base_camera_.ZoomedOn(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m));
-  }
+  if (o_.follow_m > 0 && agent >= 0) camera_ = base_camera_.ZoomedOn(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m));
   const bool modes = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
   const bool fan = o_.view == "fan" || o_.view == "both";
   const float unit = o_.height / 40.0f, dot = std::max(3.0f, unit * 0.35f);
-  DrawBackground(c, frame);
+  DrawBackground(c, content.frame);
   if (o_.cells) {
     c.BeginLayer("cells");
     DrawCells(c, fm.pos_m);
@@ -302,13 +301,9 @@ void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
 
   // Past tracks of everyone present.
   c.BeginLayer("trails");
-  for (size_t i = 0; i < fm.ped_ids.size(); ++i) {
-    const Track& t = scene_.tracks[scene_.present[step][i].track];
-    const int k = scene_.present[step][i].index;
-    std::vector<Eigen::Vector2f> trail;
-    for (int j = std::max(0, k - o_.trail_steps); j <= k; ++j) trail.push_back(V(t.pos_m[j]));
+  for (size_t i = 0; i < content.trails.size(); ++i) {
     const bool is_agent = static_cast<int>(i) == agent;
-    c.DrawPolyline(Path(trail), is_agent ? unit * 0.2f : unit * 0.1f, is_agent ? kAgent : kOther.WithAlpha(0.7f));
+    c.DrawPolyline(Path(content.trails[i]), is_agent ? unit * 0.2f : unit * 0.1f, is_agent ? kAgent : kOther.WithAlpha(0.7f));
   }
 
   std::vector<int> neighbour_mode(fm.ped_ids.size(), -1);
@@ -328,38 +323,26 @@ void SceneViewer::Draw(int frame, Canvas& c, bool strict) {
     }
   }
 
-  if (fan) {
-    WindowOptions w = model_.Options().window;
-    w.min_agents = 1;
-    bool have_window = true;
-    Window win;
-    try {
-      win = WindowEndingObservationAt(scene_, frame, w);
-    } catch (const UserError&) {
-      if (strict) throw;
-      have_window = false;
-    }
-    if (have_window) {
-      c.BeginLayer("fan");
-      const Futures f = model_.Sample({&win}, o_.k, o_.seed, {}, o_.single)[0];
-      for (int a = 0; a < f.agents; ++a) {
-        if (o_.agent >= 0 && win.ped_ids[a] != o_.agent) continue;
-        const Eigen::Vector2f start(win.Pos(a, w.obs_steps - 1, 0), win.Pos(a, w.obs_steps - 1, 1));
-        for (int s = 0; s < f.k; ++s) {
-          std::vector<Eigen::Vector2f> path = {start};
-          for (int t = 0; t < f.pred_steps; ++t) path.push_back({f.At(s, a, t, 0), f.At(s, a, t, 1)});
-          c.DrawPolyline(Path(path), unit * 0.07f, kFan.WithAlpha(0.25f));
-        }
-        std::vector<Eigen::Vector2f> ml = {start}, truth = {start};
-        for (int t = 0; t < f.pred_steps; ++t) {
-          ml.push_back({f.MostLikely(a, t, 0), f.MostLikely(a, t, 1)});
-          truth.push_back({win.Pos(a, w.obs_steps + t, 0), win.Pos(a, w.obs_steps + t, 1)});
-        }
-        c.DrawPolyline(Path(ml), unit * 0.22f, kFan);
-        c.DrawDashedPolyline(Path(truth), unit * 0.14f, unit * 0.5f, unit * 0.35f, kText);
+  if (content.fan) {
+    c.BeginLayer("fan");
+    const Window& win = content.fan->window;
+    const Futures& f = content.fan->futures;
+    const int obs = model_.Options().window.obs_steps;
+    for (int a = 0; a < f.agents; ++a) {
+      if (o_.agent >= 0 && win.ped_ids[a] != o_.agent) continue;
+      const Eigen::Vector2f start(win.Pos(a, obs - 1, 0), win.Pos(a, obs - 1, 1));
+      for (int s = 0; s < f.k; ++s) {
+        std::vector<Eigen::Vector2f> path = {start};
+        for (int t = 0; t < f.pred_steps; ++t) path.push_back({f.At(s, a, t, 0), f.At(s, a, t, 1)});
+        c.DrawPolyline(Path(path), unit * 0.07f, kFan.WithAlpha(0.25f));
       }
-    } else if (strict) {
-      throw UserError("--frame: no window ends its observation at frame " + std::to_string(frame));
+      std::vector<Eigen::Vector2f> ml = {start}, truth = {start};
+      for (int t = 0; t < f.pred_steps; ++t) {
+        ml.push_back({f.MostLikely(a, t, 0), f.MostLikely(a, t, 1)});
+        truth.push_back({win.Pos(a, obs + t, 0), win.Pos(a, obs + t, 1)});
+      }
+      c.DrawPolyline(Path(ml), unit * 0.22f, kFan);
+      c.DrawDashedPolyline(Path(truth), unit * 0.14f, unit * 0.5f, unit * 0.35f, kText);
     }
   }
 

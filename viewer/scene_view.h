@@ -5,13 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "analysis/frame_content.h"
 #include "analysis/neighborhood.h"
 #include "model/predictor.h"
 #include "model/scene.h"
-#include "renderer/camera.h"
+#include "renderer/camera/camera.h"
 #include "renderer/canvas.h"
 #include "renderer/raster_canvas.h"
-#include "viewer/scene_backdrop.h"
+#include "viewer/scene_camera.h"
 
 namespace modescope {
 
@@ -47,12 +48,15 @@ class SceneViewer {
   SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options);
   ~SceneViewer();
 
-  // Draws the view at `frame` onto any canvas of the view's size. strict: a frame
-  // with no window for the fan, or an agent absent at the frame, is an error
-  // (UserError); otherwise those layers are left out (videos run through such frames).
-  void Draw(int frame, Canvas& canvas, bool strict = true);
+  // What the view at `frame` shows (analysis/frame_content.h), computed once: strict, a
+  // frame with no window for the fan or an agent absent at the frame is an error
+  // (UserError); otherwise those parts are left out (videos run through such frames).
+  FrameContent Compute(int frame, bool strict = true) const;
+  // Draws computed content onto any canvas of the view's size; computes nothing.
+  void Draw(const FrameContent& content, Canvas& canvas);
   // The view as pixels (width*scale x height*scale).
   Image Render(int frame, bool strict = true);
+  Image Render(const FrameContent& content);
   // The view written to `path`: .svg or .pdf as vector graphics, else an image.
   void Write(int frame, const std::string& path);
 

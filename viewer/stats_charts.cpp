@@ -1,8 +1,8 @@
 #include "viewer/stats_charts.h"
 
 #include "analysis/interaction_types.h"
+#include "base/user_error.h"
 #include "renderer/chart.h"
-#include "model/user_error.h"
 #include "renderer/figure_file.h"
 #include "viewer/scene_view.h"
 
@@ -55,14 +55,10 @@ void CheckChartFormat(const std::string& format) {
 void WriteStatsCharts(const ModeStats& s, const std::string& dir, const std::string& format) {
   CheckChartFormat(format);
   auto write = [&](const std::string& name, const BarChart& chart) {
-    try {
-      WriteFigure(dir + "/" + name + "." + format, 1280, 720, 1.0f, [&](Canvas& canvas) {
-        canvas.Clear({1, 1, 1, 1});
-        DrawBarChart(canvas, chart);
-      });
-    } catch (const std::runtime_error& e) {
-      throw UserError(e.what());
-    }
+    WriteFigure(dir + "/" + name + "." + format, 1280, 720, 1.0f, [&](Canvas& canvas) {
+      canvas.Clear({1, 1, 1, 1});
+      DrawBarChart(canvas, chart);
+    });
   };
   const char* scen[] = {"A", "B", "C", "D", "none"};
   std::vector<std::vector<long>> scenario(s.modes);

@@ -10,7 +10,7 @@
 #include <chrono>
 #include <thread>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 extern char** environ;
 

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

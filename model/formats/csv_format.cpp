@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "base/user_error.h"
 #include "model/formats/fields.h"
-#include "model/user_error.h"
 
 namespace modescope::formats {
 namespace {

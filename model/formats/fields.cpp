@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope::formats {
 

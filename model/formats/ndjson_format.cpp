@@ -3,8 +3,8 @@
 // Scene records are kept verbatim for round trips; a null position is unknown.
 #include <nlohmann/json.hpp>
 
+#include "base/user_error.h"
 #include "model/formats/fields.h"
-#include "model/user_error.h"
 
 namespace modescope::formats {
 

@@ -1,7 +1,7 @@
 // ETH's obsmat.txt (BIWI): 8 columns per row, `frame ped pos_x pos_z pos_y v_x v_z v_y`,
 // metres and metres per second in the ground plane x-y (z is height, unused).
+#include "base/user_error.h"
 #include "model/formats/fields.h"
-#include "model/user_error.h"
 
 namespace modescope::formats {
 

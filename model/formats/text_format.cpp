@@ -2,8 +2,8 @@
 // spaces, `#` comments; `?` for a position to be predicted (TrajNet's test files).
 #include <cmath>
 
+#include "base/user_error.h"
 #include "model/formats/fields.h"
-#include "model/user_error.h"
 
 namespace modescope::formats {
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
+#include "base/user_error.h"
 #include "model/formats/fields.h"
-#include "model/user_error.h"
 
 namespace modescope {
 

@@ -3,8 +3,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/read_file.h"
+#include "base/user_error.h"
 #include "model/formats/fields.h"
-#include "model/user_error.h"
 
 namespace modescope {
 namespace {
@@ -62,11 +63,7 @@ std::vector<VspSpline> ParseVsp(const std::string& text, const std::string& path
 }
 
 std::vector<VspSpline> ReadVspFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  CheckUser(static_cast<bool>(in), path + ": cannot open the annotation file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ParseVsp(ss.str(), path);
+  return ParseVsp(ReadWholeFile(path, "the annotation file"), path);
 }
 
 }  // namespace modescope

@@ -39,7 +39,7 @@ torch::Tensor RateReduction(const torch::Tensor& z, const torch::Tensor& pi, dou
 torch::Tensor RateReductionOverSteps(const torch::Tensor& z, const torch::Tensor& pi,
                                      const std::vector<int64_t>& rows_per_step, double eps2);
 
-// The same of the L2-normalised rows z_i = s_i / |s_i| of slices (SPEC.md step 5),
+// The same of the L2-normalised rows z_i = s_i / |s_i| of slices (docs/MODEL.md step 5),
 // the normalisation inside the one autograd node.
 torch::Tensor RateReductionOfSlices(const torch::Tensor& slices, const torch::Tensor& pi,
                                     const std::vector<int64_t>& rows_per_step, double eps2);

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to model/: the edge head of the social layer (SPEC.md steps 2-3 and
+// Internal to model/: the edge head of the social layer (docs/MODEL.md steps 2-3 and
 // step 6's chosen slice and eta) as two fused autograd functions.
 //
 // E_hat_ij = ReLU(FC(4 -> G*R)(E_ij)) is never stored: each function recomputes

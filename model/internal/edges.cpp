@@ -33,7 +33,7 @@ void CollectEdges(const torch::Tensor& p, const torch::Tensor& present, const in
 }  // namespace
 
 Edges EdgesOverSteps(const torch::Tensor& pos, const torch::Tensor& pair_i, const torch::Tensor& pair_j,
-                     const torch::Tensor& present, const NeighborhoodRule& rule) {
+                     const torch::Tensor& present, const Neighborhood& rule) {
   torch::NoGradGuard no_grad;
   const auto p = pos.dim() == 2 ? pos.unsqueeze(1) : pos;  // [N, T, 2]
   TORCH_CHECK(p.dim() == 3 && p.size(2) == 2, "positions must be [N, T, 2] or [N, 2]");
@@ -43,7 +43,7 @@ Edges EdgesOverSteps(const torch::Tensor& pos, const torch::Tensor& pair_i, cons
   std::vector<int64_t> step, pair;
   AT_DISPATCH_FLOATING_TYPES(p.scalar_type(), "EdgesOverSteps", [&] {
     CollectEdges<scalar_t>(p, pr, pi.data_ptr<int64_t>(), pj.data_ptr<int64_t>(), pi.size(0),
-                           rule.radius_m * rule.radius_m, rule.kind == "radius", step, pair);
+                           rule.radius_m * rule.radius_m, rule.kind == NeighborhoodKind::kRadius, step, pair);
   });
   auto pair_t = torch::tensor(pair, torch::TensorOptions().dtype(torch::kLong));
   return Edges{pi.index_select(0, pair_t), pj.index_select(0, pair_t),

@@ -17,7 +17,7 @@ struct Edges {
 // or [N, 2]; present [N, T] (or [N]) bool, or undefined when all are present.
 // Edges come sorted by step, then by position in the pair list.
 Edges EdgesOverSteps(const torch::Tensor& pos, const torch::Tensor& pair_i, const torch::Tensor& pair_j,
-                     const torch::Tensor& present, const NeighborhoodRule& rule);
+                     const torch::Tensor& present, const Neighborhood& rule);
 
 // E_ij = [p_i - p_j, v_i - v_j] for each edge: [E, 4]; pos and offset [N, T, 2] (or [N, 2] with step ignored).
 torch::Tensor EdgeFeatures(const Edges& e, const torch::Tensor& pos, const torch::Tensor& offset);

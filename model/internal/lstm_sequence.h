@@ -1,5 +1,5 @@
 #pragma once
-// Internal to model/: the LSTM of SPEC.md step 7 over a whole teacher-forced
+// Internal to model/: the LSTM of docs/MODEL.md step 7 over a whole teacher-forced
 // sequence as one autograd function. Under teacher forcing every input step is
 // known before the recurrence starts, so the input projection of all steps is one
 // product, the backward one pass back through time, and the weight gradients

@@ -57,7 +57,7 @@ class ModeNetworkImpl : public torch::nn::Module {
 
   // Training pass over whole windows with the losses. Teacher-forced, or with
   // free_run the prediction steps feed back the model's own most likely offsets
-  // (scheduled sampling against the K = 1 drift; SPEC.md pitfalls).
+  // (scheduled sampling against the K = 1 drift; docs/MODEL.md, "Scheduled sampling").
   // Step 4's noise comes from b.window_noise_seed's streams when b has them, else from gen.
   TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run = false,
                                const BatchShare* share = nullptr);

@@ -292,7 +292,7 @@ struct RateReductionOverStepsFn : torch::autograd::Function<RateReductionOverSte
       chol = SpdCholesky(mats);
       logdets.index_copy_(0, index, 2.0 * torch::log(torch::diagonal(chol, 0, -2, -1)).sum(-1));
     }
-    // An empty mode has weight tr(Pi^m) = 0 and log det(I) = 0: it drops out, as SPEC.md asks.
+    // An empty mode has weight tr(Pi^m) = 0 and log det(I) = 0: it drops out of the sum over modes.
     auto value = 0.5 * logdets.select(1, 0) - (counts / (2.0 * m_t.unsqueeze(1)) * logdets.narrow(1, 1, g)).sum(1);
     ctx->save_for_backward({z, pi, chol, logdets, counts, a, m_t, step_of_row, inv_norm});
     ctx->saved_data["sample_steps"] = Flatten(sample_steps);

@@ -3,7 +3,7 @@
 #include <random>
 
 #include "analysis/mode_agreement.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 using namespace modescope;
 

@@ -42,7 +42,7 @@ TEST_CASE("Rule accuracy: each neighbourhood rule drives the rollouts it scores"
 TEST_CASE("Rule accuracy: analysis's radius rule through the edge rule equals the model's own", "[analysis]") {
   // Same seed, same shapes: the same weights; only the model's own radius differs.
   ModelOptions own4, own3;
-  own3.neighborhood = NeighborhoodRule::Parse("radius:3");
+  own3.neighborhood = Neighborhood::Parse("radius:3");
   Predictor a(own4, 33), b(own3, 33);
   std::vector<Window> windows = {
       test::MakeWalkWindow({{0, 0}, {3.5f, 0.5f}, {1, 2.5f}, {6, 6}}, {{0.4f, 0}, {-0.3f, 0.1f}, {0.1f, -0.3f}, {-0.3f, -0.3f}})};

@@ -25,6 +25,27 @@ TEST_CASE("CLI: help lists the commands; unknown command fails", "[cli]") {
   CHECK(Lines(r.err) == 1);
 }
 
+TEST_CASE("CLI: every command's --help lists its options and a worked example, and does nothing else", "[cli]") {
+  test::TempDir dir;
+  for (const char* name : {"audit", "convert", "train", "eval", "calibrate", "sample", "render", "calibrate-scene", "video",
+                           "sheet", "modes", "stats", "agree", "rate-check", "order-modes", "gallery", "neighborhoods",
+                           "report", "bench"}) {
+    INFO(name);
+    const Run r = Modescope(std::string(name) + " --help", dir);
+    CHECK(r.code == 0);
+    CHECK(r.out.find("Usage:") != std::string::npos);
+    CHECK(r.out.find("  -h, --help") != std::string::npos);
+    // "Example: modescope NAME ..." or "Examples:" with one "  modescope NAME ..." per line.
+    const size_t ex = r.out.find("\nExample");
+    REQUIRE(ex != std::string::npos);
+    CHECK(r.out.find("modescope " + std::string(name) + " ", ex) != std::string::npos);
+    CHECK(r.err.empty());
+  }
+  // --help writes nothing: the folder holds only the captured streams.
+  for (const auto& e : std::filesystem::directory_iterator(dir.Path()))
+    CHECK((e.path().filename() == "stdout.txt" || e.path().filename() == "stderr.txt"));
+}
+
 TEST_CASE("CLI: audit of a split writes JSON atomically with the documented keys", "[cli]") {
   test::TempDir dir;
   const std::string out = dir.Path("audit.json");

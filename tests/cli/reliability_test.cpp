@@ -139,7 +139,10 @@ TEST_CASE("Reliability: a full disk gives one line and no file under the final n
       {"modes --data " + z + " --model " + model + " --out " + small + "/modes.csv", small + "/modes.csv"},
       {std::string(kTiny) + " --out " + small + "/run", small + "/run/last.pt"},
       {"order-modes --model " + model + " --out " + small + "/m.pt", small + "/m.pt"},
-      {"report --model " + model + " --set zara1 --out " + small + "/report", small + "/report/index.html"},
+      {"report --model " + model + " --set zara1 --out " + small + "/report", small + "/report"},
+      // Several files: the folder appears whole or not at all.
+      {"stats --data " + z + " --model " + model + " --out " + small + "/stats", small + "/stats"},
+      {"gallery --data " + z + " --model " + model + " --out " + small + "/gallery", small + "/gallery"},
   };
   for (const Case& c : cases) {
     INFO(c.args);
@@ -154,6 +157,48 @@ TEST_CASE("Reliability: a full disk gives one line and no file under the final n
     CHECK(r.err.find("libpng") == std::string::npos);
   }
   ::umount(small.c_str());
+}
+
+TEST_CASE("Reliability: a disk that fills at any write of an epoch gives one line, whole files, and resumes", "[cli]") {
+  test::TempDir dir;
+  const std::string disk = dir.Path("disk");
+  std::filesystem::create_directories(disk);
+  if (::mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=16m") != 0) {
+    WARN("cannot mount a tmpfs here (not root?): disk-full cases skipped");
+    return;
+  }
+  const std::string ref = dir.Path("ref");
+  REQUIRE(Modescope(std::string(kTiny) + " --out " + ref, dir).code == 0);
+  // The disk is filled (base/atomic_file.h, MODESCOPE_TEST_FILL_DISK_BEFORE) just before each write of
+  // epoch 1 and of epoch 3: best.pt, the optimizer's state, the log, last.pt (the epoch's commit point).
+  for (const char* at : {"best.pt:1", "optimizer-1.pt:1", "train.log:1", "last.pt:1", "optimizer-3.pt:1", "train.log:3",
+                         "last.pt:3"}) {
+    INFO("disk full before the write of " << at);
+    const std::string run = disk + "/run-" + std::string(at).substr(0, std::string(at).find('.')) + "-" +
+                            std::string(at).substr(std::string(at).find(':') + 1);
+    const Run full = Shell("MODESCOPE_TEST_FILL_DISK_BEFORE=" + std::string(at) + " " + MODESCOPE_BINARY + " " + kTiny +
+                               " --out '" + run + "'",
+                           dir);
+    CHECK(full.code == 1);
+    const std::string err = full.err.substr(full.err.rfind('\n', full.err.size() - 2) + 1);
+    CHECK(err.find("error:") != std::string::npos);
+    CHECK((err.find("disk full") != std::string::npos || err.find("No space left") != std::string::npos));
+    CHECK(full.err.find("terminate") == std::string::npos);  // no exception escaped a destructor
+    CHECK(full.err.find("c10::Error") == std::string::npos);
+    const std::string name = std::string(at).substr(0, std::string(at).find(':'));
+    for (const auto& e : std::filesystem::directory_iterator(run)) {
+      const std::string f = e.path().filename().string();
+      CHECK(f.find(".tmp-") == std::string::npos);
+    }
+    CheckRunFolder(run, dir);
+    // Space freed, the run resumes to the uninterrupted result.
+    std::filesystem::remove(run + "/disk-filler.test");
+    REQUIRE(Modescope(std::string(kTiny) + " --resume --out '" + run + "'", dir).code == 0);
+    CHECK(LogWithoutTimes(run + "/train.log") == LogWithoutTimes(ref + "/train.log"));
+    CHECK(Sample(run + "/last.pt", dir) == Sample(ref + "/last.pt", dir));
+    std::filesystem::remove_all(run);
+  }
+  ::umount(disk.c_str());
 }
 
 TEST_CASE("Reliability: Ctrl-C during video and train leaves only complete files", "[cli]") {

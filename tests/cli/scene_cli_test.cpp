@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <opencv2/videoio.hpp>
 
-#include "renderer/homography.h"
+#include "renderer/camera/homography.h"
 #include "renderer/image_sink.h"
 #include "tests/cli/run_modescope.h"
 

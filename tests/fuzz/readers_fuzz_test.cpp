@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "analysis/mode_table.h"
+#include "base/user_error.h"
 #include "model/formats/trajectory_file.h"
 #include "model/formats/vsp_format.h"
-#include "renderer/homography.h"
-#include "renderer/image_sink.h"
 #include "model/scene.h"
-#include "model/user_error.h"
+#include "renderer/camera/homography.h"
+#include "renderer/image_sink.h"
 #include "tests/fuzz/mutate.h"
 #include "tests/test_util.h"
 
@@ -135,12 +135,9 @@ TEST_CASE("Fuzz: the homography reader survives 2000 mutations of a shipped file
   const std::string text = Head(std::string(MODESCOPE_ASSETS_DIR) + "/scenes/eth/world_to_image.txt", 20);
   REQUIRE(!text.empty());
   const Tally t = Fuzz(text, "H.txt", 2000, 22, [](const std::string& s) {
-    try {
-      const Homography h = ParseHomography(s, "H.txt");
-      REQUIRE(h.m.allFinite());
-    } catch (const std::runtime_error& e) {
-      throw UserError(e.what());  // as the viewer reports it
-    }
+    // The renderer throws the one error type itself: anything else fails the case.
+    const Homography h = ParseHomography(s, "H.txt");
+    REQUIRE(h.m.allFinite());
   });
   CHECK(t.ok > 0);
   CHECK(t.refused > 0);
@@ -157,13 +154,9 @@ TEST_CASE("Fuzz: the image reader survives 300 mutations of a PNG", "[fuzz]") {
   const std::string path = dir.Path("m.png");
   const Tally t = Fuzz(ss.str(), path, 300, 23, [&](const std::string& s) {
     std::ofstream(path, std::ios::binary) << s;
-    try {
-      const Image back = ReadImage(path);
-      REQUIRE(back.width > 0);
-      REQUIRE(back.rgba.size() == static_cast<size_t>(back.width) * back.height * 4);
-    } catch (const std::runtime_error& e) {
-      throw UserError(e.what());
-    }
+    const Image back = ReadImage(path);
+    REQUIRE(back.width > 0);
+    REQUIRE(back.rgba.size() == static_cast<size_t>(back.width) * back.height * 4);
   });
   CHECK(t.ok > 0);
   CHECK(t.refused > 0);

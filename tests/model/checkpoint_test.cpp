@@ -6,9 +6,9 @@
 #include <random>
 #include <sstream>
 
+#include "base/user_error.h"
 #include "model/internal/predictor_impl.h"
 #include "model/predictor.h"
-#include "model/user_error.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/user_error.h"
 #include "model/formats/trajectory_file.h"
 #include "model/scene.h"
-#include "model/user_error.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

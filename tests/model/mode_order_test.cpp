@@ -2,9 +2,9 @@
 // network's in the stored order, futures and the coding rate do not change.
 #include <catch2/catch.hpp>
 
+#include "base/user_error.h"
 #include "model/internal/coding_rate.h"
 #include "model/predictor.h"
-#include "model/user_error.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "base/user_error.h"
 #include "model/internal/mdn.h"
 #include "model/internal/mode_choice.h"
 #include "model/internal/predictor_impl.h"
 #include "model/predictor.h"
 #include "model/trainer.h"
-#include "model/user_error.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
@@ -91,7 +91,7 @@ TEST_CASE("Edges: the radius rule and presence over steps give the hand-listed e
   present[2][1] = false;
   auto pair_i = torch::tensor(std::vector<int64_t>{0, 1, 0, 2, 1, 2});
   auto pair_j = torch::tensor(std::vector<int64_t>{1, 0, 2, 0, 2, 1});
-  const Edges e = EdgesOverSteps(pos, pair_i, pair_j, present, NeighborhoodRule{});  // radius 4 m, strict
+  const Edges e = EdgesOverSteps(pos, pair_i, pair_j, present, Neighborhood{});  // radius 4 m, strict
   // Step 0: 0-1 (3 m), 0-2 (3.9 m), 1-2 (5 m, no). Step 1: 0-1 is 5 m; agent 2 absent. Step 2: 0-1 (2.83 m),
   // 0-2 at exactly 4 m is out, 1-2 (sqrt(8) m) in.
   const std::vector<int64_t> agent = {0, 1, 0, 2, 0, 1, 1, 2}, neighbor = {1, 0, 2, 0, 1, 0, 2, 1},
@@ -101,10 +101,10 @@ TEST_CASE("Edges: the radius rule and presence over steps give the hand-listed e
   CHECK(list(e.neighbor) == neighbor);
   CHECK(list(e.step) == step);
   // One step as [N, 2]: step index 0; the "all" rule keeps every present pair.
-  NeighborhoodRule all;
-  all.kind = "all";
+  Neighborhood all;
+  all.kind = NeighborhoodKind::kAll;
   CHECK(EdgesOverSteps(pos.select(1, 1), pair_i, pair_j, torch::Tensor(), all).agent.size(0) == 6);
-  CHECK(list(EdgesOverSteps(pos.select(1, 2), pair_i, pair_j, torch::Tensor(), NeighborhoodRule{}).agent) ==
+  CHECK(list(EdgesOverSteps(pos.select(1, 2), pair_i, pair_j, torch::Tensor(), Neighborhood{}).agent) ==
         std::vector<int64_t>{0, 1, 1, 2});
 }
 

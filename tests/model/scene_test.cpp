@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "base/user_error.h"
 #include "model/scene.h"
-#include "model/user_error.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "base/user_error.h"
 #include "model/predictor.h"
-#include "model/user_error.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <opencv2/videoio.hpp>
 
-#include "renderer/camera.h"
+#include "renderer/camera/camera.h"
 #include "renderer/raster_canvas.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"

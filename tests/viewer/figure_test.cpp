@@ -4,8 +4,8 @@
 #include <regex>
 #include <sstream>
 
-#include "model/user_error.h"
-#include "renderer/homography.h"
+#include "base/user_error.h"
+#include "renderer/camera/homography.h"
 #include "renderer/image_sink.h"
 #include "tests/test_util.h"
 #include "tests/viewer/synthetic_scene.h"

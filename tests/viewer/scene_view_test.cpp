@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "analysis/frame_modes.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
 #include "tests/viewer/synthetic_scene.h"
 #include "viewer/scene_view.h"
 

@@ -1,20 +1,19 @@
-#include "analysis/scene_calibration.h"
+#include "renderer/camera/homography_fit.h"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <opencv2/calib3d.hpp>
 #include <sstream>
 
-#include "model/user_error.h"
+#include "base/read_file.h"
+#include "base/user_error.h"
 
 namespace modescope {
 
 std::vector<PointPair> ReadPointPairs(const std::string& path) {
-  std::ifstream in(path);
-  CheckUser(static_cast<bool>(in), path + ": cannot open the point list");
+  std::istringstream in(ReadWholeFile(path, "the point list"));
   std::vector<PointPair> pairs;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
@@ -37,30 +36,6 @@ std::vector<PointPair> ReadPointPairs(const std::string& path) {
     CheckUser(v.size() == 4, path + ":" + std::to_string(n) + ": expected `world_x world_y column row`, got " +
                                  std::to_string(v.size()) + " numbers");
     pairs.push_back({{v[0], v[1]}, {v[2], v[3]}});
-  }
-  return pairs;
-}
-
-std::vector<PointPair> PairsFromAnnotation(const Scene& scene, const std::vector<VspSpline>& splines, int image_w,
-                                           int image_h) {
-  std::map<int, const VspSpline*> by_ped;
-  for (const VspSpline& s : splines) by_ped[s.ped] = &s;
-  std::vector<PointPair> pairs;
-  for (const Track& t : scene.tracks) {
-    const auto it = by_ped.find(t.ped_id);
-    if (it == by_ped.end()) continue;
-    const auto& cp = it->second->points;
-    for (size_t k = 0; k < t.steps.size(); ++k) {
-      const int frame = scene.FrameOfStep(t.steps[k]);
-      if (frame < cp.front().frame || frame > cp.back().frame) continue;
-      size_t j = 0;
-      while (j + 1 < cp.size() && cp[j + 1].frame < frame) ++j;
-      const VspControlPoint& a = cp[j];
-      const VspControlPoint& b = j + 1 < cp.size() ? cp[j + 1] : cp[j];
-      const double u = b.frame > a.frame ? static_cast<double>(frame - a.frame) / (b.frame - a.frame) : 0.0;
-      const double x = a.x + u * (b.x - a.x), y = a.y + u * (b.y - a.y);
-      pairs.push_back({t.pos_m[k], {x + image_w / 2.0, image_h / 2.0 - y}});
-    }
   }
   return pairs;
 }

@@ -1,13 +1,14 @@
-#include "renderer/homography.h"
+#include "renderer/camera/homography.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <vector>
 
+#include "base/atomic_file.h"
+#include "base/read_file.h"
+#include "base/user_error.h"
 #include "renderer/image_sink.h"
 
 namespace modescope {
@@ -31,9 +32,9 @@ Homography Homography::Normalized() const {
 }
 
 void CheckHomography(const Homography& h, const std::string& what) {
-  if (!h.m.allFinite()) throw std::runtime_error(what + ": the homography has a non-finite entry");
+  if (!h.m.allFinite()) throw UserError(what + ": the homography has a non-finite entry");
   const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::Matrix3d>(h.m).singularValues();
-  if (!(s(0) > 0) || s(2) / s(0) < 1e-12) throw std::runtime_error(what + ": the homography is singular");
+  if (!(s(0) > 0) || s(2) / s(0) < 1e-12) throw UserError(what + ": the homography is singular");
 }
 
 Homography ParseHomography(const std::string& text, const std::string& path) {
@@ -56,17 +57,17 @@ Homography ParseHomography(const std::string& text, const std::string& path) {
       if (end == f.c_str() || *end != '\0' || !std::isfinite(x)) {
         // At most 24 characters of the token: a mangled file may hold a line of megabytes.
         const std::string shown = f.size() > 24 ? f.substr(0, 24) + "..." : f;
-        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected a number, got \"" + shown + "\"");
+        throw UserError(path + ":" + std::to_string(line_no) + ": expected a number, got \"" + shown + "\"");
       }
       v.push_back(x);
       ++count;
     }
     if (count == 0) continue;
     if (count != 3 || ++rows > 3) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 3 rows of 3 numbers (a 3x3 homography)");
+      throw UserError(path + ":" + std::to_string(line_no) + ": expected 3 rows of 3 numbers (a 3x3 homography)");
     }
   }
-  if (rows != 3) throw std::runtime_error(path + ": expected 3 rows of 3 numbers (a 3x3 homography), found " + std::to_string(rows));
+  if (rows != 3) throw UserError(path + ": expected 3 rows of 3 numbers (a 3x3 homography), found " + std::to_string(rows));
   Homography h;
   for (int i = 0; i < 9; ++i) h.m(i / 3, i % 3) = v[i];
   CheckHomography(h, path);
@@ -74,11 +75,7 @@ Homography ParseHomography(const std::string& text, const std::string& path) {
 }
 
 Homography ReadHomographyFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the homography file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ParseHomography(ss.str(), path);
+  return ParseHomography(ReadWholeFile(path, "the homography file"), path);
 }
 
 void WriteHomographyFile(const std::string& path, const Homography& h, const std::string& comment) {
@@ -88,7 +85,7 @@ void WriteHomographyFile(const std::string& path, const Homography& h, const std
   out.precision(12);
   const Homography n = h.Normalized();
   for (int r = 0; r < 3; ++r) out << n.m(r, 0) << " " << n.m(r, 1) << " " << n.m(r, 2) << "\n";
-  WriteOutputFile(path, out.str());
+  WriteFileAtomically(path, out.str());
 }
 
 }  // namespace modescope

@@ -4,7 +4,7 @@
 // through the same mapping and a view on the photo differs only in the mapping.
 #include <Eigen/Core>
 
-#include "renderer/homography.h"
+#include "renderer/camera/homography.h"
 
 namespace modescope {
 

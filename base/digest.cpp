@@ -1,8 +1,8 @@
-#include "model/digest.h"
+#include "base/digest.h"
 
 #include <openssl/evp.h>
 
-#include <stdexcept>
+#include "base/user_error.h"
 
 namespace modescope {
 
@@ -12,19 +12,19 @@ struct Sha256::Ctx {
 
 Sha256::Sha256() : ctx_(std::make_unique<Ctx>()) {
   ctx_->md = EVP_MD_CTX_new();
-  if (!ctx_->md || EVP_DigestInit_ex(ctx_->md, EVP_sha256(), nullptr) != 1) throw std::runtime_error("SHA-256: cannot initialise");
+  if (!ctx_->md || EVP_DigestInit_ex(ctx_->md, EVP_sha256(), nullptr) != 1) throw UserError("SHA-256: cannot initialise");
 }
 
 Sha256::~Sha256() { EVP_MD_CTX_free(ctx_->md); }
 
 void Sha256::Update(const void* data, size_t size) {
-  if (EVP_DigestUpdate(ctx_->md, data, size) != 1) throw std::runtime_error("SHA-256: update failed");
+  if (EVP_DigestUpdate(ctx_->md, data, size) != 1) throw UserError("SHA-256: update failed");
 }
 
 std::string Sha256::HexDigest() {
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int n = 0;
-  if (EVP_DigestFinal_ex(ctx_->md, digest, &n) != 1) throw std::runtime_error("SHA-256: final failed");
+  if (EVP_DigestFinal_ex(ctx_->md, digest, &n) != 1) throw UserError("SHA-256: final failed");
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (unsigned int i = 0; i < n; ++i) {

@@ -1,7 +1,7 @@
 #pragma once
-// Calibrating the spread of sampled futures: the sigma scale of each drawn
-// offset (ModelOptions::sample_sigma_scale) chosen by best-of-K ADE on
-// validation windows, never on test.
+// The sigma calibration: the spread of sampled futures, the sigma scale of each
+// drawn offset (ModelOptions::sample_sigma_scale), chosen by best-of-K ADE on
+// validation windows, never on test. (The camera calibration is renderer/camera/.)
 #include <functional>
 #include <vector>
 

@@ -28,11 +28,11 @@ struct Homography {
   Homography Normalized() const;
 };
 
-// Throws std::runtime_error (naming `what`) unless m is finite and well conditioned.
+// Throws UserError (naming `what`) unless m is finite and well conditioned.
 void CheckHomography(const Homography& h, const std::string& what);
 
 // A homography file: three lines of three numbers (whitespace or commas), '#' comments.
-// Throws std::runtime_error naming the file and line for a missing file, a wrong count,
+// Throws UserError naming the file and line for a missing file, a wrong count,
 // a non-number, or a singular matrix.
 Homography ReadHomographyFile(const std::string& path);
 Homography ParseHomography(const std::string& text, const std::string& path);

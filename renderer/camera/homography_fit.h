@@ -1,14 +1,11 @@
 #pragma once
 // A camera's world-to-image homography from correspondences: world points
-// (our metres) paired with pixels, from a user's point list or from a scene's
-// tracks against a pixel annotation of the same pedestrians (UCY's .vsp), fitted
-// with OpenCV and judged by its residuals in pixels.
+// (our metres) paired with pixels, fitted with OpenCV and judged by its residuals
+// in pixels. The pairs come from a user's point list (here) or from a scene's
+// tracks against a pixel annotation (viewer/scene_camera.h).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include "model/formats/vsp_format.h"
-#include "model/scene.h"
 
 namespace modescope {
 
@@ -19,12 +16,6 @@ struct PointPair {
 
 // "world_x world_y column row" per line ('#' comments, blank lines); UserError names the line.
 std::vector<PointPair> ReadPointPairs(const std::string& path);
-
-// Every step of every track whose pedestrian has a spline covering its frame:
-// the spline's position there, its control points joined linearly, moved from
-// the image centre with y up to (column, row) in an image_w x image_h image.
-std::vector<PointPair> PairsFromAnnotation(const Scene& scene, const std::vector<VspSpline>& splines, int image_w,
-                                           int image_h);
 
 struct HomographyFit {
   Eigen::Matrix3d world_to_image = Eigen::Matrix3d::Identity();

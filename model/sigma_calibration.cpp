@@ -1,6 +1,6 @@
-#include "model/calibrate.h"
+#include "model/sigma_calibration.h"
 
-#include "model/user_error.h"
+#include "base/user_error.h"
 
 namespace modescope {
 

@@ -1,13 +1,13 @@
-// The shipped cameras (assets/scenes/) and the calibration behind them.
+// The shipped cameras (assets/scenes/): their pixels, fits and extents, and loading a backdrop.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "analysis/scene_calibration.h"
-#include "model/user_error.h"
-#include "renderer/homography.h"
+#include "base/user_error.h"
+#include "renderer/camera/homography.h"
+#include "renderer/camera/homography_fit.h"
 #include "renderer/image_sink.h"
 #include "tests/test_util.h"
-#include "viewer/scene_backdrop.h"
+#include "viewer/scene_camera.h"
 
 using namespace modescope;
 
@@ -98,26 +98,6 @@ TEST_CASE("Shipped cameras: the longest track of every test file stays inside it
       CHECK(q.y() < b.image.height + margin);
     }
   }
-}
-
-TEST_CASE("Calibration: a homography from exact pairs is recovered; too few or collinear pairs are refused", "[viewer]") {
-  Eigen::Matrix3d truth;
-  truth << 40, 5, 100, -3, -35, 500, 0.002, 0.01, 1;
-  std::vector<PointPair> pairs;
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 5; ++j) {
-      const Eigen::Vector2d w(i * 2.0, j * 2.5);
-      const Eigen::Vector3d q = truth * Eigen::Vector3d(w.x(), w.y(), 1);
-      pairs.push_back({w, q.head<2>() / q.z()});
-    }
-  }
-  const HomographyFit fit = FitWorldToImage(pairs);
-  CHECK(fit.max_px < 1e-3);
-  CHECK((fit.world_to_image - truth).norm() < 1e-4 * truth.norm());
-  CHECK_THROWS_WITH(FitWorldToImage({pairs.begin(), pairs.begin() + 3}), Catch::Contains("at least 4 point pairs"));
-  std::vector<PointPair> line;
-  for (int i = 0; i < 10; ++i) line.push_back({{i * 1.0, 0.0}, {i * 10.0, 5.0}});
-  CHECK_THROWS_AS(FitWorldToImage(line), UserError);
 }
 
 TEST_CASE("Backdrop: bad homographies, images and scenes are named in one line", "[viewer]") {

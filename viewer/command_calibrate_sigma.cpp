@@ -1,11 +1,14 @@
+// `calibrate` (the sigma calibration, model/sigma_calibration.h): the spread of sampled futures chosen
+// on a val split. Not the camera calibration, which is `calibrate-scene` (command_calibrate_camera.cpp).
 #include <cstdio>
 #include <cxxopts.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "model/calibrate.h"
-#include "model/user_error.h"
+#include "base/user_error.h"
+#include "model/sigma_calibration.h"
+#include "viewer/command_help.h"
 #include "viewer/commands.h"
 
 namespace modescope {
@@ -32,7 +35,7 @@ std::vector<double> ParseScales(const std::string& text) {
 
 }  // namespace
 
-int RunCalibrate(int argc, char** argv) {
+int RunCalibrateSigma(int argc, char** argv) {
   cxxopts::Options opts("modescope calibrate",
                         "Choose the spread of sampled futures on a set's val split: each drawn offset's sigma is "
                         "multiplied by a scale, and the scale with the best best-of-K per-pedestrian ADE is kept.");
@@ -53,11 +56,9 @@ int RunCalibrate(int argc, char** argv) {
       ("json", "print JSON")
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
-  if (args.count("help")) {
-    std::cout << opts.help()
-              << "\nExample: modescope calibrate --model runs/zara1-v1/best.pt --set zara1 --out zara1-v1.pt\n";
+  if (HelpShown(opts, args, {
+                     "modescope calibrate --model runs/zara1-v1/best.pt --set zara1 --out zara1-v1.pt"}))
     return 0;
-  }
   CheckUser(!model_path.empty(), "--model: a checkpoint FILE is required");
   CheckUser(k >= 1, "--k: expected at least 1");
   CheckUser(val_dir.empty() || args.count("set") == 0, "--set and --val: give one (a shipped set's val split or your own)");

@@ -1,4 +1,4 @@
-#include "renderer/camera.h"
+#include "renderer/camera/camera.h"
 
 #include <algorithm>
 

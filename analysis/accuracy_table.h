@@ -1,0 +1,53 @@
+#pragma once
+// The accuracy of a model or a baseline on one or more splits (`eval`): one row per
+// split with best-of-K in both conventions and K = 1, every single-forecast option on
+// request, the average over the rows, as text or JSON.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/evaluate.h"
+#include "model/predictor.h"
+
+namespace modescope {
+
+struct AccuracyTarget {
+  std::string set, split;  // a shipped set's split, or "-" and the folder given
+  std::string folder;      // the scenes scored
+  std::string model;       // the checkpoint (empty for a baseline)
+};
+
+struct AccuracyRequest {
+  std::string label;  // what is scored, as the JSON names it (the --model pattern or the baseline)
+  std::vector<AccuracyTarget> targets;
+  std::string baseline;                     // cv, kalman, cv-sampled; empty: the targets' models
+  double heading_sigma_deg = 25;            // cv-sampled
+  int k = 20;
+  uint64_t seed = 1;
+  SingleForecast single = kDefaultSingleForecast;
+  bool all_singles = false;                 // score every single-forecast option from the same draws
+  std::optional<double> sample_sigma_scale;  // overrides each checkpoint's
+  bool average = false;                     // add the mean over the rows (--all)
+};
+
+struct AccuracyRow {
+  AccuracyTarget target;
+  Metrics metrics;
+  std::vector<PointMetrics> singles;  // per kSingleForecasts entry, with all_singles
+};
+
+struct AccuracyTable {
+  AccuracyRequest request;
+  std::vector<AccuracyRow> rows;
+};
+
+// Scores every target in order; `on_row` sees each row as it is done (the text table prints as it goes).
+AccuracyTable EvaluateAccuracy(const AccuracyRequest& request, const std::function<void(const AccuracyRow&)>& on_row = {});
+
+std::string TextHeader();
+std::string ToText(const AccuracyRow& row, bool all_singles);
+std::string TextAverage(const AccuracyTable& table);  // empty without request.average
+std::string ToJson(const AccuracyTable& table);
+
+}  // namespace modescope

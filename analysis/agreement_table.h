@@ -1,0 +1,34 @@
+#pragma once
+// `agree`'s table: for every pair of labellings of the same edges (models' modes, reference
+// partitions), the ARI, NMI, best relabelling and confusion matrix, as Markdown or JSON.
+#include <string>
+#include <vector>
+
+#include "analysis/mode_agreement.h"
+#include "analysis/shared_edges.h"
+
+namespace modescope {
+
+struct PairAgreement {
+  size_t a = 0, b = 0;  // indices into the labellings
+  double ari = 0, nmi = 0;
+  Relabelling relabelling;
+  Contingency confusion;
+};
+
+struct AgreementTable {
+  std::string data, neighborhood;  // what was compared, under which rule
+  size_t scenes = 0;
+  long edges = 0;
+  std::vector<std::string> names;  // one per labelling
+  std::vector<PairAgreement> pairs;
+};
+
+// Every pair (a < b) of the labellings in `shared`, `counts[i]` the mode count of labelling i.
+AgreementTable CompareLabellings(const SharedEdgeModes& shared, const std::vector<std::string>& names,
+                                 const std::vector<int>& counts);
+
+std::string ToMarkdown(const AgreementTable& t);
+std::string ToJson(const AgreementTable& t);
+
+}  // namespace modescope

@@ -1,0 +1,50 @@
+#include "analysis/frame_content.h"
+
+#include <algorithm>
+
+#include "base/user_error.h"
+
+namespace modescope {
+
+FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame, const FrameRequest& r) {
+  CheckUser((frame - scene.first_frame) % scene.options.frame_step == 0 && frame >= scene.first_frame,
+            "--frame: " + std::to_string(frame) + " is not on the frame grid of " + scene.name);
+  FrameContent c;
+  c.frame = frame;
+  c.step = (frame - scene.first_frame) / scene.options.frame_step;
+  CheckUser(!r.strict || (c.step < scene.num_steps && !scene.present[c.step].empty()),
+            "--frame: nobody is present in " + scene.name + " at frame " + std::to_string(frame));
+  c.modes = r.edges ? ModesAtStep(model, scene, c.step, r.rule) : PedestriansAtStep(scene, c.step);
+  c.modes.frame = frame;
+  c.agent = r.agent >= 0 ? c.modes.IndexOf(r.agent) : -1;
+  CheckUser(!r.strict || r.agent < 0 || c.agent >= 0,
+            "--agent: pedestrian " + std::to_string(r.agent) + " is not present in " + scene.name + " at frame " +
+                std::to_string(frame));
+  if (c.step < scene.num_steps) {
+    for (const Presence& p : scene.present[c.step]) {
+      const Track& t = scene.tracks[p.track];
+      std::vector<Eigen::Vector2f> trail;
+      for (int j = std::max(0, p.index - r.trail_steps); j <= p.index; ++j) trail.push_back(t.pos_m[j].cast<float>());
+      c.trails.push_back(std::move(trail));
+    }
+  }
+  if (r.fan) {
+    WindowOptions w = model.Options().window;
+    w.min_agents = 1;
+    FanContent fan;
+    bool have_window = true;
+    try {
+      fan.window = WindowEndingObservationAt(scene, frame, w);
+    } catch (const UserError&) {
+      if (r.strict) throw;
+      have_window = false;
+    }
+    if (have_window) {
+      fan.futures = model.Sample({&fan.window}, r.k, r.seed, {}, r.single)[0];
+      c.fan = std::move(fan);
+    }
+  }
+  return c;
+}
+
+}  // namespace modescope

@@ -1,0 +1,46 @@
+#pragma once
+// What one view of a frame shows, computed before anything is drawn: the pedestrians,
+// their trails, every edge with its mode, and (for fans) the window ending its observation
+// at the frame with its sampled futures. The renderer's views draw it; an inspector page
+// writes it as data. Nothing here draws.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "analysis/frame_modes.h"
+#include "model/predictor.h"
+#include "model/scene.h"
+#include "model/window.h"
+
+namespace modescope {
+
+struct FrameRequest {
+  int agent = -1;           // pedestrian id; -1: every agent
+  int trail_steps = 8;      // past steps kept behind each pedestrian
+  bool edges = true;        // the edges and their modes
+  bool fan = false;         // the window and its K sampled futures
+  int k = 20;
+  uint64_t seed = 1;
+  SingleForecast single = kDefaultSingleForecast;
+  const Neighborhood* rule = nullptr;  // null: the model's own
+  // strict: a frame off the grid or with nobody, an absent agent, or (for fans) no window
+  // ending here is a UserError; otherwise those parts are left empty (videos run through them).
+  bool strict = true;
+};
+
+struct FanContent {
+  Window window;    // ends its observation at the frame
+  Futures futures;  // futures.At(s, a, t, xy) for the window's agents a
+};
+
+struct FrameContent {
+  int frame = 0, step = 0;
+  FrameModes modes;                                  // positions, offsets, edges (indices into modes.ped_ids)
+  int agent = -1;                                    // index of the requested agent in modes, -1: none or every agent
+  std::vector<std::vector<Eigen::Vector2f>> trails;  // per pedestrian of `modes`, oldest first, ending at the frame
+  std::optional<FanContent> fan;
+};
+
+FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame, const FrameRequest& request);
+
+}  // namespace modescope

@@ -1,0 +1,11 @@
+#pragma once
+// Reading a whole input file, with the one error a user should see when it cannot be read.
+#include <string>
+
+namespace modescope {
+
+// The bytes of `path`. Throws UserError "PATH: cannot read WHAT (reason)" when it is missing,
+// a folder or unreadable; `what` says what the file was meant to be ("the homography file").
+std::string ReadWholeFile(const std::string& path, const std::string& what = "the file");
+
+}  // namespace modescope

@@ -1,0 +1,285 @@
+#include "viewer/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "analysis/audit.h"
+#include "analysis/html.h"
+#include "analysis/mode_stats.h"
+#include "analysis/mode_table.h"
+#include "analysis/neighborhood_compare.h"
+#include "analysis/rate_reduction_check.h"
+#include "analysis/rule_accuracy.h"
+#include "base/atomic_file.h"
+#include "base/output_folder.h"
+#include "base/user_error.h"
+#include "model/baselines.h"
+#include "model/evaluate.h"
+#include "renderer/image_sink.h"
+#include "renderer/video_sink.h"
+#include "viewer/gallery.h"
+#include "viewer/scene_view.h"
+#include "viewer/stats_charts.h"
+
+namespace modescope {
+namespace {
+
+// What every section reads: the model, the split, where to write, the page so far.
+struct Report {
+  const ReportOptions& o;
+  const Predictor& model;
+  const std::vector<Scene>& scenes;
+  const std::vector<Window>& windows;
+  std::string dir;  // the staging folder
+  std::ostringstream html;
+};
+
+// A busy frame: how many edges it has, and where it is (scene index, frame id).
+struct BusyFrame {
+  long edges;
+  size_t scene;
+  int frame;
+  bool operator<(const BusyFrame& b) const { return std::tie(edges, scene, frame) < std::tie(b.edges, b.scene, b.frame); }
+};
+
+std::string F3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+
+std::string Pair(double a, double b) { return F3(a) + " / " + F3(b); }
+
+void Header(Report& r) {
+  const ModelOptions& mo = r.model.Options();
+  r.html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>modescope report: " << EscapeHtml(r.o.set_name)
+         << "</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
+            "img{max-width:100%;border:1px solid #ddd;margin:4px 0}</style></head><body>\n"
+         << "<h1>modescope report: " << EscapeHtml(r.o.set_name) << "</h1>\n<p>Model <code>" << EscapeHtml(r.o.model_path)
+         << "</code>, trained on " << EscapeHtml(r.model.Info().train_set) << ", checkpoint of epoch " << r.model.Info().epoch
+         << " (variant " << EscapeHtml(mo.variant) << ", neighbourhood " << mo.neighborhood.ToString()
+         << ", sampled offsets' sigma scaled by " << mo.sample_sigma_scale << ").</p>\n";
+}
+
+void AuditSection(Report& r) {
+  std::cerr << "report: audit\n";
+  const std::string md = FormatAuditMarkdown(Audit({r.o.test_dir}));
+  r.html << "<h2>Data: " << EscapeHtml(r.o.test_dir) << "</h2>\n" << MarkdownToHtml(md.substr(0, md.find("## Per split")));
+}
+
+// The model against the baselines on the same windows; returns the model's metrics (the
+// neighbourhood section reuses them for the model's own rule).
+Metrics AccuracySection(Report& r) {
+  std::cerr << "report: accuracy\n";
+  const int k = r.o.k;
+  const Metrics m = Evaluate(r.model, r.windows, k, r.o.seed);
+  const WindowOptions& wo = r.model.Options().window;
+  std::vector<const Window*> ptrs;
+  std::vector<Futures> cv, kf;
+  for (const Window& w : r.windows) {
+    ptrs.push_back(&w);
+    cv.push_back(PredictConstantVelocity(w, wo.obs_steps, wo.pred_steps));
+    kf.push_back(PredictKalman(w, wo.obs_steps, wo.pred_steps));
+  }
+  const Metrics mcv = ScoreFutures(ptrs, cv, wo.obs_steps), mkf = ScoreFutures(ptrs, kf, wo.obs_steps);
+  const Metrics mcvs = ScoreFutures(
+      ptrs, PredictSampledConstantVelocity(r.windows, wo.obs_steps, wo.pred_steps, k, kHeadingSigmaDeg, r.o.seed), wo.obs_steps);
+  const std::string K = std::to_string(k);
+  r.html << "<h2>Accuracy (ADE / FDE in metres, " << m.windows << " windows, " << m.agents << " agents)</h2>\n<table>"
+         << "<tr><th>method</th><th>best-of-" << K << " per pedestrian</th><th>best-of-" << K
+         << " joint per window</th><th>K = 1</th></tr>\n"
+         << "<tr><td>model</td><td>" << Pair(m.ade_ped, m.fde_ped) << "</td><td>" << Pair(m.ade_joint, m.fde_joint)
+         << "</td><td>" << Pair(m.ade_k1, m.fde_k1) << "</td></tr>\n"
+         << "<tr><td>sampled constant velocity (heading &sigma; " << kHeadingSigmaDeg
+         << "&deg;, Sch&ouml;ller et al. 2020)</td><td>" << Pair(mcvs.ade_ped, mcvs.fde_ped) << "</td><td>"
+         << Pair(mcvs.ade_joint, mcvs.fde_joint) << "</td><td>" << Pair(mcvs.ade_k1, mcvs.fde_k1) << "</td></tr>\n"
+         << "<tr><td>constant velocity</td><td colspan=3>" << Pair(mcv.ade_ped, mcv.fde_ped) << "</td></tr>\n"
+         << "<tr><td>Kalman filter</td><td colspan=3>" << Pair(mkf.ade_ped, mkf.fde_ped) << "</td></tr></table>\n";
+  return m;
+}
+
+// Fig. 5 and the rest of `stats`, its charts, and the frames ranked by their edge count.
+ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
+  std::cerr << "report: mode statistics\n";
+  ModeStatsBuilder builder(r.model.Options().modes);
+  for (size_t si = 0; si < r.scenes.size(); ++si) {
+    int frame = -1;
+    long edges = 0;
+    ForEachModeRow(r.model, r.scenes[si], nullptr, RelationOptions{}, [&](const ModeRow& row) {
+      if (row.frame != frame) {
+        if (frame >= 0) busy->push_back({edges, si, frame});
+        frame = row.frame;
+        edges = 0;
+      }
+      ++edges;
+      builder.Add(row);
+    });
+    if (frame >= 0) busy->push_back({edges, si, frame});
+  }
+  const ModeStats stats = builder.Finish();
+  const std::string md = WriteModeStats(stats, r.dir);
+  WriteStatsCharts(stats, r.dir);
+  r.html << "<h2>What the modes mean and when they shift</h2>\n"
+         << "<p>Whiskers and ranges: 95 % intervals from a bootstrap over whole agent-neighbour tracks; labels only "
+            "where those intervals support them (rule under the first table).</p>\n"
+         << "<img src=\"scenario_modes.png\" alt=\"mode distribution per scenario\">\n"
+         << "<img src=\"interaction_modes.png\" alt=\"mode distribution per TrajNet++ interaction type\">\n"
+         << (std::filesystem::exists(r.dir + "/shifts.png") ? "<img src=\"shifts.png\" alt=\"mode shifts\">\n" : "")
+         << "<img src=\"timeline.png\" alt=\"mode shares over time\">\n"
+         << MarkdownToHtml(md);
+  return stats;
+}
+
+// Beside Fig. 5: does the social loss see this partition? (rate-check)
+void RateCheckSection(Report& r) {
+  std::cerr << "report: rate check\n";
+  RateCheckOptions ro;
+  ro.eps2 = r.model.Options().eps2;
+  ro.seed = r.o.seed;
+  const RateCheck rc = CheckRateReduction(r.model, r.scenes, nullptr, ro);
+  WriteFileAtomically(r.dir + "/rate-check.json", ToJson(rc));
+  r.html << "<h3>Does the social loss see the partition?</h3>\n<p>Per test step, the coding-rate reduction of the "
+            "model's own modes against random partitions with the same mode counts (<code>modescope rate-check</code>, "
+            "<a href=\"rate-check.json\">rate-check.json</a>).</p>\n"
+         << MarkdownToHtml(ToMarkdown(rc));
+}
+
+// Per mode, the edges the model is most sure of.
+void GallerySection(Report& r) {
+  std::cerr << "report: gallery\n";
+  GalleryOptions go;
+  go.per_mode = 6;
+  GallerySheetOptions so;
+  so.tile_width = 360;
+  so.tile_height = 240;
+  so.cols = 3;
+  so.background = r.o.background;
+  so.dim = r.o.dim;
+  const auto sheets = WriteGallery(r.model, r.scenes, r.dir + "/gallery", go, so);
+  r.html << "<h2>Mode gallery</h2>\n<p>For each mode, the " << go.per_mode << " edges the model is most sure of (at least "
+         << go.min_gap_steps
+         << " steps apart within a scene), agent-centred: the agent red, the edge's neighbour ringed "
+            "(<a href=\"gallery/gallery.json\">gallery.json</a> lists them).</p>\n";
+  for (const std::string& sheet : sheets) {
+    const std::string name = std::filesystem::path(sheet).filename().string();
+    r.html << "<p>" << EscapeHtml(name.substr(0, name.find('.'))) << "</p><img src=\"gallery/" << name << "\">\n";
+  }
+}
+
+// The busiest frames that have a window (fans need 12 future steps), at least 200 frames apart;
+// returns the frames shown, the first one's scene in *first_scene.
+std::vector<int> ViewsSection(Report& r, const ViewOptions& vo, std::vector<BusyFrame> busy, size_t* first_scene) {
+  std::cerr << "report: views\n";
+  std::sort(busy.rbegin(), busy.rend());
+  r.html << "<h2>High-interaction frames</h2>\n";
+  std::vector<int> shown;
+  for (const BusyFrame& b : busy) {
+    if (static_cast<int>(shown.size()) >= r.o.views) break;
+    if (std::any_of(shown.begin(), shown.end(), [&](int f) { return std::abs(f - b.frame) < 200; })) continue;
+    const Scene& scene = r.scenes[b.scene];
+    SceneViewer viewer(scene, r.model, vo);
+    Image img;
+    try {
+      img = viewer.Render(b.frame);
+    } catch (const UserError&) {
+      continue;  // no window ends here
+    }
+    const std::string name = "view-" + scene.name.substr(0, scene.name.find('.')) + "-" + std::to_string(b.frame) + ".png";
+    WriteImage(r.dir + "/" + name, img);
+    r.html << "<p>" << EscapeHtml(scene.name) << ", frame " << b.frame << ": " << b.edges << " edges</p><img src=\"" << name
+           << "\">\n";
+    if (shown.empty()) *first_scene = b.scene;
+    shown.push_back(b.frame);
+  }
+  return shown;
+}
+
+void NeighborhoodSection(Report& r, const Metrics& own, const ViewOptions& vo, const std::vector<int>& shown,
+                         size_t first_scene) {
+  std::cerr << "report: neighbourhoods\n";
+  const std::vector<Neighborhood> rules = {Neighborhood::Parse("radius:4"), Neighborhood::Parse("voronoi"),
+                                           Neighborhood::Parse("voronoi+radius:4")};
+  const auto summary = CompareNeighborhoods(r.scenes, rules, &r.model);
+  const auto accuracy = AccuracyUnderRules(r.model, r.windows, rules, r.o.k, r.o.seed, &own);
+  r.html << "<h2>Neighbourhood rules</h2>\n" << MarkdownToHtml(NeighborhoodTableMarkdown(summary, accuracy));
+  if (shown.empty()) return;
+  // The busiest view again, with the Voronoi cells and the Voronoi rule's edges.
+  ViewOptions vc = vo;
+  vc.view = "edges";
+  vc.cells = true;
+  vc.neighborhood = "voronoi";
+  const Scene& scene = r.scenes[first_scene];
+  SceneViewer viewer(scene, r.model, vc);
+  WriteImage(r.dir + "/voronoi-cells.png", viewer.Render(shown.front()));
+  r.html << "<p>Voronoi cells of " << EscapeHtml(scene.name) << " at frame " << shown.front()
+         << ", with every agent's Voronoi edges in the mode of its owner:</p><img src=\"voronoi-cells.png\">\n";
+}
+
+// A short video of the first test scene.
+void VideoSection(Report& r, const ViewOptions& vo) {
+  std::cerr << "report: video\n";
+  ViewOptions v2 = vo;
+  v2.view = "edges";
+  v2.width = 960;
+  v2.height = 540;
+  SceneViewer viewer(r.scenes[0], r.model, v2);
+  const auto frames = viewer.BusyFrames();
+  VideoSink sink(r.dir + "/edges.mp4", 10, viewer.options().width, viewer.options().height);
+  for (size_t i = 0; i < std::min<size_t>(frames.size(), 150); ++i) sink.Write(viewer.Render(frames[i], false));
+  sink.Close();
+  r.html << "<h2>Video</h2>\n<p><a href=\"edges.mp4\">edges.mp4</a>: every agent's mode edges, first 150 frames of "
+         << EscapeHtml(r.scenes[0].name) << ".</p>\n";
+}
+
+}  // namespace
+
+void ReportOptions::Check() const {
+  CheckUser(!model_path.empty() && !out.empty(), "report: --model and --out are required");
+  CheckUser(std::filesystem::is_directory(test_dir), "--set: no folder " + test_dir);
+  CheckUser(background.empty() || background == "scene", "--background: the report takes scene (the set's shipped camera)");
+  CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
+  CheckUser(k >= 1, "--k: expected at least 1 sample");
+  CheckUser(views >= 0, "--views: expected 0 or more frames");
+}
+
+void WriteReport(const ReportOptions& o) {
+  o.Check();
+  const Predictor model = Predictor::Load(o.model_path);
+  const std::vector<Window> windows = BuildFolderWindows(o.test_dir, model.Options().window);
+  const std::vector<Scene> scenes = LoadScenes(o.test_dir);
+  OutputFolder folder(o.out);  // staged, published whole at the end: a failure leaves no half report
+  Report r{o, model, scenes, windows, folder.path(), {}};
+  Header(r);
+  AuditSection(r);
+  const Metrics own = AccuracySection(r);
+  std::vector<BusyFrame> busy;
+  const ModeStats stats = StatsSection(r, &busy);
+  RateCheckSection(r);
+  GallerySection(r);
+  ViewOptions vo;
+  vo.view = "both";
+  vo.k = o.k;
+  vo.seed = o.seed;
+  vo.background = o.background;
+  vo.dim = o.dim;
+  vo.size_from_image = !o.background.empty();
+  vo.mode_names.clear();
+  for (int g = 0; g < model.Options().modes; ++g)
+    vo.mode_names.push_back("mode " + std::to_string(g + 1) + " (" + stats.labels[g] + ")");
+  size_t first_scene = 0;
+  const std::vector<int> shown = ViewsSection(r, vo, busy, &first_scene);
+  NeighborhoodSection(r, own, vo, shown, first_scene);
+  VideoSection(r, vo);
+  // A browser check (scripts/check_report.sh) reads data-missing: images that failed to load.
+  r.html << "<script>window.addEventListener('load',()=>{const bad=[...document.images].filter(i=>!i.complete||"
+            "i.naturalWidth===0);document.body.dataset.missing=bad.length;});</script>\n</body></html>\n";
+  WriteFileAtomically(r.dir + "/index.html", r.html.str());
+  folder.Commit();
+  std::cerr << "report: -> " << o.out << "/index.html\n";
+}
+
+}  // namespace modescope

@@ -1,0 +1,26 @@
+#pragma once
+// The report: one self-contained HTML page (figures beside it) gathering the audit,
+// accuracy with baselines, mode statistics and charts, the rate check, the mode
+// gallery, views of high-interaction frames, the neighbourhood comparison and a video.
+#include <cstdint>
+#include <string>
+
+namespace modescope {
+
+struct ReportOptions {
+  std::string model_path;
+  std::string test_dir;    // the split reported on (a set's test folder)
+  std::string set_name;    // shown in the title
+  std::string out;         // the folder; written whole or not at all
+  int k = 20;              // samples for ADE/FDE and fans
+  int views = 4;           // high-interaction frames shown
+  uint64_t seed = 1;
+  std::string background;  // "scene": views, gallery and video on the set's shipped camera image
+  float dim = 0.3f;
+  void Check() const;      // throws UserError naming the option at fault
+};
+
+// Writes OUT/index.html and its figures, tables and video, with a progress line per section.
+void WriteReport(const ReportOptions& options);
+
+}  // namespace modescope
