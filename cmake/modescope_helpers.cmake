@@ -13,6 +13,9 @@ set(MODESCOPE_ASSETS_DIR "${PROJECT_SOURCE_DIR}/assets")
 # included as "folder/file.h" from the repository root.
 function(modescope_add_library name)
   add_library(${name} STATIC ${ARGN})
+  # Batches of 8 files in one translation unit: the heavy headers (LibTorch, OpenCV, CGAL) are parsed
+  # and their templates instantiated once per batch instead of once per file (docs/BENCHMARKS.md, CI).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE modescope_warnings)
   target_compile_definitions(${name} PRIVATE MODESCOPE_ASSETS_DIR="${MODESCOPE_ASSETS_DIR}")
@@ -24,6 +27,7 @@ endfunction()
 function(modescope_add_test name)
   cmake_parse_arguments(T "" "" "TAGS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(${name} PRIVATE modescope_catch_main ${T_LIBS} modescope_warnings)
   target_compile_definitions(${name} PRIVATE
     MODESCOPE_ASSETS_DIR="${MODESCOPE_ASSETS_DIR}"

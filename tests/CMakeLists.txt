@@ -42,7 +42,7 @@ modescope_add_test(test_viewer
   LIBS modescope_viewer)
 
 modescope_add_test(test_cli
-  TAGS cli assets
+  TAGS cli reliability distributed assets
   SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp cli/modes_cli_test.cpp cli/reliability_test.cpp cli/scene_cli_test.cpp
           cli/distributed_cli_test.cpp
   LIBS modescope_model modescope_renderer torch)

@@ -71,5 +71,7 @@ inline Window MakeWalkWindow(const std::vector<Eigen::Vector2f>& start, const st
 }
 
 inline std::string EthUcyDir() { return std::string(MODESCOPE_ASSETS_DIR) + "/data/eth_ucy"; }
+// The zara1 test scene, the file most end-to-end tests run on.
+inline std::string ZaraTest() { return EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
 
 }  // namespace modescope::test

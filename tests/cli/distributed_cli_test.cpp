@@ -53,7 +53,7 @@ int FreePort() {
 
 }  // namespace
 
-TEST_CASE("two local ranks on half-batches train as one process on whole batches", "[cli][distributed]") {
+TEST_CASE("two local ranks on half-batches train as one process on whole batches", "[distributed]") {
   test::TempDir dir;
   const std::string one = dir.Path("one"), two = dir.Path("two"), again = dir.Path("again"), zero = dir.Path("zero");
   REQUIRE(Modescope(kThreeSteps + " --epochs 1 --out " + one, dir).code == 0);
@@ -89,7 +89,7 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   CHECK(Lines(test::Head(two + "/train.log", 10)) == 2);
 }
 
-TEST_CASE("the social-term options train alike on one process and two ranks", "[cli][distributed]") {
+TEST_CASE("the social-term options train alike on one process and two ranks", "[distributed]") {
   // The shared Z with soft memberships, the balance term and the anchor to the reference
   // partition: the coding rates and the balance are the step owner's, the anchor each rank's share.
   test::TempDir dir;
@@ -119,7 +119,7 @@ TEST_CASE("the social-term options train alike on one process and two ranks", "[
   CHECK(o.reference.Modes() == 3);
 }
 
-TEST_CASE("a run across machines, here two ranks on one, equals the local run", "[cli][distributed]") {
+TEST_CASE("a run across machines, here two ranks on one, equals the local run", "[distributed]") {
   test::TempDir dir;
   const std::string port = std::to_string(FreePort());
   const std::string common = kThreeSteps + " --world-size 2 --master 127.0.0.1:" + port + " --bind 127.0.0.1 --out ";
@@ -132,7 +132,7 @@ TEST_CASE("a run across machines, here two ranks on one, equals the local run", 
   CHECK(MaxDifference(Weights(dir.Path("tcp/last.pt")), Weights(dir.Path("local/last.pt"))) == 0.0);
 }
 
-TEST_CASE("starting a run wrongly gives one line on every rank", "[cli][distributed]") {
+TEST_CASE("starting a run wrongly gives one line on every rank", "[distributed]") {
   test::TempDir dir;
   SECTION("a rank out of range") {
     const Run r = Modescope(kThreeSteps + " --world-size 2 --rank 2 --master 127.0.0.1:29999 --out " + dir.Path("x"), dir);
@@ -180,7 +180,7 @@ TEST_CASE("starting a run wrongly gives one line on every rank", "[cli][distribu
   }
 }
 
-TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a hang", "[cli][distributed]") {
+TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a hang", "[distributed]") {
   test::TempDir dir;
   const std::string run = dir.Path("run");
   // Rank 1 is killed once the first epoch's checkpoint is there; the run must end well before 40 epochs would.
@@ -200,7 +200,7 @@ TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a 
   CHECK(Predictor::Load(run + "/last.pt").Info().epoch >= 1);
 }
 
-TEST_CASE("a run of two ranks resumes to the run it would have been, and Ctrl-C stops both", "[cli][distributed]") {
+TEST_CASE("a run of two ranks resumes to the run it would have been, and Ctrl-C stops both", "[distributed]") {
   test::TempDir dir;
   const std::string tiny = "train --set zara1 --max-windows 17 --val-k 2 --rotate --seed 5 --nproc 2 --out ";
   REQUIRE(Modescope(tiny + dir.Path("whole") + " --epochs 2", dir).code == 0);

@@ -14,7 +14,7 @@ using namespace modescope;
 
 namespace {
 
-std::string ZaraTest() { return test::EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
+using test::ZaraTest;
 
 }  // namespace
 

@@ -14,7 +14,7 @@ using namespace modescope;
 namespace {
 
 std::string ZaraModel() { return std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt"; }
-std::string ZaraTest() { return test::EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
+using test::ZaraTest;
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path);

@@ -19,7 +19,7 @@ using namespace modescope;
 namespace {
 
 const char* kTiny = "train --set zara1 --epochs 5 --max-windows 16 --val-k 2";
-std::string ZaraTest() { return test::EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
+using test::ZaraTest;
 
 std::vector<std::string> LogLines(const std::string& path) {
   std::ifstream in(path);
@@ -67,7 +67,7 @@ void CheckRunFolder(const std::string& run, const test::TempDir& dir) {
 
 }  // namespace
 
-TEST_CASE("Reliability: a training killed at each checkpoint write resumes to the same result", "[cli]") {
+TEST_CASE("Reliability: a training killed at each checkpoint write resumes to the same result", "[reliability]") {
   test::TempDir dir;
   const std::string ref = dir.Path("ref");
   REQUIRE(Modescope(std::string(kTiny) + " --out " + ref, dir).code == 0);
@@ -94,7 +94,7 @@ TEST_CASE("Reliability: a training killed at each checkpoint write resumes to th
   }
 }
 
-TEST_CASE("Reliability: kills at random moments always leave loadable files", "[cli]") {
+TEST_CASE("Reliability: kills at random moments always leave loadable files", "[reliability]") {
   test::TempDir dir;
   const std::string ref = dir.Path("ref"), run = dir.Path("run");
   REQUIRE(Modescope(std::string(kTiny) + " --out " + ref, dir).code == 0);
@@ -119,7 +119,7 @@ TEST_CASE("Reliability: kills at random moments always leave loadable files", "[
   CHECK(Sample(run + "/last.pt", dir) == Sample(ref + "/last.pt", dir));
 }
 
-TEST_CASE("Reliability: a full disk gives one line and no file under the final name", "[cli]") {
+TEST_CASE("Reliability: a full disk gives one line and no file under the final name", "[reliability]") {
   test::TempDir dir;
   const std::string small = dir.Path("small");
   std::filesystem::create_directories(small);
@@ -159,7 +159,7 @@ TEST_CASE("Reliability: a full disk gives one line and no file under the final n
   ::umount(small.c_str());
 }
 
-TEST_CASE("Reliability: a disk that fills at any write of an epoch gives one line, whole files, and resumes", "[cli]") {
+TEST_CASE("Reliability: a disk that fills at any write of an epoch gives one line, whole files, and resumes", "[reliability]") {
   test::TempDir dir;
   const std::string disk = dir.Path("disk");
   std::filesystem::create_directories(disk);
@@ -201,7 +201,7 @@ TEST_CASE("Reliability: a disk that fills at any write of an epoch gives one lin
   ::umount(disk.c_str());
 }
 
-TEST_CASE("Reliability: Ctrl-C during video and train leaves only complete files", "[cli]") {
+TEST_CASE("Reliability: Ctrl-C during video and train leaves only complete files", "[reliability]") {
   test::TempDir dir;
   const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
   // Ctrl-C once the work has begun (the sink's temporary file exists, or the first epoch is logged), not after a
