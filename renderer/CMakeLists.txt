@@ -18,5 +18,5 @@ modescope_add_library(modescope_renderer
   image_sink.cpp
   video_sink.cpp
 )
-target_link_libraries(modescope_renderer PUBLIC modescope_base Eigen3::Eigen ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::CAIRO OpenSSL::Crypto)
+target_link_libraries(modescope_renderer PUBLIC modescope_base Eigen3::Eigen ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::CAIRO)
 target_compile_definitions(modescope_renderer PRIVATE GL_GLEXT_PROTOTYPES MODESCOPE_FONT_PATH="${MODESCOPE_FONT}")

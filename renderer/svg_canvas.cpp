@@ -1,6 +1,5 @@
 #include "renderer/svg_canvas.h"
 
-#include <openssl/evp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "base/base64.h"
 #include "base/user_error.h"
 #include "renderer/font_metrics.h"
 
@@ -64,12 +64,6 @@ std::string Escaped(const std::string& text) {
   return s;
 }
 
-std::string Base64(const std::vector<uchar>& bytes) {
-  std::string out(4 * ((bytes.size() + 2) / 3) + 1, '\0');
-  const int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(out.data()), bytes.data(), static_cast<int>(bytes.size()));
-  out.resize(n);
-  return out;
-}
 
 }  // namespace
 
@@ -150,7 +144,7 @@ void SvgCanvas::DrawImage(const Image& image, Vec2 tl, Vec2 size, float opacity)
   impl_->body << "<image x=\"" << Num(tl.x()) << "\" y=\"" << Num(tl.y()) << "\" width=\"" << Num(size.x())
               << "\" height=\"" << Num(size.y()) << "\" preserveAspectRatio=\"none\"";
   if (opacity < 1) impl_->body << " opacity=\"" << Num(opacity) << "\"";
-  impl_->body << " xlink:href=\"data:image/png;base64," << Base64(png) << "\"/>\n";
+  impl_->body << " xlink:href=\"data:image/png;base64," << Base64(png.data(), png.size()) << "\"/>\n";
 }
 
 void SvgCanvas::DrawText(const std::string& text, Vec2 origin, float size_px, const Color& c) {

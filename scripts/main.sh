@@ -42,6 +42,9 @@ $ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
 $ms stats --modes "$out/modes-zara1.csv" --format pdf --resamples 200 --permutations 0 --out "$out/stats-pdf"
 $ms gallery --model "$model" --data assets/data/eth_ucy/zara1/test --out "$out/gallery"
 
+echo "main: the interactive inspector of zara1 (open inspect/index.html in any browser)"
+$ms inspect --data "$zara1" --model "$model" --background scene --out "$out/inspect"
+
 echo "main: the HTML report"
 $ms report --model "$model" --set zara1 --out "$out/report"
 

@@ -14,20 +14,33 @@ packages=(
   ffmpeg
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
+# The inspector's browser test (tests/browser/inspect_test.py): a real headless browser. Where these
+# cannot be installed the build goes on and that one test says it is skipped.
+browser=(chromium chromium-driver python3-selenium)
 
-if [ ${#missing[@]} -eq 0 ]; then
+missing_of() {
+  local p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+mapfile -t missing < <(missing_of "${packages[@]}")
+mapfile -t missing_browser < <(missing_of "${browser[@]}")
+
+if [ ${#missing[@]} -eq 0 ] && [ ${#missing_browser[@]} -eq 0 ]; then
   exit 0
 fi
 
-echo "setup: installing ${missing[*]}" >&2
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+if [ ${#missing_browser[@]} -gt 0 ]; then
+  echo "setup: installing ${missing_browser[*]} (the inspector's browser test)" >&2
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing_browser[@]}" >/dev/null ||
+    echo "setup: cannot install ${missing_browser[*]}: the browser test will be skipped" >&2
+fi

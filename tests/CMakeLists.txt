@@ -6,7 +6,7 @@ target_link_libraries(modescope_catch_main PUBLIC Catch2::Catch2)
 # base/: the writers and readers every layer uses; no LibTorch, so this process starts at once.
 modescope_add_test(test_base
   TAGS base
-  SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp
+  SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp base/base64_test.cpp
   LIBS modescope_base Eigen3::Eigen)
 
 modescope_add_test(test_model
@@ -47,6 +47,12 @@ modescope_add_test(test_cli
           cli/distributed_cli_test.cpp
   LIBS modescope_model modescope_renderer torch)
 add_dependencies(test_cli modescope)
+
+# The inspector page in headless Chromium (Debian's chromium and python3-selenium); exit 77 where no
+# browser can be installed, which CTest reports as skipped.
+add_test(NAME browser_inspect COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/inspect_test.py
+         $<TARGET_FILE:modescope> ${MODESCOPE_ASSETS_DIR})
+set_tests_properties(browser_inspect PROPERTIES SKIP_RETURN_CODE 77)
 
 # The AVX-512 product shares no linkable symbol with the rest of the program (model/internal/fast_linalg.h).
 add_test(NAME avx512_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_avx512_symbols.sh ${CMAKE_BINARY_DIR})

@@ -18,6 +18,8 @@ modescope_add_library(modescope_viewer
   stats_charts.cpp
   command_report.cpp
   report.cpp
+  inspector.cpp
+  command_inspect.cpp
   command_agree.cpp
   command_rate_check.cpp
   command_order_modes.cpp

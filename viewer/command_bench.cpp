@@ -1,9 +1,11 @@
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cxxopts.hpp>
 #include <fstream>
 #include <iostream>
@@ -18,6 +20,7 @@
 #include "renderer/video_sink.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
+#include "viewer/inspector.h"
 #include "viewer/model_flags.h"
 #include "viewer/scene_view.h"
 
@@ -176,15 +179,41 @@ int BenchSample(BenchArgs& a) {
   return 0;
 }
 
+// The inspector page of a whole test scene: its size, then its first draw and scrubbing in headless
+// Chromium (assets/inspector/measure.py, Selenium).
+int BenchInspect(BenchArgs& a) {
+  InspectorOptions o;
+  o.data = a.folder.empty() ? AssetsDir() + "/data/eth_ucy/zara1/test/crowds_zara01.txt" : a.folder;
+  o.model_path = a.model_path.empty() ? AssetsDir() + "/models/zara1-v1.pt" : a.model_path;
+  o.k = a.k;
+  o.page_dir = AssetsDir() + "/inspector";
+  const std::string dir = std::filesystem::temp_directory_path() / ("modescope-bench-inspect-" + std::to_string(::getpid()));
+  o.out = dir;
+  const auto t0 = std::chrono::steady_clock::now();
+  const InspectorSummary s = WriteInspector(o);
+  const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("bench inspect: %s, K = %d: %ld frames, %ld edges, %ld windows; page and data %.2f MB, written in %.1f s\n",
+              o.data.c_str(), o.k, s.frames, s.edges, s.windows, s.bytes / 1e6, write_s);
+  std::fflush(stdout);
+  const std::string cmd = "/usr/bin/python3 '" + o.page_dir + "/measure.py' '" + dir + "' " + std::to_string(a.repeats) + " 300";
+  const int rc = std::system(cmd.c_str());
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  CheckUser(rc == 0, "bench inspect: the browser measurement failed (exit " + std::to_string(WEXITSTATUS(rc)) +
+                         "; scripts/setup.sh installs chromium, chromium-driver and python3-selenium)");
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
-                                           "`bench sample` (K-sample rollouts of windows per second) or `bench render` (frames per second).");
+                                           "`bench sample` (K-sample rollouts of windows per second), `bench render` (frames per second) or "
+                                           "`bench inspect` (the inspector page's size, first draw and scrubbing in headless Chromium).");
   std::string what;
   BenchArgs a;
   opts.add_options()
-      ("what", "train or sample", cxxopts::value(what))
+      ("what", "train, sample, render or inspect", cxxopts::value(what))
       ("data", "split folder", cxxopts::value(a.folder))
       ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(a.model_path))
       ("windows", "windows per pass", cxxopts::value(a.windows)->default_value("400"))
@@ -203,13 +232,15 @@ int RunBench(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope bench train",
-                     "modescope bench sample --k 20"}))
+                     "modescope bench sample --k 20",
+                     "modescope bench inspect --repeats 5"}))
     return 0;
-  CheckUser(what == "train" || what == "sample" || what == "render",
-            "bench: expected `train`, `sample` or `render`, got \"" + what + "\"");
+  CheckUser(what == "train" || what == "sample" || what == "render" || what == "inspect",
+            "bench: expected `train`, `sample`, `render` or `inspect`, got \"" + what + "\"");
   ApplyModelFlags(args, a.model);
   SetComputeThreads(1);
   if (what == "render") return BenchRender(a.model_path, a.model, a.repeats);
+  if (what == "inspect") return BenchInspect(a);
   if (a.folder.empty()) a.folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
   a.ws = FolderWindows(a.folder, a.model.window, a.windows);
   CheckUser(!a.ws.empty(), a.folder + ": no windows");

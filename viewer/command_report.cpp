@@ -29,6 +29,7 @@ int RunReport(int argc, char** argv) {
     return 0;
   o.set_name = set;
   o.test_dir = data_root + "/" + set + "/test";
+  o.inspector_page_dir = AssetsDir() + "/inspector";
   SetComputeThreads(1);
   WriteReport(o);
   return 0;

@@ -23,6 +23,7 @@ const std::vector<Command>& Commands() {
       {"order-modes", RunOrderModes, "number a model's modes by the stated rule and store the order"},
       {"gallery", RunGallery, "per mode, the edges the model is most sure of, as contact sheets"},
       {"neighborhoods", RunNeighborhoods, "compare radius and Voronoi neighbourhood rules"},
+      {"inspect", RunInspect, "an interactive page of a scene: scrub, click a pedestrian, read every edge's mode (offline)"},
       {"report", RunReport, "a self-contained HTML report of a model on a set"},
       {"bench", RunBench, "speed of training, sampling and rendering"},
   };

@@ -36,6 +36,7 @@ int RunOrderModes(int argc, char** argv);
 int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);
 int RunCalibrateCamera(int argc, char** argv);
+int RunInspect(int argc, char** argv);
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

@@ -21,6 +21,7 @@
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/gallery.h"
+#include "viewer/inspector.h"
 #include "viewer/scene_view.h"
 #include "viewer/stats_charts.h"
 
@@ -235,6 +236,25 @@ void VideoSection(Report& r, const ViewOptions& vo) {
          << EscapeHtml(r.scenes[0].name) << ".</p>\n";
 }
 
+// The interactive inspector of the first test scene, beside the report.
+void InspectorSection(Report& r) {
+  std::cerr << "report: inspector\n";
+  InspectorOptions io;
+  io.data = ListSceneFiles(r.o.test_dir).front();
+  io.model_path = r.o.model_path;
+  io.background = r.o.background;
+  io.dim = r.o.dim;
+  io.k = r.o.k;
+  io.seed = r.o.seed;
+  io.page_dir = r.o.inspector_page_dir;
+  io.out = r.dir + "/inspect";
+  WriteInspector(io);
+  r.html << "<h2>Inspector</h2>\n<p><a href=\"inspect/index.html\">inspect/index.html</a>: "
+         << EscapeHtml(r.scenes[0].name)
+         << " to scrub frame by frame; click a pedestrian for its edges and sampled futures, hover an edge for its mode, "
+            "probabilities, distance, scenario and TrajNet++ type (<code>modescope inspect</code>).</p>\n";
+}
+
 }  // namespace
 
 void ReportOptions::Check() const {
@@ -274,6 +294,7 @@ void WriteReport(const ReportOptions& o) {
   const std::vector<int> shown = ViewsSection(r, vo, busy, &first_scene);
   NeighborhoodSection(r, own, vo, shown, first_scene);
   VideoSection(r, vo);
+  InspectorSection(r);
   // A browser check (scripts/check_report.sh) reads data-missing: images that failed to load.
   r.html << "<script>window.addEventListener('load',()=>{const bad=[...document.images].filter(i=>!i.complete||"
             "i.naturalWidth===0);document.body.dataset.missing=bad.length;});</script>\n</body></html>\n";

@@ -1,7 +1,8 @@
 #pragma once
 // The report: one self-contained HTML page (figures beside it) gathering the audit,
 // accuracy with baselines, mode statistics and charts, the rate check, the mode
-// gallery, views of high-interaction frames, the neighbourhood comparison and a video.
+// gallery, views of high-interaction frames, the neighbourhood comparison, a video and
+// an inspector page of the first scene.
 #include <cstdint>
 #include <string>
 
@@ -17,6 +18,7 @@ struct ReportOptions {
   uint64_t seed = 1;
   std::string background;  // "scene": views, gallery and video on the set's shipped camera image
   float dim = 0.3f;
+  std::string inspector_page_dir;  // the inspector page's sources (assets/inspector)
   void Check() const;      // throws UserError naming the option at fault
 };
 

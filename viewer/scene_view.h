@@ -61,6 +61,8 @@ class SceneViewer {
   void Write(int frame, const std::string& path);
 
   const Camera& camera() const { return camera_; }
+  // The camera image under the view, null for a top view.
+  const Backdrop* backdrop() const { return backdrop_.get(); }
   // The options in use (the size completed from the photo with size_from_image).
   const ViewOptions& options() const { return o_; }
 

@@ -28,7 +28,7 @@ TEST_CASE("CLI: help lists the commands; unknown command fails", "[cli]") {
 TEST_CASE("CLI: every command's --help lists its options and a worked example, and does nothing else", "[cli]") {
   test::TempDir dir;
   for (const char* name : {"audit", "convert", "train", "eval", "calibrate", "sample", "render", "calibrate-scene", "video",
-                           "sheet", "modes", "stats", "agree", "rate-check", "order-modes", "gallery", "neighborhoods",
+                           "sheet", "modes", "stats", "agree", "rate-check", "order-modes", "gallery", "neighborhoods", "inspect",
                            "report", "bench"}) {
     INFO(name);
     const Run r = Modescope(std::string(name) + " --help", dir);

@@ -1,6 +1,8 @@
 // The camera-image views and vector outputs end to end: render, video, stats and calibrate-scene.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/videoio.hpp>
 
 #include "renderer/camera/homography.h"
@@ -92,4 +94,43 @@ TEST_CASE("CLI: stats charts as SVG; calibrate-scene from point pairs recovers t
   r = Modescope("calibrate-scene --image " + kAssets + "/scenes/zara01/reference.png --out " + dir.Path("cam2"), dir);
   CHECK(r.code == 1);
   CHECK(r.err.find("give exactly one of --points") != std::string::npos);
+}
+
+TEST_CASE("CLI: inspect writes its page and data whole; bad input is one line and writes nothing", "[cli]") {
+  test::TempDir dir;
+  const std::string model = kAssets + "/models/zara1-v1.pt";
+  // A short scene: the first 600 rows of zara1's test file.
+  std::ifstream in(kZara);
+  std::string text, line;
+  for (int i = 0; i < 600 && std::getline(in, line); ++i) text += line + "\n";
+  const std::string scene = test::WriteText(dir.Path("short.txt"), text);
+  Run r = Modescope("inspect --data " + scene + " --model " + model + " --k 3 --out " + dir.Path("page"), dir);
+  REQUIRE(r.code == 0);
+  for (const char* f : {"index.html", "inspect.js", "inspect.css", "data.js"})
+    CHECK(std::filesystem::is_regular_file(dir.Path("page/") + f));
+  std::ifstream data(dir.Path("page/data.js"));
+  std::string js((std::istreambuf_iterator<char>(data)), std::istreambuf_iterator<char>());
+  REQUIRE(js.rfind("window.MODESCOPE_INSPECT = {", 0) == 0);
+  CHECK(js.find("\"scene\":\"short.txt\"") != std::string::npos);
+  CHECK(js.find("\"k\":3") != std::string::npos);
+  struct Bad {
+    std::string args, names;
+  };
+  for (const Bad& b : std::vector<Bad>{{"--model " + model + " --out " + dir.Path("x"), "--data"},
+                                       {"--data " + kAssets + "/data/eth_ucy/zara1/test --model " + model + " --out " +
+                                            dir.Path("x"),
+                                        "--data"},
+                                       {"--data " + scene + " --model " + model + " --k 0 --out " + dir.Path("x"), "--k"},
+                                       {"--data " + scene + " --model " + dir.Path("none.pt") + " --out " + dir.Path("x"),
+                                        "none.pt"},
+                                       {"--data " + scene + " --model " + model + " --background nowhere.png --out " +
+                                            dir.Path("x"),
+                                        "--homography"}}) {
+    INFO(b.args);
+    r = Modescope("inspect " + b.args, dir);
+    CHECK(r.code != 0);
+    CHECK(r.err.find(b.names) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(dir.Path("x")));
+  }
 }

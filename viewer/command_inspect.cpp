@@ -1,0 +1,61 @@
+// `inspect`: parses its options and writes the inspector page (viewer/inspector.h).
+#include <cstdio>
+#include <cxxopts.hpp>
+#include <iostream>
+
+#include "base/user_error.h"
+#include "viewer/command_help.h"
+#include "viewer/commands.h"
+#include "viewer/inspector.h"
+#include "viewer/model_flags.h"
+#include "viewer/scene_view.h"
+
+namespace modescope {
+
+int RunInspect(int argc, char** argv) {
+  cxxopts::Options opts("modescope inspect",
+                        "An interactive page of one scene that opens from disk in any browser, offline: scrub the "
+                        "frames, click a pedestrian for its edges and sampled futures, hover an edge for its mode, "
+                        "probabilities, distance, relative speed, scenario and TrajNet++ type; filter, zoom and pan. The "
+                        "state lives in the URL.");
+  InspectorOptions o;
+  std::string size = "1280x720";
+  opts.add_options()
+      ("data", "one trajectory file (a scene)", cxxopts::value(o.data))
+      ("model", "checkpoint", cxxopts::value(o.model_path))
+      ("background", "scene (the data file's shipped camera image) or an IMAGE (with --homography)",
+       cxxopts::value(o.background))
+      ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(o.homography))
+      ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(o.dim)->default_value("0.3"))
+      ("size", "the view, WIDTHxHEIGHT (with a background, the height; the width follows the photo)",
+       cxxopts::value(size)->default_value("1280x720"))
+      ("k", "sampled futures of each window", cxxopts::value(o.k)->default_value("20"))
+      ("seed", "sampling seed", cxxopts::value(o.seed)->default_value("1"))
+      ("out", "output folder (index.html and its data)", cxxopts::value(o.out))
+      ("h,help", "show this help");
+  AddSingleForecastFlag(opts);
+  auto args = opts.parse(argc, argv);
+  if (HelpShown(opts, args, {"modescope inspect --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
+                             "--model assets/models/zara1-v1.pt --out inspect/   (then open inspect/index.html)",
+                             "modescope inspect --data ... --model ... --background scene --out inspect/"}))
+    return 0;
+  ViewOptions sized;
+  sized.ParseSize(size);
+  sized.dim = o.dim;
+  sized.background = o.background;
+  sized.homography = o.homography;
+  sized.Check();
+  o.width = sized.width;
+  o.height = sized.height;
+  o.single = SingleForecastOf(args);
+  o.page_dir = AssetsDir() + "/inspector";
+  SetComputeThreads(1);
+  const InspectorSummary s = WriteInspector(o, [](int done, int total) {
+    if (done % 200 == 0 || done == total) std::fprintf(stderr, "inspect: step %d of %d\n", done, total);
+  });
+  std::fprintf(stderr, "inspect: %ld frames, %ld edges, %ld windows with futures, %.1f MB -> %s/index.html\n", s.frames,
+               s.edges, s.windows, s.bytes / 1e6, o.out.c_str());
+  return 0;
+}
+
+}  // namespace modescope

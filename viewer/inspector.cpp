@@ -1,0 +1,172 @@
+#include "viewer/inspector.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "analysis/interaction_types.h"
+#include "analysis/mode_table.h"
+#include "base/atomic_file.h"
+#include "base/base64.h"
+#include "base/output_folder.h"
+#include "base/read_file.h"
+#include "base/user_error.h"
+#include "model/window.h"
+#include "viewer/scene_view.h"
+
+namespace modescope {
+namespace {
+
+// Metres kept to the millimetre: what the page maps through the view's homography.
+double Mm(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+std::string Hex(const Color& c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::lround(c.r * 255)),
+                static_cast<int>(std::lround(c.g * 255)), static_cast<int>(std::lround(c.b * 255)));
+  return buf;
+}
+
+// The same text as the modes table's CSV (analysis/mode_table.cpp): the page shows these digits.
+std::string Fixed4(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
+
+// Every window that ends its observation at a frame: its agents, and for each agent its K samples,
+// the single forecast and the ground truth, each from the last observed point, as centimetres in
+// int16 (base64): [agent][K + 2][1 + pred_steps][x, y].
+nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, const InspectorOptions& o) {
+  WindowOptions w = model.Options().window;
+  w.min_agents = 1;
+  Window win;
+  try {
+    win = WindowEndingObservationAt(scene, frame, w);
+  } catch (const UserError&) {
+    return nullptr;  // nobody is present for the whole window
+  }
+  const Futures f = model.Sample({&win}, o.k, o.seed, {}, o.single)[0];
+  std::vector<int16_t> cm;
+  cm.reserve(static_cast<size_t>(f.agents) * (f.k + 2) * (f.pred_steps + 1) * 2);
+  auto put = [&](float x, float y) {
+    cm.push_back(static_cast<int16_t>(std::lround(x * 100.0f)));
+    cm.push_back(static_cast<int16_t>(std::lround(y * 100.0f)));
+  };
+  for (int a = 0; a < f.agents; ++a) {
+    const float x0 = win.Pos(a, w.obs_steps - 1, 0), y0 = win.Pos(a, w.obs_steps - 1, 1);
+    for (int s = 0; s < f.k + 2; ++s) {
+      put(x0, y0);
+      for (int t = 0; t < f.pred_steps; ++t) {
+        if (s < f.k) put(f.At(s, a, t, 0), f.At(s, a, t, 1));
+        else if (s == f.k) put(f.MostLikely(a, t, 0), f.MostLikely(a, t, 1));
+        else put(win.Pos(a, w.obs_steps + t, 0), win.Pos(a, w.obs_steps + t, 1));
+      }
+    }
+  }
+  return {{"agents", win.ped_ids}, {"cm", Base64(cm.data(), cm.size() * sizeof(int16_t))}};
+}
+
+nlohmann::json ViewOf(const SceneViewer& viewer, bool background) {
+  const Camera& c = viewer.camera();
+  std::vector<double> h(9);
+  for (int i = 0; i < 9; ++i) h[i] = c.world_to_px.m(i / 3, i % 3);
+  nlohmann::json v = {{"width", viewer.options().width}, {"height", viewer.options().height}, {"world_to_px", h}};
+  if (background) {
+    v["image_top_left"] = {c.image_top_left.x(), c.image_top_left.y()};
+    v["image_size"] = {c.image_size.x(), c.image_size.y()};
+  }
+  return v;
+}
+
+}  // namespace
+
+InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<void(int, int)>& progress) {
+  CheckUser(!o.data.empty() && !o.model_path.empty() && !o.out.empty(), "inspect: --data, --model and --out are required");
+  CheckUser(std::filesystem::is_regular_file(o.data), "--data: " + o.data + " is not a trajectory file (one scene)");
+  CheckUser(o.k >= 1 && o.k <= 100, "--k: expected 1 to 100 samples");
+  const Predictor model = Predictor::Load(o.model_path);
+  CheckUser(model.Options().UsesModes(), "inspect: variant " + model.Options().variant + " has no modes");
+  const Scene scene = LoadScene(o.data);
+  ViewOptions vo;
+  vo.width = o.width;
+  vo.height = o.height;
+  vo.background = o.background;
+  vo.homography = o.homography;
+  vo.dim = o.dim;
+  vo.size_from_image = !o.background.empty();
+  const SceneViewer viewer(scene, model, vo);  // the renderer's own world-to-pixel mapping
+
+  nlohmann::json j;
+  j["version"] = 1;
+  j["scene"] = scene.name;
+  j["model"] = o.model_path;
+  j["step_s"] = scene.options.step_s;
+  j["view"] = ViewOf(viewer, !o.background.empty());
+  j["dim"] = o.dim;
+  j["k"] = o.k;
+  j["obs_steps"] = model.Options().window.obs_steps;
+  j["pred_steps"] = model.Options().window.pred_steps;
+  j["trail_steps"] = vo.trail_steps;
+  std::vector<std::string> colors, names;
+  for (int g = 0; g < model.Options().modes; ++g) {
+    colors.push_back(Hex(ModeColor(g)));
+    names.push_back("mode " + std::to_string(g + 1));
+  }
+  j["mode_colors"] = colors;
+  j["mode_names"] = names;
+  j["scenarios"] = kScenarioNames;
+  j["interaction_types"] = kInteractionTypeNames;
+
+  // Every step with someone present: its pedestrians and its edges, as the modes table has them.
+  std::map<int, nlohmann::json> edges_at;  // step -> edges
+  long edges = 0;
+  ForEachModeRow(model, scene, nullptr, RelationOptions{}, [&](const ModeRow& r) {
+    std::vector<double> p;
+    for (float x : r.probs) p.push_back(std::round(x * 1e5) / 1e5);
+    edges_at[r.step].push_back({r.agent, r.neighbor, r.mode + 1, p, Fixed4(r.rel.distance_m), Fixed4(r.rel.rel_speed_mps),
+                                static_cast<int>(r.rel.scenario), r.interaction});
+    ++edges;
+  });
+  nlohmann::json frames = nlohmann::json::array();
+  InspectorSummary summary;
+  for (int step = 0; step < scene.num_steps; ++step) {
+    if (progress) progress(step + 1, scene.num_steps);
+    if (scene.present[step].empty()) continue;
+    const int frame = scene.FrameOfStep(step);
+    nlohmann::json peds = nlohmann::json::array();
+    for (const Presence& p : scene.present[step]) {
+      const Track& t = scene.tracks[p.track];
+      peds.push_back({t.ped_id, Mm(t.pos_m[p.index].x()), Mm(t.pos_m[p.index].y())});
+    }
+    nlohmann::json f = {{"frame", frame}, {"step", step}, {"peds", peds}};
+    f["edges"] = edges_at.count(step) ? edges_at[step] : nlohmann::json::array();
+    f["fan"] = FanOf(model, scene, frame, o);
+    summary.windows += !f["fan"].is_null();
+    frames.push_back(std::move(f));
+  }
+  j["frames"] = frames;
+  summary.frames = static_cast<long>(frames.size());
+  summary.edges = edges;
+
+  OutputFolder folder(o.out);  // the page and its data land together or not at all
+  if (!o.background.empty()) {
+    const std::string image = viewer.backdrop()->image_path;
+    const std::string name = "background" + std::filesystem::path(image).extension().string();
+    WriteFileAtomically(folder.File(name), ReadWholeFile(image, "the background image"));
+    j["view"]["image"] = name;
+  }
+  // A script, not JSON: a page opened from disk may load scripts but not fetch files.
+  WriteFileAtomically(folder.File("data.js"), "window.MODESCOPE_INSPECT = " + j.dump() + ";\n");
+  for (const char* page : {"index.html", "inspect.js", "inspect.css"})
+    WriteFileAtomically(folder.File(page), ReadWholeFile(o.page_dir + "/" + page, "the inspector page"));
+  for (const auto& e : std::filesystem::recursive_directory_iterator(folder.path()))
+    if (e.is_regular_file()) summary.bytes += static_cast<long>(e.file_size());
+  folder.Commit();
+  return summary;
+}
+
+}  // namespace modescope

@@ -1,0 +1,35 @@
+#pragma once
+// The inspector (`inspect`): a page that opens from disk in any current browser, with no
+// network and no server, to scrub through a scene, click a pedestrian and read every
+// edge's mode. The numbers are the tool's own, computed here once and written as data
+// (data.js beside index.html); the page (assets/inspector/) only draws them.
+#include <cstdint>
+#include <string>
+
+#include "model/predictor.h"
+
+namespace modescope {
+
+struct InspectorOptions {
+  std::string data;                    // one trajectory file: the scene
+  std::string model_path;
+  std::string background, homography;  // as the views: "scene", or an IMAGE with its homography
+  float dim = 0.3f;
+  int width = 1280, height = 720;      // the view; with a background its width follows the photo
+  int k = 20;                          // sampled futures of each window
+  uint64_t seed = 1;
+  SingleForecast single = kDefaultSingleForecast;
+  std::string out;                     // the folder, written whole
+  std::string page_dir;                // the page's sources (assets/inspector)
+};
+
+struct InspectorSummary {
+  long frames = 0, edges = 0, windows = 0;
+  long bytes = 0;  // the folder's size
+};
+
+// Writes OUT/index.html, inspect.js, inspect.css, data.js and, with a background, its image.
+// `progress` sees (done, total) steps.
+InspectorSummary WriteInspector(const InspectorOptions& options, const std::function<void(int, int)>& progress = {});
+
+}  // namespace modescope
