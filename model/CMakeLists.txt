@@ -50,5 +50,5 @@ set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp i
 # Only the *_avx512.cpp files are built for AVX-512, and they include nothing but Eigen; their callers
 # check the CPU first (fast_linalg.h).
 set_source_files_properties(internal/fast_linalg_avx512.cpp internal/rate_reduction_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;-Wno-maybe-uninitialized" SKIP_PRECOMPILE_HEADERS ON
+  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;-Wno-maybe-uninitialized;-Wno-uninitialized" SKIP_PRECOMPILE_HEADERS ON
   SKIP_UNITY_BUILD_INCLUSION ON)

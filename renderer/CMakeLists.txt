@@ -20,3 +20,6 @@ modescope_add_library(modescope_renderer
 )
 target_link_libraries(modescope_renderer PUBLIC modescope_base Eigen3::Eigen ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::CAIRO)
 target_compile_definitions(modescope_renderer PRIVATE GL_GLEXT_PROTOTYPES MODESCOPE_FONT_PATH="${MODESCOPE_FONT}")
+# Its Impl holds types of its own anonymous namespace, which a unity batch would make a header's
+# (gcc's -Wsubobject-linkage): built on its own.
+set_source_files_properties(raster_canvas.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -15,6 +15,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 SKIP = 77
 
@@ -181,6 +182,17 @@ def main():
             after = d.execute_script("const s = inspector.state; return [inspector.frameIndex(), s.selected, s.modes, s.scenarios, s.zoom.toFixed(3), s.tx.toFixed(1), s.ty.toFixed(1)];")
             check(before == after, "the URL holds frame, selection, filters and zoom: %s" % shared.split("#")[1])
             check(not d.find_element(By.ID, "scenario-" + scen).is_selected(), "the reopened page's filter boxes follow the URL")
+
+            # Play moves on through the frames, pause stops it.
+            fi = d.execute_script("return inspector.frameIndex();")
+            d.find_element(By.ID, "play").click()
+            time.sleep(1.2)
+            d.find_element(By.ID, "play").click()
+            moved = d.execute_script("return inspector.frameIndex();") - fi
+            check(moved >= 1, "play advances the frames (%d in 1.2 s at 1x)" % moved)
+            fi = d.execute_script("return inspector.frameIndex();")
+            time.sleep(0.5)
+            check(d.execute_script("return inspector.frameIndex();") == fi, "pause holds the frame")
 
             # The arrow key steps one frame.
             fi = d.execute_script("return inspector.frameIndex();")
