@@ -11,7 +11,7 @@ namespace modescope {
 
 std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::vector<Window>& windows, int batch,
                                        int repeats, uint64_t seed, const std::string& trace_path,
-                                       const RankOptions* rank_options, int warmup) {
+                                       const RankOptions* rank_options, int warmup, RankTiming* timing) {
   Predictor model(options, seed);
   auto& net = model.impl().net;
   net->train();
@@ -33,12 +33,20 @@ std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::v
       internal::TrainStep(net, optimizer, batches[i], draws[i], options.beta, options.anchor, 10.0, ranks.get(), false);
   };
   for (int w = 0; w < warmup; ++w) pass();
+  if (ranks) ranks->ResetTiming();
   std::vector<double> rates;
+  double pass_s = 0;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     pass();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rates.push_back(windows.size() / s);
+    pass_s += s;
+  }
+  if (timing && ranks) {
+    *timing = ranks->timing();
+    timing->pass_s = pass_s;
+    timing->steps = static_cast<long>(batches.size()) * repeats;
   }
   if (!trace_path.empty()) {
     const std::string tmp = TemporaryPathFor(trace_path);

@@ -14,9 +14,11 @@ namespace modescope {
 // returning windows per second of each timed pass. With `ranks`, this process is
 // one rank of a data-parallel run and the rate is the whole run's. With
 // `trace_path`, one more pass runs under LibTorch's autograd profiler and writes a
-// Chrome trace (chrome://tracing) of every operator there.
+// Chrome trace (chrome://tracing) of every operator there. With ranks and `timing`, where this
+// rank's time went over the timed passes (set RankOptions::timed to split waiting from communication).
 std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::vector<Window>& windows, int batch,
                                        int repeats, uint64_t seed, const std::string& trace_path = "",
-                                       const RankOptions* ranks = nullptr, int warmup = 0);
+                                       const RankOptions* ranks = nullptr, int warmup = 0,
+                                       RankTiming* timing = nullptr);
 
 }  // namespace modescope

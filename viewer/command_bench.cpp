@@ -109,16 +109,41 @@ struct BenchArgs {
   long agents = 0;
 };
 
-// One rank of `bench train --nproc N`: rank 0 writes its passes' windows/s for the launcher.
+// One rank of `bench train --nproc N`: rank 0 writes its passes' windows/s for the launcher, and
+// every rank where its time went (RATES.timing.RANK).
 int BenchTrainRank(BenchArgs& a) {
   a.ranks.world_size = a.nproc;
-  const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", &a.ranks, /*warmup=*/1);
+  RankTiming t;
+  const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", &a.ranks, /*warmup=*/1, &t);
   if (a.ranks.rank == 0) {
     std::string text;
     for (double r : rates) text += std::to_string(r) + "\n";
     WriteFileAtomically(a.rates_out, text);
   }
+  char line[256];
+  std::snprintf(line, sizeof line, "%.6f %.6f %.6f %ld %.0f %ld\n", t.pass_s, t.wait_s, t.comm_s, t.collectives, t.bytes,
+                t.steps);
+  WriteFileAtomically(a.rates_out + ".timing." + std::to_string(a.ranks.rank), line);
   return 0;
+}
+
+// Per rank and step: compute, waiting for the other ranks, the collectives themselves, bytes sent.
+void PrintRankTimings(const std::string& rates_out, int nproc, bool split_wait) {
+  std::printf("  per rank and step (ms; %s):\n", split_wait ? "a barrier before each collective splits waiting from "
+                                                              "communication, and costs its own time"
+                                                            : "waiting is inside the collectives; --split-wait splits it");
+  std::printf("    rank  compute   wait  collectives  collectives/step  KB sent/step\n");
+  for (int r = 0; r < nproc; ++r) {
+    const std::string path = rates_out + ".timing." + std::to_string(r);
+    std::ifstream in(path);
+    RankTiming t;
+    in >> t.pass_s >> t.wait_s >> t.comm_s >> t.collectives >> t.bytes >> t.steps;
+    std::filesystem::remove(path);
+    if (!in || t.steps == 0) continue;
+    const double per = 1000.0 / t.steps;
+    std::printf("    %4d  %7.2f  %5.2f  %11.2f  %16.1f  %12.1f\n", r, (t.pass_s - t.wait_s - t.comm_s) * per,
+                t.wait_s * per, t.comm_s * per, static_cast<double>(t.collectives) / t.steps, t.bytes / 1024.0 / t.steps);
+  }
 }
 
 // One process and N ranks on the same windows, each after a warm-up pass, one process
@@ -146,6 +171,7 @@ int BenchTrainRanks(BenchArgs& a, int argc, char** argv) {
   std::printf("  %d ranks:   windows/s median %.1f (min %.1f, max %.1f)\n", a.nproc, Median(multi),
               *std::min_element(multi.begin(), multi.end()), *std::max_element(multi.begin(), multi.end()));
   std::printf("  speed-up %.2fx\n", Median(multi) / Median(single));
+  PrintRankTimings(out, a.nproc, a.ranks.timed);
   return 0;
 }
 
@@ -226,6 +252,8 @@ int RunBench(int argc, char** argv) {
       ("rank", "set by --nproc for its ranks", cxxopts::value(a.ranks.rank)->default_value("0"))
       ("store-file", "set by --nproc for its ranks", cxxopts::value(a.ranks.store_file))
       ("rates-out", "set by --nproc: where rank 0 writes its passes' windows/s", cxxopts::value(a.rates_out))
+      ("split-wait", "bench train --nproc: a barrier before each collective, to tell waiting from communication",
+       cxxopts::value(a.ranks.timed))
       ("h,help", "show this help");
   AddModelFlags(opts, a.model);
   opts.parse_positional({"what"});

@@ -75,7 +75,8 @@ struct Ranks::Impl {
   c10::intrusive_ptr<c10d::ProcessGroupGloo> group;
 };
 
-Ranks::Ranks(const RankOptions& o) : impl_(std::make_unique<Impl>()), rank_(o.rank), size_(o.world_size) {
+Ranks::Ranks(const RankOptions& o)
+    : impl_(std::make_unique<Impl>()), rank_(o.rank), size_(o.world_size), timed_(o.timed) {
   o.Check();
   // c10d and Gloo log every failed bind and retry to stderr through glog; a failure that
   // matters reaches the user once, as the UserError below.
@@ -123,13 +124,26 @@ Ranks::Ranks(const RankOptions& o) : impl_(std::make_unique<Impl>()), rank_(o.ra
 
 Ranks::~Ranks() = default;
 
-void Ranks::SumInPlace(torch::Tensor& t) {
-  std::vector<at::Tensor> tensors{t};
+void Ranks::Timed(const std::function<void()>& collective, double bytes) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   try {
-    impl_->group->allreduce(tensors)->wait();
+    if (timed_) impl_->group->barrier()->wait();
+    const auto t1 = Clock::now();
+    collective();
+    const auto t2 = Clock::now();
+    timing_.wait_s += std::chrono::duration<double>(t1 - t0).count();
+    timing_.comm_s += std::chrono::duration<double>(t2 - t1).count();
   } catch (const std::exception& e) {
     throw LostContact(rank_, e, "; the run stops");
   }
+  ++timing_.collectives;
+  timing_.bytes += bytes;
+}
+
+void Ranks::SumInPlace(torch::Tensor& t) {
+  std::vector<at::Tensor> tensors{t};
+  Timed([&] { impl_->group->allreduce(tensors)->wait(); }, static_cast<double>(t.numel() * t.element_size()));
 }
 
 torch::Tensor Ranks::Exchange(const torch::Tensor& rows, const std::vector<int64_t>& send_rows,
@@ -140,11 +154,8 @@ torch::Tensor Ranks::Exchange(const torch::Tensor& rows, const std::vector<int64
   auto in = rows.contiguous();
   // Gloo splits a flat buffer by its first dimension.
   std::vector<int64_t> send_split(send_rows), recv_split(recv_rows);
-  try {
-    impl_->group->alltoall_base(out, in, recv_split, send_split)->wait();
-  } catch (const std::exception& e) {
-    throw LostContact(rank_, e, "; the run stops");
-  }
+  Timed([&] { impl_->group->alltoall_base(out, in, recv_split, send_split)->wait(); },
+        static_cast<double>(in.numel() * in.element_size()));
   return out;
 }
 

@@ -4,6 +4,7 @@
 // Internal to model/ (LibTorch in its interface); the options are in rank_options.h.
 #include <torch/torch.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -27,11 +28,18 @@ class Ranks {
   // Every rank names what must be the same everywhere (options, data, resume point) as
   // "key=value" lines; a rank that differs stops every rank with a line naming the key.
   void CheckSameEverywhere(const std::string& fingerprint);
+  // The waiting and collective time so far (RankOptions::timed splits the two; else all is comm_s).
+  const RankTiming& timing() const { return timing_; }
+  void ResetTiming() { timing_ = RankTiming{}; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int rank_ = 0, size_ = 1;
+  bool timed_ = false;
+  RankTiming timing_;
+  // Runs one collective, timing it (and, timed, the barrier before it).
+  void Timed(const std::function<void()>& collective, double bytes);
 };
 
 }  // namespace modescope
