@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "analysis/frame_content.h"
 #include "analysis/interaction_types.h"
 #include "analysis/mode_table.h"
 #include "base/atomic_file.h"
@@ -14,7 +15,6 @@
 #include "base/output_folder.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
-#include "model/window.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {
@@ -41,15 +41,19 @@ std::string Fixed4(double v) {
 // the single forecast and the ground truth, each from the last observed point, as centimetres in
 // int16 (base64): [agent][K + 2][1 + pred_steps][x, y].
 nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, const InspectorOptions& o) {
-  WindowOptions w = model.Options().window;
-  w.min_agents = 1;
-  Window win;
-  try {
-    win = WindowEndingObservationAt(scene, frame, w);
-  } catch (const UserError&) {
-    return nullptr;  // nobody is present for the whole window
-  }
-  const Futures f = model.Sample({&win}, o.k, o.seed, {}, o.single)[0];
+  // The views' own fan (analysis/frame_content.h): the same window and the same draws.
+  FrameRequest r;
+  r.edges = false;
+  r.fan = true;
+  r.k = o.k;
+  r.seed = o.seed;
+  r.single = o.single;
+  r.strict = false;  // no window ends here: no fan
+  const FrameContent c = ComputeFrame(scene, model, frame, r);
+  if (!c.fan) return nullptr;
+  const Window& win = c.fan->window;
+  const Futures& f = c.fan->futures;
+  const int obs = model.Options().window.obs_steps;
   std::vector<int16_t> cm;
   cm.reserve(static_cast<size_t>(f.agents) * (f.k + 2) * (f.pred_steps + 1) * 2);
   auto put = [&](float x, float y) {
@@ -57,13 +61,13 @@ nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, cons
     cm.push_back(static_cast<int16_t>(std::lround(y * 100.0f)));
   };
   for (int a = 0; a < f.agents; ++a) {
-    const float x0 = win.Pos(a, w.obs_steps - 1, 0), y0 = win.Pos(a, w.obs_steps - 1, 1);
+    const float x0 = win.Pos(a, obs - 1, 0), y0 = win.Pos(a, obs - 1, 1);
     for (int s = 0; s < f.k + 2; ++s) {
       put(x0, y0);
       for (int t = 0; t < f.pred_steps; ++t) {
         if (s < f.k) put(f.At(s, a, t, 0), f.At(s, a, t, 1));
         else if (s == f.k) put(f.MostLikely(a, t, 0), f.MostLikely(a, t, 1));
-        else put(win.Pos(a, w.obs_steps + t, 0), win.Pos(a, w.obs_steps + t, 1));
+        else put(win.Pos(a, obs + t, 0), win.Pos(a, obs + t, 1));
       }
     }
   }
