@@ -59,12 +59,15 @@ measure "$set-shipped" "assets/models/$set-v1.pt"
 for setting in $settings; do
   models=()
   for seed in 1 2 3; do
-    name=$set-$setting-s$seed dir=runs/study23/$name
-    [ -f "$dir/ordered.pt" ] || continue
-    cp "$dir/ordered.pt" "assets/models/study/$name.pt"
-    cp "$dir/train.log" "assets/models/study/$name.train.log"
-    measure "$name" "$dir/ordered.pt"
-    models+=(--model "$dir/ordered.pt")
+    name=$set-$setting-s$seed dir=runs/study23/$name ckpt=assets/models/study/$set-$setting-s$seed.pt
+    # A finished run is copied in; a run finished on another machine is read from its committed checkpoint.
+    if [ -f "$dir/ordered.pt" ]; then
+      cp "$dir/ordered.pt" "$ckpt"
+      cp "$dir/train.log" "assets/models/study/$name.train.log"
+    fi
+    [ -f "$ckpt" ] || continue
+    measure "$name" "$ckpt"
+    models+=(--model "$ckpt")
   done
   [ ${#models[@]} -ge 2 ] || continue
   # The seeds against each other and against the reference partition with seeds 1-3.
