@@ -16,6 +16,12 @@ function(modescope_add_library name)
   # Batches of 8 files in one translation unit: the heavy headers (LibTorch, OpenCV, CGAL) are parsed
   # and their templates instantiated once per batch instead of once per file (docs/BENCHMARKS.md, CI).
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if("torch" IN_LIST T_LIBS)
+    # LibTorch's glog defines CHECK too; whichever header comes last wins. In a unity file a later
+    # source's LibTorch include would replace Catch's CHECK with glog's (which aborts instead of
+    # reporting), so LibTorch comes first in every batch and Catch's CHECK after it.
+    set_target_properties(${name} PROPERTIES UNITY_BUILD_CODE_BEFORE_INCLUDE "#include <torch/torch.h>")
+  endif()
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE modescope_warnings)
   target_compile_definitions(${name} PRIVATE MODESCOPE_ASSETS_DIR="${MODESCOPE_ASSETS_DIR}")
@@ -28,6 +34,12 @@ function(modescope_add_test name)
   cmake_parse_arguments(T "" "" "TAGS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if("torch" IN_LIST T_LIBS)
+    # LibTorch's glog defines CHECK too; whichever header comes last wins. In a unity file a later
+    # source's LibTorch include would replace Catch's CHECK with glog's (which aborts instead of
+    # reporting), so LibTorch comes first in every batch and Catch's CHECK after it.
+    set_target_properties(${name} PROPERTIES UNITY_BUILD_CODE_BEFORE_INCLUDE "#include <torch/torch.h>")
+  endif()
   target_link_libraries(${name} PRIVATE modescope_catch_main ${T_LIBS} modescope_warnings)
   target_compile_definitions(${name} PRIVATE
     MODESCOPE_ASSETS_DIR="${MODESCOPE_ASSETS_DIR}"

@@ -26,6 +26,7 @@ modescope_add_library(modescope_model
   internal/edges.cpp
   internal/coding_rate.cpp
   internal/rate_reduction.cpp
+  internal/rate_reduction_over_ranks.cpp
   internal/rate_reduction_avx512.cpp
   internal/edge_head.cpp
   internal/mdn.cpp
@@ -45,7 +46,7 @@ find_library(GLOG_LIBRARY glog REQUIRED)  # to quiet c10d's own log lines (distr
 target_link_libraries(modescope_model PRIVATE ${GLOO_LIBRARY} ${GLOG_LIBRARY})
 # The fused edge head's and the rate reduction's loops are written to vectorise; -fopenmp-simd lets the
 # compiler honour their `omp simd` reductions (no OpenMP runtime is linked).
-set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp internal/lstm_sequence.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd
+set_source_files_properties(internal/edge_head.cpp internal/rate_reduction.cpp internal/rate_reduction_over_ranks.cpp internal/lstm_sequence.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd
   SKIP_UNITY_BUILD_INCLUSION ON)
 # Only the *_avx512.cpp files are built for AVX-512, and they include nothing but Eigen; their callers
 # check the CPU first (fast_linalg.h).

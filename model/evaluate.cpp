@@ -9,7 +9,7 @@
 
 namespace modescope {
 
-Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps) {
+Metrics SumsOfFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps) {
   CheckUser(windows.size() == futures.size(), "ScoreFutures: one set of futures per window expected");
   Metrics m;
   m.k = futures.empty() ? 0 : futures[0].k;
@@ -55,10 +55,19 @@ Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vecto
     m.agents += f.agents;
     ++m.windows;
   }
-  if (m.agents > 0) {
-    for (double* v : {&m.ade_ped, &m.fde_ped, &m.ade_joint, &m.fde_joint, &m.ade_k1, &m.fde_k1}) *v /= m.agents;
-  }
   return m;
+}
+
+Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps) {
+  return MeansOf(SumsOfFutures(windows, futures, obs_steps));
+}
+
+Metrics MeansOf(Metrics sums) {
+  if (sums.agents > 0) {
+    for (double* v : {&sums.ade_ped, &sums.fde_ped, &sums.ade_joint, &sums.fde_joint, &sums.ade_k1, &sums.fde_k1})
+      *v /= sums.agents;
+  }
+  return sums;
 }
 
 namespace {
@@ -147,15 +156,24 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
 
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch,
                  const EdgeRule& edge_rule, SingleForecast single) {
+  return MeansOf(EvaluatePart(model, windows, k, seed, 0, 1, batch, edge_rule, single));
+}
+
+Metrics EvaluatePart(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int part,
+                     int parts, int batch, const EdgeRule& edge_rule, SingleForecast single) {
+  CheckUser(parts >= 1 && part >= 0 && part < parts, "EvaluatePart: part " + std::to_string(part) + " of " +
+                                                          std::to_string(parts) + " does not exist");
   std::vector<const Window*> all;
   std::vector<Futures> futures;
+  int chunk_no = 0;
   ForEachChunk(windows, k, batch, [&](const std::vector<const Window*>& chunk, size_t i) {
-    // Each chunk its own seed stream, so results do not depend on what ran before.
+    if (chunk_no++ % parts != part) return;
+    // Each chunk its own seed stream, so results do not depend on what ran before (or elsewhere).
     auto f = model.Sample(chunk, k, seed + i, edge_rule, single);
     all.insert(all.end(), chunk.begin(), chunk.end());
     futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
   });
-  return ScoreFutures(all, futures, model.Options().window.obs_steps);
+  return SumsOfFutures(all, futures, model.Options().window.obs_steps);
 }
 
 }  // namespace modescope

@@ -21,6 +21,10 @@ struct Metrics {
 
 // Scores futures[w] against windows[w]'s steps obs_steps.. (metres).
 Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps);
+// The same before the means: the six errors summed over agents (per window for the joint ones);
+// the sums of disjoint sets of windows add up to their union's. MeansOf divides by the agents.
+Metrics SumsOfFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps);
+Metrics MeansOf(Metrics sums);
 
 // ADE/FDE (per agent, averaged) of one forecast per agent, [agent][step][xy] per window.
 struct PointMetrics {
@@ -44,5 +48,13 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
 // `single` makes the K = 1 column (Predictor::Sample).
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch = 64,
                  const EdgeRule& edge_rule = {}, SingleForecast single = kDefaultSingleForecast);
+
+// Evaluate's pass shared by `parts` processes (the ranks of a training's validation): this one
+// samples every parts-th of Evaluate's chunks from `part` on, with the same seeds, and returns
+// their sums (SumsOfFutures). The parts' sums add up to the whole pass's; MeansOf gives Evaluate's
+// metrics, up to the order of the sums.
+Metrics EvaluatePart(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int part,
+                     int parts, int batch = 64, const EdgeRule& edge_rule = {},
+                     SingleForecast single = kDefaultSingleForecast);
 
 }  // namespace modescope

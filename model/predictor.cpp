@@ -70,6 +70,8 @@ std::string PayloadDigest(internal::ModeNetwork& net, const ModelOptions& o, con
   h.Update(o.ToJson() + "\n" + info.train_set + "\n" + info.train_checksum + "\n" + std::to_string(info.epoch) + "\n" +
            info.command + "\n");
   h.Update(&info.val_ade, sizeof info.val_ade);
+  // Only where there were ranks, so that every single-process checkpoint keeps its digest.
+  if (info.world_size > 1) h.Update("world_size " + std::to_string(info.world_size) + "\n");
   std::map<std::string, torch::Tensor> named;
   for (const auto& p : net->named_parameters(true)) named[p.key()] = p.value();
   for (const auto& b : net->named_buffers(true)) named["buffer " + b.key()] = b.value();
@@ -94,6 +96,7 @@ void Predictor::Save(const std::string& path) const {
   archive.write("epoch", c10::IValue(static_cast<int64_t>(impl_->info.epoch)));
   archive.write("val_ade", c10::IValue(impl_->info.val_ade));
   archive.write("command", c10::IValue(impl_->info.command));
+  if (impl_->info.world_size > 1) archive.write("world_size", c10::IValue(static_cast<int64_t>(impl_->info.world_size)));
   archive.write(kDigestKey, c10::IValue(PayloadDigest(impl_->net, impl_->options, impl_->info)));
   torch::serialize::OutputArchive weights;
   impl_->net->save(weights);
@@ -138,7 +141,8 @@ Predictor Predictor::Load(const std::string& path) {
     impl->info.train_set = read_string("train_set");
     impl->info.train_checksum = read_string("train_checksum");
     impl->info.command = read_string("command");
-    c10::IValue epoch, val, digest;
+    c10::IValue epoch, val, digest, world;
+    if (archive.try_read("world_size", world) && world.isInt()) impl->info.world_size = static_cast<int>(world.toInt());
     if (archive.try_read("epoch", epoch) && epoch.isInt()) impl->info.epoch = static_cast<int>(epoch.toInt());
     if (archive.try_read("val_ade", val) && val.isDouble()) impl->info.val_ade = val.toDouble();
     if (archive.try_read(kDigestKey, digest)) {

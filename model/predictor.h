@@ -22,6 +22,7 @@ struct CheckpointInfo {
   int epoch = 0;
   double val_ade = 0;          // the model-selection metric at that epoch
   std::string command;         // the command line that trained it
+  int world_size = 1;          // the ranks that trained it (train --nproc / --world-size)
   bool verified = false;       // loaded and its payload digest matched (false: saved without one)
 };
 

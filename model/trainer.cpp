@@ -116,6 +116,29 @@ std::string RunFingerprint(const TrainOptions& o, const std::string& trained_on,
   return f.str();
 }
 
+std::string RankCount(int n) { return n == 1 ? "one process" : std::to_string(n) + " ranks"; }
+
+// The validation pass shared by the ranks: each samples every W-th of Evaluate's chunks with
+// Evaluate's seeds, and one all-reduce adds up their sums, so every rank has the whole pass's metrics.
+Metrics ValidateOverRanks(const Predictor& model, const std::vector<Window>& val, int k, uint64_t seed, Ranks& ranks) {
+  Metrics part = EvaluatePart(model, val, k, seed, ranks.rank(), ranks.size());
+  auto sums = torch::tensor({part.ade_ped, part.fde_ped, part.ade_joint, part.fde_joint, part.ade_k1, part.fde_k1,
+                             static_cast<double>(part.agents), static_cast<double>(part.windows)},
+                            torch::kDouble);
+  ranks.SumInPlace(sums);
+  Metrics all;
+  all.k = k;
+  all.ade_ped = sums[0].item<double>();
+  all.fde_ped = sums[1].item<double>();
+  all.ade_joint = sums[2].item<double>();
+  all.fde_joint = sums[3].item<double>();
+  all.ade_k1 = sums[4].item<double>();
+  all.fde_k1 = sums[5].item<double>();
+  all.agents = static_cast<long>(sums[6].item<double>());
+  all.windows = static_cast<long>(sums[7].item<double>());
+  return MeansOf(all);
+}
+
 }  // namespace
 
 void TrainOptions::Check() const {
@@ -183,6 +206,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   info.train_set = trained_on;
   info.train_checksum = ChecksumFiles(train_files);
   info.command = o.command;
+  info.world_size = ranks ? ranks->size() : 1;
   int start_epoch = 1;
   double best_ade = std::numeric_limits<double>::infinity();
   if (writer) RemoveStaleTemporaries(o.out_dir);
@@ -192,6 +216,13 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     CheckUser(model.Info().train_set == trained_on,
               last_path + ": trained on " + model.Info().train_set + ", not " + trained_on);
     start_epoch = model.Info().epoch + 1;
+    // Another rank count sums every step in another order: the resumed run would not be the run it
+    // would have been (docs/DISTRIBUTED.md), so it is refused rather than silently different.
+    const int trained_by = model.Info().world_size, now = ranks ? ranks->size() : 1;
+    CheckUser(trained_by == now, last_path + ": trained by " + RankCount(trained_by) + ", resumed with " + RankCount(now) +
+                                     "; resume with the same rank count (" +
+                                     (trained_by == 1 ? std::string("no --nproc") : "--nproc " + std::to_string(trained_by)) +
+                                     ") or start a new run");
     if (fs::exists(best_path)) {
       const CheckpointInfo best = Predictor::Load(best_path).Info();
       // A best.pt newer than last.pt comes from the epoch the kill interrupted: replayed
@@ -251,17 +282,16 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
       ++batches;
     }
     net->eval();
+    const Metrics m = ranks ? ValidateOverRanks(model, val, o.val_k, o.val_seed, *ranks)
+                            : Evaluate(model, val, o.val_k, o.val_seed);
     if (!writer) continue;  // the other ranks go on to the next epoch's first step and wait there
     report = EpochReport{};
     report.epoch = epoch;
     report.mdn = sum_mdn / batches;
     report.social = sum_social / batches;
     report.grad_norm = sum_norm / batches;
-    if (!val.empty()) {
-      const Metrics m = Evaluate(model, val, o.val_k, o.val_seed);
-      report.val_ade = m.ade_ped;
-      report.val_fde = m.fde_ped;
-    }
+    report.val_ade = m.ade_ped;
+    report.val_fde = m.fde_ped;
     report.best = report.val_ade < best_ade;
     info.epoch = epoch;
     info.val_ade = report.val_ade;

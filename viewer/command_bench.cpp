@@ -9,6 +9,7 @@
 #include <cxxopts.hpp>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "base/atomic_file.h"
 #include "base/user_error.h"
@@ -101,8 +102,8 @@ int BenchRender(const std::string& model_path, const ModelOptions& options, int 
 
 // What every bench reads: its options and the windows it times.
 struct BenchArgs {
-  std::string folder, model_path, trace, rates_out;
-  int repeats = 5, windows = 400, k = 20, nproc = 1, batch = 8;
+  std::string folder, model_path, trace, rates_out, set, val, keep;
+  int repeats = 5, windows = 400, k = 20, nproc = 1, batch = 8, epochs = 40;
   RankOptions ranks;
   ModelOptions model;
   std::vector<Window> ws;
@@ -175,6 +176,65 @@ int BenchTrainRanks(BenchArgs& a, int argc, char** argv) {
   return 0;
 }
 
+// The last line of a run's train.log: its epoch count, best val ADE/FDE and seconds per epoch.
+std::string RunSummary(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line, last;
+  double best_ade = 1e300, best_fde = 0, seconds = 0;
+  int epochs = 0;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(std::atof(cell.c_str()));
+    if (f.size() < 8) continue;
+    ++epochs;
+    seconds += f[6];
+    if (f[4] < best_ade) best_ade = f[4], best_fde = f[5];
+  }
+  CheckUser(epochs > 0, log_path + ": no epochs logged");
+  char out[160];
+  std::snprintf(out, sizeof out, "%d epochs, best val ADE/FDE %.3f/%.3f, %.2f s per epoch in the log", epochs, best_ade,
+                best_fde, seconds / epochs);
+  return out;
+}
+
+// A whole `modescope train` run of the shipped recipe (--rotate, validation every epoch), once with one
+// process and once with --nproc N, in this order, wall clock each: what a user gains from the ranks.
+int BenchTraining(BenchArgs& a) {
+  CheckUser(a.nproc >= 2, "bench training: --nproc N (2 or more) names the ranks to compare with one process");
+  CheckUser(!a.set.empty() || (!a.folder.empty() && !a.val.empty()),
+            "bench training: expected --set SET, or --data TRAIN_FOLDER with --val VAL_FOLDER");
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe");
+  const std::string dir = !a.keep.empty() ? a.keep
+                                          : std::string(std::filesystem::temp_directory_path() /
+                                                        ("modescope-bench-training-" + std::to_string(::getpid())));
+  std::filesystem::create_directories(dir);
+  const std::string data = a.set.empty() ? "--train '" + a.folder + "' --val '" + a.val + "'" : "--set " + a.set;
+  std::printf("bench training: modescope train %s --epochs %d --seed 1 --rotate --batch %d, one process, then --nproc %d\n",
+              data.c_str(), a.epochs, a.batch, a.nproc);
+  std::fflush(stdout);
+  double seconds[2] = {0, 0};
+  for (int run = 0; run < 2; ++run) {
+    const int n = run == 0 ? 1 : a.nproc;
+    const std::string out = dir + "/nproc" + std::to_string(n);
+    std::filesystem::remove_all(out);
+    const std::string cmd = "'" + self + "' train " + data + " --epochs " + std::to_string(a.epochs) +
+                            " --seed 1 --rotate --batch " + std::to_string(a.batch) + " --nproc " + std::to_string(n) +
+                            " --out '" + out + "' > '" + dir + "/nproc" + std::to_string(n) + ".out' 2>&1";
+    const auto t0 = Clock::now();
+    const int rc = std::system(cmd.c_str());
+    seconds[run] = Since(t0);
+    CheckUser(rc == 0, "bench training: the --nproc " + std::to_string(n) + " training failed (see " + dir + "/nproc" +
+                           std::to_string(n) + ".out)");
+    std::printf("  --nproc %d: %.1f s wall clock (%s)\n", n, seconds[run], RunSummary(out + "/train.log").c_str());
+    std::fflush(stdout);
+  }
+  std::printf("  speed-up %.2fx\n", seconds[0] / seconds[1]);
+  if (a.keep.empty()) std::filesystem::remove_all(dir);
+  return 0;
+}
+
 int BenchTrain(BenchArgs& a) {
   const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, a.trace);
   std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes\n", a.ws.size(), a.agents,
@@ -234,12 +294,13 @@ int BenchInspect(BenchArgs& a) {
 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
+                                           "`bench training` (a whole training, one process against --nproc N), "
                                            "`bench sample` (K-sample rollouts of windows per second), `bench render` (frames per second) or "
                                            "`bench inspect` (the inspector page's size, first draw and scrubbing in headless Chromium).");
   std::string what;
   BenchArgs a;
   opts.add_options()
-      ("what", "train, sample, render or inspect", cxxopts::value(what))
+      ("what", "train, training, sample, render or inspect", cxxopts::value(what))
       ("data", "split folder", cxxopts::value(a.folder))
       ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(a.model_path))
       ("windows", "windows per pass", cxxopts::value(a.windows)->default_value("400"))
@@ -247,7 +308,12 @@ int RunBench(int argc, char** argv) {
       ("trace", "bench train: one more pass under the autograd profiler, as a Chrome trace JSON", cxxopts::value(a.trace))
       ("k", "samples per window for bench sample", cxxopts::value(a.k)->default_value("20"))
       ("batch", "bench train: windows per step", cxxopts::value(a.batch)->default_value("8"))
-      ("nproc", "bench train: also with N local ranks (train --nproc), against one process in the same run",
+      ("set", "bench training: the shipped set to train on", cxxopts::value(a.set))
+      ("val", "bench training: the validation folder with --data TRAIN_FOLDER", cxxopts::value(a.val))
+      ("epochs", "bench training: epochs of each run", cxxopts::value(a.epochs)->default_value("40"))
+      ("keep", "bench training: keep both run folders in DIR", cxxopts::value(a.keep))
+      ("nproc", "bench train: also with N local ranks (train --nproc), against one process in the same run; "
+                "bench training: the ranks of the second run",
        cxxopts::value(a.nproc)->default_value("1"))
       ("rank", "set by --nproc for its ranks", cxxopts::value(a.ranks.rank)->default_value("0"))
       ("store-file", "set by --nproc for its ranks", cxxopts::value(a.ranks.store_file))
@@ -260,15 +326,17 @@ int RunBench(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope bench train",
+                     "modescope bench training --set eth --epochs 40 --nproc 2",
                      "modescope bench sample --k 20",
                      "modescope bench inspect --repeats 5"}))
     return 0;
-  CheckUser(what == "train" || what == "sample" || what == "render" || what == "inspect",
-            "bench: expected `train`, `sample`, `render` or `inspect`, got \"" + what + "\"");
+  CheckUser(what == "train" || what == "training" || what == "sample" || what == "render" || what == "inspect",
+            "bench: expected `train`, `training`, `sample`, `render` or `inspect`, got \"" + what + "\"");
   ApplyModelFlags(args, a.model);
   SetComputeThreads(1);
   if (what == "render") return BenchRender(a.model_path, a.model, a.repeats);
   if (what == "inspect") return BenchInspect(a);
+  if (what == "training") return BenchTraining(a);
   if (a.folder.empty()) a.folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
   a.ws = FolderWindows(a.folder, a.model.window, a.windows);
   CheckUser(!a.ws.empty(), a.folder + ": no windows");

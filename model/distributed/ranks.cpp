@@ -146,6 +146,26 @@ void Ranks::SumInPlace(torch::Tensor& t) {
   Timed([&] { impl_->group->allreduce(tensors)->wait(); }, static_cast<double>(t.numel() * t.element_size()));
 }
 
+std::function<void()> Ranks::StartSum(torch::Tensor& t) {
+  auto tensors = std::make_shared<std::vector<at::Tensor>>(std::vector<at::Tensor>{t});
+  c10::intrusive_ptr<c10d::Work> work;
+  try {
+    work = impl_->group->allreduce(*tensors);
+  } catch (const std::exception& e) {
+    throw LostContact(rank_, e, "; the run stops");
+  }
+  const double bytes = static_cast<double>(t.numel() * t.element_size());
+  return [this, work, tensors, bytes] { Timed([&] { work->wait(); }, bytes); };
+}
+
+std::vector<torch::Tensor> Ranks::Gather(const torch::Tensor& t) {
+  std::vector<at::Tensor> in{t.contiguous()};
+  std::vector<std::vector<at::Tensor>> out(1);
+  for (int q = 0; q < size_; ++q) out[0].push_back(torch::empty_like(in[0]));
+  Timed([&] { impl_->group->allgather(out, in)->wait(); }, static_cast<double>(t.numel() * t.element_size()));
+  return out[0];
+}
+
 torch::Tensor Ranks::Exchange(const torch::Tensor& rows, const std::vector<int64_t>& send_rows,
                               const std::vector<int64_t>& recv_rows) {
   int64_t received = 0;

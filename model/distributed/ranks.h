@@ -21,6 +21,11 @@ class Ranks {
   int size() const { return size_; }
   // Every rank's t becomes the sum over ranks (float or double, contiguous).
   void SumInPlace(torch::Tensor& t);
+  // The same, started now and finished by the returned call, so that this rank computes while
+  // the sum travels; t must stay alive and untouched until then. The call is timed, not the start.
+  std::function<void()> StartSum(torch::Tensor& t);
+  // Every rank's t (the same shape everywhere), rank 0's first.
+  std::vector<torch::Tensor> Gather(const torch::Tensor& t);
   // Rows [n, c] to every rank: the first send_rows[0] rows to rank 0, the next send_rows[1]
   // to rank 1, ...; returns what the ranks sent here, rank 0's rows first (recv_rows[q] from q).
   torch::Tensor Exchange(const torch::Tensor& rows, const std::vector<int64_t>& send_rows,

@@ -206,6 +206,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     // Teacher forcing: every step's input is known before the recurrence starts, so the LSTM
     // runs over the whole sequence in one call and the head once over all predicted steps.
     for (int64_t t = early; t < inputs; ++t) eta_t.push_back(social_step(b.pos.select(1, t), b.offset.select(1, t)));
+    if (share && share->rows_ready) share->rows_ready(out);
     // Step 7: f_i = ReLU(FC(2 -> 128)(u, v)); h_i = LSTM(f_i + eta_i, h_i).
     auto f = torch::relu(offset_embed_(b.offset.narrow(1, 0, inputs)));  // [N, T, E]
     if (o_.UsesEdges()) {
@@ -242,6 +243,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
       pos = pos + offset;
     }
+    if (share && share->rows_ready) share->rows_ready(out);
   }
   auto mdn = torch::stack(losses, 1);
   // A share's part of the whole batch's mean: the ranks' parts sum to it.

@@ -3,6 +3,8 @@
 // a LibTorch module. See docs/MODEL.md for the tensor shapes.
 #include <torch/torch.h>
 
+#include <functional>
+
 #include "model/internal/batch.h"
 #include "model/internal/edges.h"
 #include "model/internal/mdn.h"
@@ -34,6 +36,9 @@ struct TeacherOutput {
 // needs every rank's edges of a step, is left to the caller (internal/train_step.h).
 struct BatchShare {
   int64_t batch_agents = 0;  // agents of the whole batch
+  // Called once, as soon as every step's rows are in step_slices and step_modes: in teacher
+  // forcing before the recurrence, so that a collective started here travels while the LSTM runs.
+  std::function<void(const TeacherOutput&)> rows_ready;
 };
 
 // How the modes are picked outside training.

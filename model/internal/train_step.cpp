@@ -2,8 +2,7 @@
 
 #include "model/distributed/ranks.h"
 #include "model/internal/batch.h"
-#include "model/internal/coding_rate.h"
-#include "model/internal/social_term.h"
+#include "model/internal/rate_reduction_over_ranks.h"
 
 namespace modescope::internal {
 
@@ -35,75 +34,24 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   return r;
 }
 
-// L_social of the batch over ranks. The steps with two rows or more are dealt out
-// to the ranks, each to the one with the fewest rows so far; every rank sends each
-// step's rows to the step's owner, which lays them out as one process would (rank
-// 0's rows first) and takes the step's coding rates. The rates' gradients travel
-// back the same way. Returns this rank's part of the loss and, in row_grad, the
-// gradient of the whole loss for this rank's rows (local_rows).
-double SocialOverRanks(const ModelOptions& o, const TeacherOutput& out, int64_t steps, Ranks& ranks,
-                       torch::Tensor& local_rows, torch::Tensor& row_grad) {
-  const int w = ranks.size(), me = ranks.rank();
-  const int64_t width = o.mode_dim + o.modes;
-  std::vector<torch::Tensor> mine(steps);
-  auto counts = torch::zeros({w, steps}, torch::kLong);
-  for (int64_t t = 0; t < steps; ++t) {
-    mine[t] = t < static_cast<int64_t>(out.step_slices.size()) ? torch::cat({out.step_slices[t], out.step_modes[t]}, 1)
-                                                               : torch::empty({0, width});
-    counts[me][t] = mine[t].size(0);
-  }
-  ranks.SumInPlace(counts);  // every rank's rows per step, known everywhere
-  std::vector<std::vector<int64_t>> n(w, std::vector<int64_t>(steps));
-  std::vector<int64_t> rows(steps, 0), owner(steps, -1), load(w, 0);
-  int64_t included = 0;
-  for (int64_t t = 0; t < steps; ++t) {
-    for (int q = 0; q < w; ++q) rows[t] += n[q][t] = counts[q][t].item<int64_t>();
-    if (rows[t] < 2) continue;
-    ++included;
-    owner[t] = std::min_element(load.begin(), load.end()) - load.begin();
-    load[owner[t]] += rows[t];
-  }
-  if (included == 0) return 0.0;
+// This rank's rows of every predicted step (possibly none), one step after the other.
+struct StepRows {
+  torch::Tensor z, pi;
+  std::vector<int64_t> rows;
+};
 
-  // Sent to rank r: this rank's rows of r's steps, in step order.
-  std::vector<torch::Tensor> send;
-  std::vector<int64_t> send_rows(w, 0), recv_rows(w, 0);
-  for (int r = 0; r < w; ++r)
-    for (int64_t t = 0; t < steps; ++t)
-      if (owner[t] == r) {
-        send.push_back(mine[t]);
-        send_rows[r] += n[me][t];
-      }
-  for (int q = 0; q < w; ++q)
-    for (int64_t t = 0; t < steps; ++t)
-      if (owner[t] == me) recv_rows[q] += n[q][t];
-  auto sent = torch::cat(send, 0);
-  auto received = ranks.Exchange(sent.detach(), send_rows, recv_rows).requires_grad_(true);
-
-  // This rank's steps, each with every rank's rows in rank order.
-  std::vector<torch::Tensor> step_rows;
-  std::vector<int64_t> my_rows, from(w, 0);
-  for (int q = 1; q < w; ++q) from[q] = from[q - 1] + recv_rows[q - 1];
-  for (int64_t t = 0; t < steps; ++t) {
-    if (owner[t] != me) continue;
-    for (int q = 0; q < w; ++q) {
-      if (n[q][t] > 0) step_rows.push_back(received.narrow(0, from[q], n[q][t]));
-      from[q] += n[q][t];
-    }
-    my_rows.push_back(rows[t]);
+StepRows RowsOf(const ModelOptions& o, const TeacherOutput& out, int64_t steps) {
+  StepRows r;
+  r.rows.assign(steps, 0);
+  std::vector<torch::Tensor> slices, modes;
+  for (int64_t t = 0; t < steps && t < static_cast<int64_t>(out.step_slices.size()); ++t) {
+    slices.push_back(out.step_slices[t]);
+    modes.push_back(out.step_modes[t]);
+    r.rows[t] = out.step_slices[t].size(0);
   }
-  double part = 0;
-  auto grad = torch::zeros_like(received);
-  if (!my_rows.empty()) {
-    auto all = torch::cat(step_rows, 0);
-    auto values = SocialTermOverSteps(all.narrow(1, 0, o.mode_dim), all.narrow(1, o.mode_dim, o.modes), my_rows, o);
-    auto loss = values.sum() / static_cast<double>(included);
-    grad = torch::autograd::grad({loss}, {received})[0];
-    part = loss.item<double>();
-  }
-  row_grad = ranks.Exchange(grad, recv_rows, send_rows);  // back to the rows' ranks, in the order they were sent
-  local_rows = sent;
-  return part;
+  r.z = slices.empty() ? torch::empty({0, o.mode_dim}) : torch::cat(slices, 0);
+  r.pi = modes.empty() ? torch::empty({0, o.modes}) : torch::cat(modes, 0);
+  return r;
 }
 
 // Rank `me`'s windows [lo, hi) of the batch: consecutive, so that the ranks' rows line
@@ -136,23 +84,42 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   BatchShare share;
   for (const Window* win : windows) share.batch_agents += win->NumAgents();
 
+  // L_social over ranks (rate_reduction_over_ranks.h): each rank sums its own rows' Grams, counts
+  // and row counts per step; one all-reduce adds them up, started as soon as the rows exist so that
+  // it travels while the recurrence runs; then every rank takes the same coding rates from the sums.
+  // No edge row leaves its rank.
+  StepRows mine;
+  torch::Tensor sums;
+  std::function<void()> finish_sum;
+  auto start_sum = [&](const TeacherOutput& done) {
+    mine = RowsOf(o, done, o.window.pred_steps);
+    sums = RateSumsOfRows(mine.z, mine.pi, mine.rows, o);
+    finish_sum = ranks.StartSum(sums);
+  };
+  if (o.UsesSocialLoss()) share.rows_ready = start_sum;
   TeacherOutput out;
   if (hi > lo) {
     Batch b = BatchOf(windows, draws, lo, hi);
     auto gen = MakeGenerator(0);  // unused: the windows carry their noise streams
     out = net->ForwardTeacher(b, gen, draws.free_run, &share);
   }
-  double social_part = 0;
-  torch::Tensor local_rows, row_grad;
-  if (o.UsesSocialLoss())
-    social_part = SocialOverRanks(o, out, o.window.pred_steps, ranks, local_rows, row_grad);
+  torch::Tensor social;
+  if (o.UsesSocialLoss()) {
+    if (!finish_sum) start_sum(out);  // an empty share has nothing to do while the sum travels
+    finish_sum();
+    // Each rank factors its share of the steps' d x d matrices; every rank gets them all.
+    const auto factors = ranks.Gather(FactorsOfSums(sums, o.window.pred_steps, o, ranks.rank(), ranks.size()));
+    social = SocialTermFromSums(mine.z, mine.pi, mine.rows, sums, factors, o);
+  }
+  // Every rank has the whole term's value; rank 0's goes into the sum below.
+  const double social_part = social.defined() && ranks.rank() == 0 ? social.item<double>() : 0.0;
 
   optimizer.zero_grad();
   if (out.mdn.defined()) {
-    // The MDN term and, through the rows' gradient, this rank's share of beta * L_social.
+    // The MDN term and this rank's rows' share of beta * L_social's gradient.
     auto loss = out.mdn;
     if (out.anchor.defined()) loss = loss + anchor * out.anchor;  // like the MDN term, a share of the batch's
-    if (local_rows.defined() && local_rows.size(0) > 0) loss = loss + beta * (local_rows * row_grad).sum();
+    if (social.defined() && social.requires_grad()) loss = loss + beta * social;
     loss.backward();
   }
   // The parameters' gradients, the losses and the stop flag, summed over ranks in one collective.

@@ -89,6 +89,62 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   CHECK(Lines(test::Head(two + "/train.log", 10)) == 2);
 }
 
+TEST_CASE("three and four local ranks train as one process", "[distributed]") {
+  // 17 windows in batches of 8 over 3 or 4 ranks: each rank has 2 or 3 windows of a full step, and in
+  // the last step (1 window) every rank but one has none.
+  test::TempDir dir;
+  const std::string one = dir.Path("one"), zero = dir.Path("zero");
+  REQUIRE(Modescope(kThreeSteps + " --out " + one, dir).code == 0);
+  REQUIRE(Modescope("train --set zara1 --epochs 1 --max-windows 1 --val-k 2 --seed 4 --lr 1e-30 --out " + zero, dir).code == 0);
+  const auto w1 = Weights(one + "/last.pt"), w0 = Weights(zero + "/last.pt");
+  for (int n : {3, 4}) {
+    const std::string many = dir.Path("ranks" + std::to_string(n));
+    const Run r = Modescope(kThreeSteps + " --nproc " + std::to_string(n) + " --out " + many, dir);
+    INFO(n << " ranks: " << r.err);
+    REQUIRE(r.code == 0);
+    const auto wn = Weights(many + "/last.pt");
+    double apart2 = 0, moved2 = 0;
+    int64_t off = 0, total = 0;
+    for (size_t i = 0; i < w1.size(); ++i) {
+      apart2 += (w1[i] - wn[i]).pow(2).sum().item<double>();
+      moved2 += (w1[i] - w0[i]).pow(2).sum().item<double>();
+      off += ((w1[i] - wn[i]).abs() > 1e-5).sum().item<int64_t>();
+      total += w1[i].numel();
+    }
+    INFO("moved " << std::sqrt(moved2) << ", apart " << std::sqrt(apart2) << ", " << off << " weights off by > 1e-5");
+    CHECK(std::sqrt(apart2) < 1e-3 * std::sqrt(moved2));
+    CHECK(off <= total / 10000);
+    // The shared validation pass is the one process's, up to the order of its sums.
+    CHECK(Predictor::Load(many + "/last.pt").Info().val_ade ==
+          Approx(Predictor::Load(one + "/last.pt").Info().val_ade).epsilon(1e-4));
+    CHECK(Predictor::Load(many + "/last.pt").Info().world_size == n);
+  }
+}
+
+TEST_CASE("a run resumed on another rank count is refused with one line", "[distributed]") {
+  // Another rank count sums each step in another order, so the resumed run could not be the run it
+  // would have been; it is refused, naming the count that trained it.
+  test::TempDir dir;
+  const std::string tiny = "train --set zara1 --max-windows 17 --val-k 2 --rotate --seed 5 --out ";
+  REQUIRE(Modescope(tiny + dir.Path("four") + " --epochs 1 --nproc 4", dir).code == 0);
+  const Run r = Modescope(tiny + dir.Path("four") + " --epochs 2 --nproc 2 --resume", dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("four/last.pt: trained by 4 ranks, resumed with 2 ranks; resume with the same rank count (--nproc 4)") !=
+        std::string::npos);
+  CHECK(r.err.find("Exception") == std::string::npos);
+  CHECK(Predictor::Load(dir.Path("four/last.pt")).Info().epoch == 1);  // untouched
+  REQUIRE(Modescope(tiny + dir.Path("two") + " --epochs 1 --nproc 2", dir).code == 0);
+  const Run up = Modescope(tiny + dir.Path("two") + " --epochs 2 --nproc 4 --resume", dir);
+  CHECK(up.code == 1);
+  CHECK(up.err.find("trained by 2 ranks, resumed with 4 ranks") != std::string::npos);
+  const Run alone = Modescope(tiny + dir.Path("two") + " --epochs 2 --resume", dir);
+  CHECK(alone.code == 1);
+  CHECK(Lines(alone.err) == 1);
+  CHECK(alone.err.find("trained by 2 ranks, resumed with one process") != std::string::npos);
+  // The same count resumes as before.
+  CHECK(Modescope(tiny + dir.Path("four") + " --epochs 2 --nproc 4 --resume", dir).code == 0);
+}
+
 TEST_CASE("the social-term options train alike on one process and two ranks", "[distributed]") {
   // The shared Z with soft memberships, the balance term and the anchor to the reference
   // partition: the coding rates and the balance are the step owner's, the anchor each rank's share.
