@@ -2,7 +2,7 @@
 
 #include "model/distributed/ranks.h"
 #include "model/internal/batch.h"
-#include "model/internal/rate_reduction_over_ranks.h"
+#include "model/internal/social_over_ranks.h"
 
 namespace modescope::internal {
 
@@ -31,26 +31,6 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   optimizer.step();
   r.mdn = out.mdn.item<double>();
   r.social = out.social.item<double>();
-  return r;
-}
-
-// This rank's rows of every predicted step (possibly none), one step after the other.
-struct StepRows {
-  torch::Tensor z, pi;
-  std::vector<int64_t> rows;
-};
-
-StepRows RowsOf(const ModelOptions& o, const TeacherOutput& out, int64_t steps) {
-  StepRows r;
-  r.rows.assign(steps, 0);
-  std::vector<torch::Tensor> slices, modes;
-  for (int64_t t = 0; t < steps && t < static_cast<int64_t>(out.step_slices.size()); ++t) {
-    slices.push_back(out.step_slices[t]);
-    modes.push_back(out.step_modes[t]);
-    r.rows[t] = out.step_slices[t].size(0);
-  }
-  r.z = slices.empty() ? torch::empty({0, o.mode_dim}) : torch::cat(slices, 0);
-  r.pi = modes.empty() ? torch::empty({0, o.modes}) : torch::cat(modes, 0);
   return r;
 }
 
@@ -84,19 +64,10 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   BatchShare share;
   for (const Window* win : windows) share.batch_agents += win->NumAgents();
 
-  // L_social over ranks (rate_reduction_over_ranks.h): each rank sums its own rows' Grams, counts
-  // and row counts per step; one all-reduce adds them up, started as soon as the rows exist so that
-  // it travels while the recurrence runs; then every rank takes the same coding rates from the sums.
-  // No edge row leaves its rank.
-  StepRows mine;
-  torch::Tensor sums;
-  std::function<void()> finish_sum;
-  auto start_sum = [&](const TeacherOutput& done) {
-    mine = RowsOf(o, done, o.window.pred_steps);
-    sums = RateSumsOfRows(mine.z, mine.pi, mine.rows, o);
-    finish_sum = ranks.StartSum(sums);
-  };
-  if (o.UsesSocialLoss()) share.rows_ready = start_sum;
+  // L_social over ranks (social_over_ranks.h): started as soon as this rank's rows exist, so that
+  // the Gram sums travel while the recurrence runs; no edge row of a large step leaves its rank.
+  SocialOverRanks social_term(o, ranks);
+  if (o.UsesSocialLoss()) share.rows_ready = [&](const TeacherOutput& done) { social_term.Start(done); };
   TeacherOutput out;
   if (hi > lo) {
     Batch b = BatchOf(windows, draws, lo, hi);
@@ -104,13 +75,7 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
     out = net->ForwardTeacher(b, gen, draws.free_run, &share);
   }
   torch::Tensor social;
-  if (o.UsesSocialLoss()) {
-    if (!finish_sum) start_sum(out);  // an empty share has nothing to do while the sum travels
-    finish_sum();
-    // Each rank factors its share of the steps' d x d matrices; every rank gets them all.
-    const auto factors = ranks.Gather(FactorsOfSums(sums, o.window.pred_steps, o, ranks.rank(), ranks.size()));
-    social = SocialTermFromSums(mine.z, mine.pi, mine.rows, sums, factors, o);
-  }
+  if (o.UsesSocialLoss()) social = social_term.Finish(out);
   // Every rank has the whole term's value; rank 0's goes into the sum below.
   const double social_part = social.defined() && ranks.rank() == 0 ? social.item<double>() : 0.0;
 

@@ -83,6 +83,19 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   CHECK(off <= total / 10000);
   // The same seed and world size: the same run, bit for bit.
   CHECK(MaxDifference(w2, Weights(again + "/last.pt")) == 0.0);
+  // These windows' steps have fewer than 2d edges, so their rows were gathered on every rank; by
+  // the Gram sums instead (the way of a crowded step), the run is one process's all the same.
+  const std::string sums = dir.Path("sums");
+  const Run s = Shell("MODESCOPE_TEST_SUMS_FOR_EVERY_STEP=1 " + std::string(MODESCOPE_BINARY) + " " + kThreeSteps +
+                          " --nproc 2 --out " + sums,
+                      dir);
+  INFO(s.err);
+  REQUIRE(s.code == 0);
+  const auto ws = Weights(sums + "/last.pt");
+  double sums_apart2 = 0;
+  for (size_t i = 0; i < w1.size(); ++i) sums_apart2 += (w1[i] - ws[i]).pow(2).sum().item<double>();
+  CHECK(std::sqrt(sums_apart2) < 1e-3 * std::sqrt(moved2));
+  CHECK(MaxDifference(w2, ws) > 0.0);  // it did take the other way
   // Rank 0 alone wrote the run folder, with the user's command.
   CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--store-file") == std::string::npos);
   CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--nproc 2") != std::string::npos);
@@ -97,10 +110,14 @@ TEST_CASE("three and four local ranks train as one process", "[distributed]") {
   REQUIRE(Modescope(kThreeSteps + " --out " + one, dir).code == 0);
   REQUIRE(Modescope("train --set zara1 --epochs 1 --max-windows 1 --val-k 2 --seed 4 --lr 1e-30 --out " + zero, dir).code == 0);
   const auto w1 = Weights(one + "/last.pt"), w0 = Weights(zero + "/last.pt");
+  for (const bool by_sums : {false, true})
   for (int n : {3, 4}) {
-    const std::string many = dir.Path("ranks" + std::to_string(n));
-    const Run r = Modescope(kThreeSteps + " --nproc " + std::to_string(n) + " --out " + many, dir);
-    INFO(n << " ranks: " << r.err);
+    // Both ways a step's coding rates can go over ranks: rows gathered, and Gram sums (the test hook).
+    const std::string many = dir.Path("ranks" + std::to_string(n) + (by_sums ? "-sums" : ""));
+    const Run r = Shell(std::string(by_sums ? "MODESCOPE_TEST_SUMS_FOR_EVERY_STEP=1 " : "") + MODESCOPE_BINARY + " " +
+                            kThreeSteps + " --nproc " + std::to_string(n) + " --out " + many,
+                        dir);
+    INFO(n << " ranks" << (by_sums ? ", Gram sums: " : ": ") << r.err);
     REQUIRE(r.code == 0);
     const auto wn = Weights(many + "/last.pt");
     double apart2 = 0, moved2 = 0;
