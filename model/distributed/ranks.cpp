@@ -166,19 +166,6 @@ std::vector<torch::Tensor> Ranks::Gather(const torch::Tensor& t) {
   return out[0];
 }
 
-torch::Tensor Ranks::Exchange(const torch::Tensor& rows, const std::vector<int64_t>& send_rows,
-                              const std::vector<int64_t>& recv_rows) {
-  int64_t received = 0;
-  for (int64_t n : recv_rows) received += n;
-  auto out = torch::empty({received, rows.size(1)}, rows.options());
-  auto in = rows.contiguous();
-  // Gloo splits a flat buffer by its first dimension.
-  std::vector<int64_t> send_split(send_rows), recv_split(recv_rows);
-  Timed([&] { impl_->group->alltoall_base(out, in, recv_split, send_split)->wait(); },
-        static_cast<double>(in.numel() * in.element_size()));
-  return out;
-}
-
 void Ranks::CheckSameEverywhere(const std::string& fingerprint) {
   auto& store = *impl_->store;
   std::string mismatch;

@@ -26,10 +26,6 @@ class Ranks {
   std::function<void()> StartSum(torch::Tensor& t);
   // Every rank's t (the same shape everywhere), rank 0's first.
   std::vector<torch::Tensor> Gather(const torch::Tensor& t);
-  // Rows [n, c] to every rank: the first send_rows[0] rows to rank 0, the next send_rows[1]
-  // to rank 1, ...; returns what the ranks sent here, rank 0's rows first (recv_rows[q] from q).
-  torch::Tensor Exchange(const torch::Tensor& rows, const std::vector<int64_t>& send_rows,
-                         const std::vector<int64_t>& recv_rows);
   // Every rank names what must be the same everywhere (options, data, resume point) as
   // "key=value" lines; a rank that differs stops every rank with a line naming the key.
   void CheckSameEverywhere(const std::string& fingerprint);

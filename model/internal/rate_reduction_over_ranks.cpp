@@ -7,6 +7,7 @@
 
 #include "model/internal/fast_linalg.h"
 #include "model/internal/rate_reduction_rows.h"
+#include "model/internal/social_term.h"
 
 namespace modescope::internal {
 
@@ -234,7 +235,7 @@ torch::Tensor SocialTermFromSums(const torch::Tensor& slices, const torch::Tenso
                                            : torch::zeros({o.modes}, pi.options()));
     auto mine = torch::stack(local);
     auto mean = (f.counts - mine.detach() + mine) / f.m.unsqueeze(1);
-    term = term + o.balance * (mean * (mean.clamp_min(1e-12) * static_cast<double>(o.modes)).log()).sum(1);
+    term = term + o.balance * ImbalanceOfMeans(mean);
   }
   return term.sum() / static_cast<double>(f.steps.size());
 }

@@ -13,9 +13,12 @@ torch::Tensor MembershipImbalance(const torch::Tensor& pi, const std::vector<int
     step_of_row.narrow(0, from, rows_per_step[t]).fill_(t);
     counts[t] = static_cast<double>(rows_per_step[t]);
   }
-  auto mean = torch::zeros({steps, g}, pi.options()).index_add(0, step_of_row, pi) / counts.unsqueeze(1);
+  return ImbalanceOfMeans(torch::zeros({steps, g}, pi.options()).index_add(0, step_of_row, pi) / counts.unsqueeze(1));
+}
+
+torch::Tensor ImbalanceOfMeans(const torch::Tensor& mean) {
   // pbar log(G pbar) -> 0 as pbar -> 0; the clamp keeps an empty mode's log finite.
-  return (mean * (mean.clamp_min(1e-12) * static_cast<double>(g)).log()).sum(1);
+  return (mean * (mean.clamp_min(1e-12) * static_cast<double>(mean.size(1))).log()).sum(1);
 }
 
 torch::Tensor SocialTermOverSteps(const torch::Tensor& z, const torch::Tensor& pi,

@@ -18,6 +18,8 @@ torch::Tensor SocialTermOverSteps(const torch::Tensor& z, const torch::Tensor& p
 
 // balance's part alone: per step, KL(mean_i pi_i || uniform) = sum_m pbar_m log(G pbar_m).
 torch::Tensor MembershipImbalance(const torch::Tensor& pi, const std::vector<int64_t>& rows_per_step);
+// The same from the steps' mean memberships pbar [T, G].
+torch::Tensor ImbalanceOfMeans(const torch::Tensor& mean);
 
 // The memberships Pi the options ask for, from the edge head's log p and its straight-through draw.
 torch::Tensor SocialMemberships(const torch::Tensor& log_p, const torch::Tensor& chosen, const ModelOptions& o);
