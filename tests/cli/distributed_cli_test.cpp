@@ -38,6 +38,28 @@ double MaxDifference(const std::vector<torch::Tensor>& a, const std::vector<torc
   return m;
 }
 
+// How far run b's weights are from run a's, and how far a's moved from the untrained start w0:
+// norms of the differences, and the weights of b more than 1e-5 from a's.
+struct Apart {
+  double apart = 0, moved = 0;
+  int64_t off = 0, total = 0;
+};
+Apart Compare(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b,
+              const std::vector<torch::Tensor>& w0) {
+  REQUIRE(a.size() == b.size());
+  double apart2 = 0, moved2 = 0;
+  Apart r;
+  for (size_t i = 0; i < a.size(); ++i) {
+    apart2 += (a[i] - b[i]).pow(2).sum().item<double>();
+    moved2 += (a[i] - w0[i]).pow(2).sum().item<double>();
+    r.off += ((a[i] - b[i]).abs() > 1e-5).sum().item<int64_t>();
+    r.total += a[i].numel();
+  }
+  r.apart = std::sqrt(apart2);
+  r.moved = std::sqrt(moved2);
+  return r;
+}
+
 // A port nobody listens on now (the kernel's pick), for a run's store.
 int FreePort() {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
@@ -65,22 +87,15 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   REQUIRE(Modescope("train --set zara1 --epochs 1 --max-windows 1 --val-k 2 --seed 4 --lr 1e-30 --out " + zero, dir).code == 0);
 
   const auto w1 = Weights(one + "/last.pt"), w2 = Weights(two + "/last.pt"), w0 = Weights(zero + "/last.pt");
-  double apart2 = 0, moved2 = 0;
-  int64_t off = 0, total = 0;
-  for (size_t i = 0; i < w1.size(); ++i) {
-    apart2 += (w1[i] - w2[i]).pow(2).sum().item<double>();
-    moved2 += (w1[i] - w0[i]).pow(2).sum().item<double>();
-    off += ((w1[i] - w2[i]).abs() > 1e-5).sum().item<int64_t>();
-    total += w1[i].numel();
-  }
-  INFO("three steps moved the weights by " << std::sqrt(moved2) << " (norm); one process and two ranks differ by "
-                                           << std::sqrt(apart2) << ", " << off << " of " << total << " weights by more than 1e-5");
-  CHECK(std::sqrt(moved2) > 1.0);
+  const Apart d = Compare(w1, w2, w0);
+  INFO("three steps moved the weights by " << d.moved << " (norm); one process and two ranks differ by " << d.apart
+                                           << ", " << d.off << " of " << d.total << " weights by more than 1e-5");
+  CHECK(d.moved > 1.0);
   // The ranks sum the same terms in another order. RMSprop's first steps move a weight by about
   // lr / sqrt(1 - alpha) = 0.01 however small its gradient, so a gradient that is rounding noise
   // (a weight the batch barely touches) can move differently; all the others agree to float rounding.
-  CHECK(std::sqrt(apart2) < 1e-3 * std::sqrt(moved2));
-  CHECK(off <= total / 10000);
+  CHECK(d.apart < 1e-3 * d.moved);
+  CHECK(d.off <= d.total / 10000);
   // The same seed and world size: the same run, bit for bit.
   CHECK(MaxDifference(w2, Weights(again + "/last.pt")) == 0.0);
   // These windows' steps have fewer than 2d edges, so their rows were gathered on every rank; by
@@ -92,9 +107,7 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   INFO(s.err);
   REQUIRE(s.code == 0);
   const auto ws = Weights(sums + "/last.pt");
-  double sums_apart2 = 0;
-  for (size_t i = 0; i < w1.size(); ++i) sums_apart2 += (w1[i] - ws[i]).pow(2).sum().item<double>();
-  CHECK(std::sqrt(sums_apart2) < 1e-3 * std::sqrt(moved2));
+  CHECK(Compare(w1, ws, w0).apart < 1e-3 * d.moved);
   CHECK(MaxDifference(w2, ws) > 0.0);  // it did take the other way
   // Rank 0 alone wrote the run folder, with the user's command.
   CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--store-file") == std::string::npos);
@@ -119,18 +132,10 @@ TEST_CASE("three and four local ranks train as one process", "[distributed]") {
                         dir);
     INFO(n << " ranks" << (by_sums ? ", Gram sums: " : ": ") << r.err);
     REQUIRE(r.code == 0);
-    const auto wn = Weights(many + "/last.pt");
-    double apart2 = 0, moved2 = 0;
-    int64_t off = 0, total = 0;
-    for (size_t i = 0; i < w1.size(); ++i) {
-      apart2 += (w1[i] - wn[i]).pow(2).sum().item<double>();
-      moved2 += (w1[i] - w0[i]).pow(2).sum().item<double>();
-      off += ((w1[i] - wn[i]).abs() > 1e-5).sum().item<int64_t>();
-      total += w1[i].numel();
-    }
-    INFO("moved " << std::sqrt(moved2) << ", apart " << std::sqrt(apart2) << ", " << off << " weights off by > 1e-5");
-    CHECK(std::sqrt(apart2) < 1e-3 * std::sqrt(moved2));
-    CHECK(off <= total / 10000);
+    const Apart d = Compare(w1, Weights(many + "/last.pt"), w0);
+    INFO("moved " << d.moved << ", apart " << d.apart << ", " << d.off << " weights off by > 1e-5");
+    CHECK(d.apart < 1e-3 * d.moved);
+    CHECK(d.off <= d.total / 10000);
     // The shared validation pass is the one process's, up to the order of its sums.
     CHECK(Predictor::Load(many + "/last.pt").Info().val_ade ==
           Approx(Predictor::Load(one + "/last.pt").Info().val_ade).epsilon(1e-4));
@@ -175,15 +180,10 @@ TEST_CASE("the social-term options train alike on one process and two ranks", "[
   INFO(r2.err);
   REQUIRE(r2.code == 0);
   REQUIRE(Modescope("train --set zara1 --epochs 1 --max-windows 1 --val-k 2 --seed 4 --lr 1e-30 --out " + zero, dir).code == 0);
-  const auto w1 = Weights(one + "/last.pt"), w2 = Weights(two + "/last.pt"), w0 = Weights(zero + "/last.pt");
-  double apart2 = 0, moved2 = 0;
-  for (size_t i = 0; i < w1.size(); ++i) {
-    apart2 += (w1[i] - w2[i]).pow(2).sum().item<double>();
-    moved2 += (w1[i] - w0[i]).pow(2).sum().item<double>();
-  }
-  INFO("moved " << std::sqrt(moved2) << ", apart " << std::sqrt(apart2));
-  CHECK(std::sqrt(moved2) > 1.0);
-  CHECK(std::sqrt(apart2) < 1e-3 * std::sqrt(moved2));
+  const Apart d = Compare(Weights(one + "/last.pt"), Weights(two + "/last.pt"), Weights(zero + "/last.pt"));
+  INFO("moved " << d.moved << ", apart " << d.apart);
+  CHECK(d.moved > 1.0);
+  CHECK(d.apart < 1e-3 * d.moved);
   // The checkpoint says how it was trained, reference partition included.
   const ModelOptions o = Predictor::Load(two + "/last.pt").Options();
   CHECK(o.social_feature == "shared");
