@@ -20,7 +20,7 @@ def empty_modes(name, split):
         counts[row["mode"]] = counts.get(row["mode"], 0) + int(float(row.get("edges", row.get("count", 0)) or 0))
     return sum(1 for c in counts.values() if c == 0)
 
-runs = [f"{set_}-shipped"] + [f"{set_}-{s}-s{i}" for s in ("shared", "anchor") for i in (1, 2, 3)]
+runs = [f"{set_}-shipped"] + [f"{set_}-{s}-s{i}" for s in ("default", "shared", "anchor") for i in (1, 2, 3)]
 print("| run | val best-of-20 | val K = 1 | test best-of-20 | test K = 1 | V val (p) | V test (p) | labels val / test | rate-check ratio val |")
 print("|---|---|---|---|---|---|---|---|---|")
 for r in runs:
@@ -40,7 +40,7 @@ for split in ("val", "test"):
     ref = load(f"{set_}-reference-s1.{split}-association.json")
     if ref:
         print(f"\nreference partition (k-means seed 1) {split}: V {ref['scenario']['cramers_v']:.3f} (p {ref['scenario']['p_value']:.3f}), labels {ref['labels']}")
-for setting in ("shared", "anchor", "shipped-reference"):
+for setting in ("default", "shared", "anchor", "shipped-reference"):
     for split in ("val", "test"):
         a = load(f"agree-{set_}-{setting}-{split}.json")
         if not a:
@@ -52,3 +52,20 @@ for setting in ("shared", "anchor", "shipped-reference"):
                     return "reference seed " + n.rsplit(" ", 1)[-1].rstrip(")")
                 return n.split("/")[-2] if n.endswith("ordered.pt") else os.path.basename(n)
             print(f"  {short(p['a'])} - {short(p['b'])}: ARI {p['ari']:.3f}")
+
+# Per setting, what the bar reads: the mean val ADE over the seeds, the median seed-pair ARI on val,
+# and the range of V on val.
+print("\n| setting | seeds | mean val ADE | median seed ARI, val | V val range |")
+print("|---|---|---|---|---|")
+for setting in ("default", "shared", "anchor"):
+    names = [f"{set_}-{setting}-s{i}" for i in (1, 2, 3)]
+    vals = [load(f"{n}.val.json") for n in names]
+    assocs = [load(f"{n}.val-association.json") for n in names]
+    ades = [v["sets"][0]["ade_per_pedestrian"] for v in vals if v]
+    if not ades:
+        continue
+    vs = [a["scenario"]["cramers_v"] for a in assocs if a]
+    a = load(f"agree-{set_}-{setting}-val.json")
+    aris = sorted(p["ari"] for p in a["pairs"] if not p["a"].startswith("reference") and not p["b"].startswith("reference")) if a else []
+    med = f"{aris[len(aris) // 2]:.2f}" if aris else "-"
+    print(f"| {setting} | {len(ades)} | {sum(ades) / len(ades):.3f} | {med} | {min(vs):.3f}-{max(vs):.3f} |")
