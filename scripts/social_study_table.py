@@ -69,3 +69,24 @@ for setting in ("default", "shared", "anchor"):
     aris = sorted(p["ari"] for p in a["pairs"] if not p["a"].startswith("reference") and not p["b"].startswith("reference")) if a else []
     med = f"{aris[len(aris) // 2]:.2f}" if aris else "-"
     print(f"| {setting} | {len(ades)} | {sum(ades) / len(ades):.3f} | {med} | {min(vs):.3f}-{max(vs):.3f} |")
+
+# The five-set table's rows (docs/MODES.md, "The five-set study"): every default and anchor run,
+# with its ARI against the reference partition of seed 1 on val.
+print("\n| set | run | val best-of-20 | test best-of-20 | V val (p) | V test (p) | rate-check ratio, val | ARI with the reference (val) |")
+print("|---|---|---|---|---|---|---|---|")
+for setting in ("default", "anchor"):
+    a = load(f"agree-{set_}-{setting}-val.json")
+    for i in (1, 2, 3):
+        r = f"{set_}-{setting}-s{i}"
+        v, t = load(f"{r}.val.json"), load(f"{r}.test.json")
+        av, at, rc = load(f"{r}.val-association.json"), load(f"{r}.test-association.json"), load(f"{r}.val-rate-check.json")
+        if not (v and t and av and at and rc):
+            continue
+        sv, st = v["sets"][0], t["sets"][0]
+        # The run is named by its committed checkpoint (SET-SETTING-sI.pt) or its run folder (/SET-SETTING-sI/).
+        ref = [p["ari"] for p in (a["pairs"] if a else [])
+               if (f"/{r}.pt" in p["a"] or f"/{r}/" in p["a"]) and p["b"].endswith("seed 1)")]
+        print(f"| {set_} | `{setting}` seed {i} | {sv['ade_per_pedestrian']:.3f}/{sv['fde_per_pedestrian']:.3f} "
+              f"| {st['ade_per_pedestrian']:.3f}/{st['fde_per_pedestrian']:.3f} "
+              f"| {av['scenario']['cramers_v']:.3f} ({av['scenario']['p_value']:.3f}) | {at['scenario']['cramers_v']:.3f} ({at['scenario']['p_value']:.3f}) "
+              f"| {rc['own']['ratio']:.2f} ({rc['own']['ratio_lo']:.2f}–{rc['own']['ratio_hi']:.2f}) | {f'{ref[0]:.2f}' if ref else '-'} |")
