@@ -20,6 +20,19 @@ def empty_modes(name, split):
         counts[row["mode"]] = counts.get(row["mode"], 0) + int(float(row.get("edges", row.get("count", 0)) or 0))
     return sum(1 for c in counts.values() if c == 0)
 
+# The cells every table here shares.
+def best_of_20(s):
+    return f"{s['ade_per_pedestrian']:.3f}/{s['fde_per_pedestrian']:.3f}"
+
+def v_and_p(assoc):
+    return f"{assoc['scenario']['cramers_v']:.3f} ({assoc['scenario']['p_value']:.3f})"
+
+def rate_ratio(rc, dash):
+    return f"{rc['own']['ratio']:.2f} ({rc['own']['ratio_lo']:.2f}{dash}{rc['own']['ratio_hi']:.2f})"
+
+def is_reference(name):  # agree names a reference partition "reference (k-means on ..., seed S)"
+    return name.startswith("reference")
+
 runs = [f"{set_}-shipped"] + [f"{set_}-{s}-s{i}" for s in ("default", "shared", "anchor") for i in (1, 2, 3)]
 print("| run | val best-of-20 | val K = 1 | test best-of-20 | test K = 1 | V val (p) | V test (p) | labels val / test | rate-check ratio val |")
 print("|---|---|---|---|---|---|---|---|---|")
@@ -31,11 +44,11 @@ for r in runs:
     rc = load(f"{r}.val-rate-check.json")
     sv, st = v["sets"][0], t["sets"][0]
     k1 = lambda s: s["single_forecasts"]["mixture-mean"] if "single_forecasts" in s else {"ade": s["ade_k1"], "fde": s["fde_k1"]}
-    print(f"| {r} | {sv['ade_per_pedestrian']:.3f}/{sv['fde_per_pedestrian']:.3f} | {k1(sv)['ade']:.3f}/{k1(sv)['fde']:.3f} "
-          f"| {st['ade_per_pedestrian']:.3f}/{st['fde_per_pedestrian']:.3f} | {k1(st)['ade']:.3f}/{k1(st)['fde']:.3f} "
-          f"| {av['scenario']['cramers_v']:.3f} ({av['scenario']['p_value']:.3f}) | {at['scenario']['cramers_v']:.3f} ({at['scenario']['p_value']:.3f}) "
+    print(f"| {r} | {best_of_20(sv)} | {k1(sv)['ade']:.3f}/{k1(sv)['fde']:.3f} "
+          f"| {best_of_20(st)} | {k1(st)['ade']:.3f}/{k1(st)['fde']:.3f} "
+          f"| {v_and_p(av)} | {v_and_p(at)} "
           f"| {', '.join(av['labels'])} / {', '.join(at['labels'])} "
-          f"| {rc['own']['ratio']:.2f} ({rc['own']['ratio_lo']:.2f}-{rc['own']['ratio_hi']:.2f}) |" if rc else "| - |")
+          f"| {rate_ratio(rc, '-')} |" if rc else "| - |")
 for split in ("val", "test"):
     ref = load(f"{set_}-reference-s1.{split}-association.json")
     if ref:
@@ -48,7 +61,7 @@ for setting in ("default", "shared", "anchor", "shipped-reference"):
         print(f"\nagree {setting} {split}: {a['edges']} edges")
         for p in a["pairs"]:
             def short(n):
-                if n.startswith("reference"):
+                if is_reference(n):
                     return "reference seed " + n.rsplit(" ", 1)[-1].rstrip(")")
                 return n.split("/")[-2] if n.endswith("ordered.pt") else os.path.basename(n)
             print(f"  {short(p['a'])} - {short(p['b'])}: ARI {p['ari']:.3f}")
@@ -66,7 +79,7 @@ for setting in ("default", "shared", "anchor"):
         continue
     vs = [a["scenario"]["cramers_v"] for a in assocs if a]
     a = load(f"agree-{set_}-{setting}-val.json")
-    aris = sorted(p["ari"] for p in a["pairs"] if not p["a"].startswith("reference") and not p["b"].startswith("reference")) if a else []
+    aris = sorted(p["ari"] for p in a["pairs"] if not is_reference(p["a"]) and not is_reference(p["b"])) if a else []
     med = f"{aris[len(aris) // 2]:.2f}" if aris else "-"
     print(f"| {setting} | {len(ades)} | {sum(ades) / len(ades):.3f} | {med} | {min(vs):.3f}-{max(vs):.3f} |")
 
@@ -86,7 +99,5 @@ for setting in ("default", "anchor"):
         # The run is named by its committed checkpoint (SET-SETTING-sI.pt) or its run folder (/SET-SETTING-sI/).
         ref = [p["ari"] for p in (a["pairs"] if a else [])
                if (f"/{r}.pt" in p["a"] or f"/{r}/" in p["a"]) and p["b"].endswith("seed 1)")]
-        print(f"| {set_} | `{setting}` seed {i} | {sv['ade_per_pedestrian']:.3f}/{sv['fde_per_pedestrian']:.3f} "
-              f"| {st['ade_per_pedestrian']:.3f}/{st['fde_per_pedestrian']:.3f} "
-              f"| {av['scenario']['cramers_v']:.3f} ({av['scenario']['p_value']:.3f}) | {at['scenario']['cramers_v']:.3f} ({at['scenario']['p_value']:.3f}) "
-              f"| {rc['own']['ratio']:.2f} ({rc['own']['ratio_lo']:.2f}–{rc['own']['ratio_hi']:.2f}) | {f'{ref[0]:.2f}' if ref else '-'} |")
+        print(f"| {set_} | `{setting}` seed {i} | {best_of_20(sv)} | {best_of_20(st)} | {v_and_p(av)} | {v_and_p(at)} "
+              f"| {rate_ratio(rc, '–')} | {f'{ref[0]:.2f}' if ref else '-'} |")
