@@ -12,6 +12,8 @@ modescope_add_library(modescope_model
   formats/vsp_format.cpp
   window.cpp
   neighborhood.cpp
+  numerics.cpp
+  provenance.cpp
   model_options.cpp
   predictor.cpp
   evaluate.cpp

@@ -72,6 +72,8 @@ std::string PayloadDigest(internal::ModeNetwork& net, const ModelOptions& o, con
   h.Update(&info.val_ade, sizeof info.val_ade);
   // Only where there were ranks, so that every single-process checkpoint keeps its digest.
   if (info.world_size > 1) h.Update("world_size " + std::to_string(info.world_size) + "\n");
+  // Likewise only where recorded, so that checkpoints from before provenance keep theirs.
+  if (!info.provenance.empty()) h.Update("provenance " + info.provenance + "\n");
   std::map<std::string, torch::Tensor> named;
   for (const auto& p : net->named_parameters(true)) named[p.key()] = p.value();
   for (const auto& b : net->named_buffers(true)) named["buffer " + b.key()] = b.value();
@@ -87,6 +89,15 @@ std::string PayloadDigest(internal::ModeNetwork& net, const ModelOptions& o, con
 
 }  // namespace
 
+std::string Predictor::WeightsDigest() const {
+  Sha256 sha;
+  for (const auto& p : impl_->net->parameters()) {
+    auto c = p.detach().contiguous();
+    sha.Update(c.data_ptr(), c.numel() * c.element_size());
+  }
+  return sha.HexDigest();
+}
+
 void Predictor::Save(const std::string& path) const {
   torch::serialize::OutputArchive archive;
   archive.write(kMagicKey, c10::IValue(static_cast<int64_t>(kFormatVersion)));
@@ -97,6 +108,7 @@ void Predictor::Save(const std::string& path) const {
   archive.write("val_ade", c10::IValue(impl_->info.val_ade));
   archive.write("command", c10::IValue(impl_->info.command));
   if (impl_->info.world_size > 1) archive.write("world_size", c10::IValue(static_cast<int64_t>(impl_->info.world_size)));
+  if (!impl_->info.provenance.empty()) archive.write("provenance", c10::IValue(impl_->info.provenance));
   archive.write(kDigestKey, c10::IValue(PayloadDigest(impl_->net, impl_->options, impl_->info)));
   torch::serialize::OutputArchive weights;
   impl_->net->save(weights);
@@ -141,8 +153,12 @@ Predictor Predictor::Load(const std::string& path) {
     impl->info.train_set = read_string("train_set");
     impl->info.train_checksum = read_string("train_checksum");
     impl->info.command = read_string("command");
-    c10::IValue epoch, val, digest, world;
+    c10::IValue epoch, val, digest, world, provenance;
     if (archive.try_read("world_size", world) && world.isInt()) impl->info.world_size = static_cast<int>(world.toInt());
+    if (archive.try_read("provenance", provenance)) {
+      CheckUser(provenance.isString(), damaged);
+      impl->info.provenance = provenance.toStringRef();
+    }
     if (archive.try_read("epoch", epoch) && epoch.isInt()) impl->info.epoch = static_cast<int>(epoch.toInt());
     if (archive.try_read("val_ade", val) && val.isDouble()) impl->info.val_ade = val.toDouble();
     if (archive.try_read(kDigestKey, digest)) {
@@ -173,6 +189,7 @@ Predictor Predictor::Load(const std::string& path) {
               path + ": damaged checkpoint (its SHA-256 payload digest does not match: altered or corrupt)");
     impl->info.verified = true;
   }
+  impl->info.payload_digest = stored_digest;
   impl->net->eval();
   return Predictor(std::move(impl));
 }

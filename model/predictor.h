@@ -24,6 +24,8 @@ struct CheckpointInfo {
   std::string command;         // the command line that trained it
   int world_size = 1;          // the ranks that trained it (train --nproc / --world-size)
   bool verified = false;       // loaded and its payload digest matched (false: saved without one)
+  std::string provenance;      // what made it, one JSON object (model/provenance.h); empty: not recorded
+  std::string payload_digest;  // the SHA-256 of what it means, as stored (empty: saved without one)
 };
 
 // One agent-neighbour edge at one step and its mode distribution.
@@ -99,6 +101,10 @@ class Predictor {
   // Writes the checkpoint atomically (one file: weights, options, info, format
   // version, and the SHA-256 digest of them all).
   void Save(const std::string& path) const;
+
+  // The SHA-256 of the network's parameters (their bytes, in the network's order), hex: equal for
+  // two checkpoints with the same weights whatever else they record.
+  std::string WeightsDigest() const;
 
   // Mode distribution of every edge of the neighbourhood rule among the given
   // agents at one step: positions and offsets (displacement since the

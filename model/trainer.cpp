@@ -17,6 +17,7 @@
 #include "model/internal/predictor_impl.h"
 #include "model/internal/train_step.h"
 #include "model/predictor.h"
+#include "model/provenance.h"
 #include "model/scene.h"
 
 namespace modescope {
@@ -47,13 +48,18 @@ std::string SerializedOptimizer(const torch::optim::Optimizer& optimizer, const 
 const char* const kLogHeader = "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best\n";
 
 // The log's complete lines of epochs up to `last_epoch` (a killed run may have
-// logged an epoch whose checkpoint never landed, or left a torn line).
+// logged an epoch whose checkpoint never landed, or left a torn line), with its
+// "# " provenance lines; a log from before them starts at the header.
 std::string LogUpTo(const std::string& path, int last_epoch) {
   std::ifstream in(path);
-  std::string kept = kLogHeader, line;
-  std::getline(in, line);  // the header
+  std::string comments, rows, line;
   while (std::getline(in, line)) {
     if (in.eof()) break;  // no newline after it: torn
+    if (line.rfind("#", 0) == 0) {
+      comments += line + "\n";
+      continue;
+    }
+    if (line + "\n" == kLogHeader) continue;
     size_t used = 0;
     int epoch = 0;
     try {
@@ -62,9 +68,9 @@ std::string LogUpTo(const std::string& path, int last_epoch) {
       break;
     }
     if (used == 0 || line[used] != ',' || epoch > last_epoch || std::count(line.begin(), line.end(), ',') != 7) break;
-    kept += line + "\n";
+    rows += line + "\n";
   }
-  return kept;
+  return comments + kLogHeader + rows;
 }
 
 std::string LogLine(const EpochReport& r) {
@@ -90,15 +96,6 @@ void RemoveStaleTemporaries(const std::string& dir) {
 // every rank of a run draws the same noise for it (internal/train_step.h).
 uint64_t WindowNoiseSeed(uint64_t seed, int epoch, size_t position) {
   return (seed * 1000003ull + static_cast<uint64_t>(epoch)) * 1000003ull + position + 0x5eedull;
-}
-
-std::string WeightsDigest(Predictor& model) {
-  Sha256 sha;
-  for (const auto& p : model.impl().net->parameters()) {
-    auto c = p.detach().contiguous();
-    sha.Update(c.data_ptr(), c.numel() * c.element_size());
-  }
-  return sha.HexDigest();
 }
 
 // What every rank of a run must share, one "key=value" per line (Ranks::CheckSameEverywhere).
@@ -207,10 +204,15 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   info.train_checksum = ChecksumFiles(train_files);
   info.command = o.command;
   info.world_size = ranks ? ranks->size() : 1;
+  std::vector<std::string> data_files = train_files;
+  for (const std::string& f : ListSceneFiles(val_dir)) data_files.push_back(f);
+  info.provenance = ToJson(CurrentProvenance(o.command, data_files));
   int start_epoch = 1;
   double best_ade = std::numeric_limits<double>::infinity();
   if (writer) RemoveStaleTemporaries(o.out_dir);
-  std::string log = kLogHeader;
+  // The log says what made it first ("# provenance: " and one JSON object, model/provenance.h), then
+  // the CSV; each resumption adds what made the rest.
+  std::string log = "# provenance: " + info.provenance + "\n" + kLogHeader;
   if (o.resume && fs::exists(last_path)) {
     model = Predictor::Load(last_path);
     CheckUser(model.Info().train_set == trained_on,
@@ -231,6 +233,8 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     }
     info.command = model.Info().command;
     log = LogUpTo(log_path, start_epoch - 1);
+    const size_t header = log.find(kLogHeader);
+    log.insert(header, "# resumed after epoch " + std::to_string(start_epoch - 1) + ": " + info.provenance + "\n");
   }
   // Every epoch's files: best.pt, the optimizer's state, the log, and last.pt last, each
   // written whole and renamed; last.pt's epoch is the last complete one (docs/RELIABILITY.md).
@@ -243,7 +247,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   }
   if (ranks)
     ranks->CheckSameEverywhere(
-        RunFingerprint(o, trained_on, info.train_checksum, train.size(), val.size(), start_epoch, WeightsDigest(model)));
+        RunFingerprint(o, trained_on, info.train_checksum, train.size(), val.size(), start_epoch, model.WeightsDigest()));
 
   EpochReport report;
   std::vector<size_t> order(train.size());

@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
 # Issue 23's screen (docs/MODES.md, "Social terms that see the partition"): the shipped recipe
 # (40 epochs, --rotate, calibrated on val, modes ordered) with each setting's social-term flags.
-#   scripts/social_study.sh train SETTING SEED [SET]   train one run into runs/study23/SET-SETTING-sSEED/
+#   scripts/social_study.sh train SETTING SEED [SET]   train one run into runs/STUDY/SET-SETTING-sSEED/
 #   scripts/social_study.sh measure [SET]              measure every finished run into docs/results/study23/,
 #                                                      and copy its checkpoint to assets/models/study/
 # Settings are judged on val; test is reported beside.
+# STUDY (default study23) names the run folder runs/STUDY/ and the results folder docs/results/STUDY/;
+# SETTINGS (default "default shared anchor") the settings `measure` reads.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 # MODESCOPE names a frozen copy of the binary, so that a rebuild does not change a queue of runs midway.
 ms=${MODESCOPE:-build/viewer/modescope}
 data=assets/data/eth_ucy
-out=docs/results/study23
-settings="default shared anchor"
+study=${STUDY:-study23}
+runs=runs/$study
+out=docs/results/$study
+settings=${SETTINGS:-default shared anchor}
 
 flags_of() {
   case "$1" in
@@ -29,11 +33,11 @@ flags_of() {
 if [ "${1:-}" = train ]; then
   setting=$2 seed=$3 set=${4:-zara1}
   flags=$(flags_of "$setting")
-  name=$set-$setting-s$seed dir=runs/study23/$set-$setting-s$seed
-  mkdir -p runs/study23
+  name=$set-$setting-s$seed dir=$runs/$set-$setting-s$seed
+  mkdir -p "$runs"
   resume=""; [ -f "$dir/last.pt" ] && resume=--resume
   # shellcheck disable=SC2086  # flags are words
-  $ms train --set "$set" --epochs 40 --seed "$seed" --rotate $flags --out "$dir" $resume 2> "runs/study23/$name.train.err"
+  $ms train --set "$set" --epochs 40 --seed "$seed" --rotate $flags --out "$dir" $resume 2> "$runs/$name.train.err"
   $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
   $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" > "$dir/order.json" 2> /dev/null
   echo "$name: trained"
@@ -49,9 +53,9 @@ measure() {  # measure NAME CHECKPOINT
   [ "$out/$name.test-association.json" -nt "$ckpt" ] && return 0
   for split in val test; do
     $ms eval --model "$ckpt" --set "$set" --split "$split" --k 20 --single all --out "$out/$name.$split.json" > /dev/null
-    $ms stats --data "$data/$set/$split" --model "$ckpt" --out "runs/study23/stats-$name-$split" 2> /dev/null
-    cp "runs/study23/stats-$name-$split/association.json" "$out/$name.$split-association.json"
-    cp "runs/study23/stats-$name-$split/scenario_modes.csv" "$out/$name.$split-scenario_modes.csv"
+    $ms stats --data "$data/$set/$split" --model "$ckpt" --out "$runs/stats-$name-$split" 2> /dev/null
+    cp "$runs/stats-$name-$split/association.json" "$out/$name.$split-association.json"
+    cp "$runs/stats-$name-$split/scenario_modes.csv" "$out/$name.$split-scenario_modes.csv"
   done
   $ms rate-check --model "$ckpt" --data "$data/$set/val" --json --out "$out/$name.val-rate-check.json" > /dev/null
 }
@@ -59,7 +63,7 @@ measure "$set-shipped" "assets/models/$set-v1.pt"
 for setting in $settings; do
   models=()
   for seed in 1 2 3; do
-    name=$set-$setting-s$seed dir=runs/study23/$name ckpt=assets/models/study/$set-$setting-s$seed.pt
+    name=$set-$setting-s$seed dir=$runs/$name ckpt=assets/models/study/$set-$setting-s$seed.pt
     # A finished run is copied in; a run finished on another machine is read from its committed checkpoint.
     if [ -f "$dir/ordered.pt" ]; then
       cp "$dir/ordered.pt" "$ckpt"
@@ -81,9 +85,9 @@ for split in val test; do
   f=$out/$set-reference-s1.$split-association.json
   [ -f "$f" ] && continue
   $ms modes --data "$data/$set/$split" --reference "$data/$set/train" --reference-seed 1 \
-    --out "runs/study23/$set-reference-s1-$split.csv" 2> /dev/null
-  $ms stats --modes "runs/study23/$set-reference-s1-$split.csv" --out "runs/study23/stats-$set-reference-s1-$split" 2> /dev/null
-  cp "runs/study23/stats-$set-reference-s1-$split/association.json" "$f"
+    --out "$runs/$set-reference-s1-$split.csv" 2> /dev/null
+  $ms stats --modes "$runs/$set-reference-s1-$split.csv" --out "$runs/stats-$set-reference-s1-$split" 2> /dev/null
+  cp "$runs/stats-$set-reference-s1-$split/association.json" "$f"
 done
 # The shipped model against the reference (the default recipe's place beside it).
 for split in val test; do

@@ -1,6 +1,7 @@
 # viewer: the `modescope` command; composes views from analysis, model and renderer.
 modescope_add_library(modescope_viewer
   commands.cpp
+  numerics_pin.cpp
   command_help.cpp
   command_audit.cpp
   command_train.cpp
@@ -28,6 +29,7 @@ modescope_add_library(modescope_viewer
   interrupt.cpp
   command_convert.cpp
   command_calibrate_camera.cpp
+  command_info.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)
 

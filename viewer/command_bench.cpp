@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <cxxopts.hpp>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "base/atomic_file.h"
@@ -235,8 +237,58 @@ int BenchTraining(BenchArgs& a) {
   return 0;
 }
 
+// Where a child of `--compare-numerics` leaves its passes' windows/s for the parent.
+void WriteRates(const std::string& path, const std::vector<double>& rates) {
+  std::string text;
+  for (double r : rates) text += std::to_string(r) + "\n";
+  WriteFileAtomically(path, text);
+}
+
+// `bench train|sample --compare-numerics`: the same bench on the portable and the fastest numerical
+// path (model/numerics.h), one pass per child process, alternating, so that a drifting machine
+// weighs on both alike; medians and their ratio.
+int BenchNumericPaths(const std::string& what, const BenchArgs& a, int argc, char** argv) {
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe");
+  const std::string tmp = std::filesystem::temp_directory_path() / ("modescope-bench-numerics-" + std::to_string(::getpid()));
+  std::string rest;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--compare-numerics") continue;
+    if (arg == "--repeats") {
+      ++i;
+      continue;
+    }
+    if (arg.rfind("--repeats=", 0) == 0) continue;
+    rest += " '" + arg + "'";
+  }
+  std::map<std::string, std::vector<double>> rates;
+  for (int r = 0; r < a.repeats; ++r) {
+    for (int j = 0; j < 2; ++j) {
+      const std::string path = (r + j) % 2 == 0 ? "portable" : "fastest";
+      const std::string cmd = "'" + self + "' --numerics " + path + " bench" + rest + " --repeats 1 --rates-out '" + tmp +
+                              "' > /dev/null";
+      CheckUser(std::system(cmd.c_str()) == 0, "bench " + what + " --compare-numerics: the " + path + " run failed");
+      std::ifstream in(tmp);
+      for (double v; in >> v;) rates[path].push_back(v);
+    }
+  }
+  std::filesystem::remove(tmp);
+  CheckUser(!rates["portable"].empty() && !rates["fastest"].empty(), "bench " + what + ": no passes reported");
+  std::printf("bench %s --compare-numerics: %zu windows of %s, %d passes per path, alternating, one process per pass\n",
+              what.c_str(), a.ws.size(), a.folder.c_str(), a.repeats);
+  for (const char* path : {"portable", "fastest"}) {
+    const auto& v = rates[path];
+    std::printf("  %-8s windows/s median %.1f (min %.1f, max %.1f)\n", path, Median(v), *std::min_element(v.begin(), v.end()),
+                *std::max_element(v.begin(), v.end()));
+  }
+  const double cost = Median(rates["fastest"]) / Median(rates["portable"]) - 1;
+  std::printf("  portable takes %.0f %% %s than fastest\n", 100 * std::abs(cost), cost >= 0 ? "longer" : "less time");
+  return 0;
+}
+
 int BenchTrain(BenchArgs& a) {
   const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, a.trace);
+  if (!a.rates_out.empty()) WriteRates(a.rates_out, rates);
   std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes\n", a.ws.size(), a.agents,
               a.folder.c_str(), a.model.variant.c_str(), a.batch, a.repeats);
   std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
@@ -258,6 +310,7 @@ int BenchSample(BenchArgs& a) {
     }
     rates.push_back(a.ws.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  if (!a.rates_out.empty()) WriteRates(a.rates_out, rates);
   std::printf("bench sample: %zu windows (%ld agents) of %s, K = %d, batches of 64 windows, %d passes\n", a.ws.size(),
               a.agents, a.folder.c_str(), a.k, a.repeats);
   std::printf("  windows/s median %.1f (K = %d rollouts each: %.0f agent-rollouts/s)\n", Median(rates), a.k,
@@ -317,7 +370,9 @@ int RunBench(int argc, char** argv) {
        cxxopts::value(a.nproc)->default_value("1"))
       ("rank", "set by --nproc for its ranks", cxxopts::value(a.ranks.rank)->default_value("0"))
       ("store-file", "set by --nproc for its ranks", cxxopts::value(a.ranks.store_file))
-      ("rates-out", "set by --nproc: where rank 0 writes its passes' windows/s", cxxopts::value(a.rates_out))
+      ("rates-out", "set by --nproc and --compare-numerics: where the passes' windows/s are written", cxxopts::value(a.rates_out))
+      ("compare-numerics", "bench train or sample: the portable against the fastest numerical path, passes alternating "
+                           "(docs/RELIABILITY.md)")
       ("split-wait", "bench train --nproc: a barrier before each collective, to tell waiting from communication",
        cxxopts::value(a.ranks.timed))
       ("h,help", "show this help");
@@ -341,6 +396,7 @@ int RunBench(int argc, char** argv) {
   a.ws = FolderWindows(a.folder, a.model.window, a.windows);
   CheckUser(!a.ws.empty(), a.folder + ": no windows");
   for (const Window& w : a.ws) a.agents += w.NumAgents();
+  if ((what == "train" || what == "sample") && args.count("compare-numerics")) return BenchNumericPaths(what, a, argc, argv);
   if (what == "train" && !a.ranks.store_file.empty()) return BenchTrainRank(a);
   if (what == "train" && a.nproc > 1) return BenchTrainRanks(a, argc, argv);
   if (what == "train") return BenchTrain(a);

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 
 #include "viewer/commands.h"
 
@@ -25,9 +27,16 @@ const std::vector<Command>& Commands() {
       {"neighborhoods", RunNeighborhoods, "compare radius and Voronoi neighbourhood rules"},
       {"inspect", RunInspect, "an interactive page of a scene: scrub, click a pedestrian, read every edge's mode (offline)"},
       {"report", RunReport, "a self-contained HTML report of a model on a set"},
+      {"info", RunInfo, "what a checkpoint is and what made it: options, training, provenance, digests"},
       {"bench", RunBench, "speed of training, sampling and rendering"},
   };
   return table;
+}
+
+size_t CommandColumnWidth() {
+  size_t width = 0;
+  for (const Command& c : Commands()) width = std::max(width, std::strlen(c.name));
+  return width + 2;
 }
 
 std::string AssetsDir() {

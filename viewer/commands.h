@@ -37,6 +37,12 @@ int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);
 int RunCalibrateCamera(int argc, char** argv);
 int RunInspect(int argc, char** argv);
+int RunInfo(int argc, char** argv);
+// `modescope --version`.
+int PrintVersion();
+
+// The width of `modescope --help`'s name column: the longest name and two spaces.
+size_t CommandColumnWidth();
 
 // Where the shipped assets live (data, models): $MODESCOPE_ASSETS or the
 // source tree's assets/ folder the binary was built from.

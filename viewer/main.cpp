@@ -10,6 +10,7 @@
 
 #include "base/user_error.h"
 #include "viewer/commands.h"
+#include "viewer/numerics_pin.h"
 
 namespace {
 
@@ -17,8 +18,13 @@ void PrintUsage() {
   std::cout << "modescope: learn, compute and show how pedestrians interact in crowds.\n\n"
                "usage: modescope COMMAND [options]   (modescope COMMAND --help for its options)\n\ncommands:\n";
   for (const auto& c : modescope::Commands()) {
-    std::cout << "  " << c.name << std::string(15 - std::strlen(c.name), ' ') << c.summary << "\n";
+    std::cout << "  " << c.name << std::string(modescope::CommandColumnWidth() - std::strlen(c.name), ' ') << c.summary << "\n";
   }
+  std::cout << "\noptions of every command:\n"
+               "  --numerics PATH  portable (default): the same sums on every x86-64 CPU with AVX2, so the same\n"
+               "                   command gives the same model anywhere; fastest: each library's own choice for\n"
+               "                   this CPU (docs/RELIABILITY.md). Also MODESCOPE_NUMERICS=PATH.\n"
+               "  --version        this build's version and libraries, and the numerical path\n";
 }
 
 // cxxopts reads one-letter option names only as short options ("-k 20"); the
@@ -47,13 +53,25 @@ void KeepFreedMemoryForReuse() {
 
 int main(int argc, char** argv) {
   KeepFreedMemoryForReuse();
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
-    PrintUsage();
-    return argc < 2 ? 2 : 0;
+  std::vector<std::string> all(argv + 1, argv + argc);
+  try {
+    const std::string numerics = modescope::TakeNumericsFlag(all);
+    const bool help = all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help";
+    if (!help) modescope::PinNumerics(numerics, argv);  // may start this process again, pinned
+  } catch (const modescope::UserError& e) {
+    std::cerr << "modescope: error: " << e.what() << "\n";
+    return 2;
   }
+  if (all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help") {
+    PrintUsage();
+    return all.empty() ? 2 : 0;
+  }
+  if (all[0] == "--version") return modescope::PrintVersion();
   for (const auto& c : modescope::Commands()) {
-    if (std::strcmp(argv[1], c.name) != 0) continue;
-    std::vector<std::string> args = NormalizeArgs(argc - 1, argv + 1);
+    if (all[0] != c.name) continue;
+    std::vector<char*> raw;
+    for (std::string& a : all) raw.push_back(a.data());
+    std::vector<std::string> args = NormalizeArgs(static_cast<int>(raw.size()), raw.data());
     std::vector<char*> ptrs;
     for (std::string& a : args) ptrs.push_back(a.data());
     try {
@@ -69,6 +87,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::cerr << "modescope: unknown command \"" << argv[1] << "\" (modescope --help lists them)\n";
+  std::cerr << "modescope: unknown command \"" << all[0] << "\" (modescope --help lists them)\n";
   return 2;
 }

@@ -1,5 +1,8 @@
 #include "model/internal/fast_linalg.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "model/internal/fast_linalg_avx512.h"
 
 namespace modescope::internal {
@@ -11,6 +14,15 @@ bool CpuHasAvx512() {
 #else
   return false;
 #endif
+}
+
+bool UseAvx512Kernels() {
+  // The environment is fixed for the process's life (the launcher pins it before start), so it is read once.
+  static const bool use = [] {
+    const char* v = std::getenv("MODESCOPE_AVX512");
+    return CpuHasAvx512() && !(v && std::strcmp(v, "0") == 0);
+  }();
+  return use;
 }
 
 namespace {
@@ -37,7 +49,7 @@ void MatMulInto(torch::Tensor out, const torch::Tensor& a, const torch::Tensor& 
   FloatMatrix fa, fb;
   const bool eigen = a.scalar_type() == torch::kFloat && b.scalar_type() == torch::kFloat &&
                      out.scalar_type() == torch::kFloat && a.size(1) > 0 && (out.stride(1) == 1 || out.size(1) == 1) &&
-                     AsFloatMatrix(a, fa) && AsFloatMatrix(b, fb) && CpuHasAvx512();
+                     AsFloatMatrix(a, fa) && AsFloatMatrix(b, fb) && UseAvx512Kernels();
   if (!eigen) {
     if (accumulate) out.addmm_(a, b);
     else at::mm_out(out, a, b);
@@ -61,7 +73,7 @@ torch::Tensor EachSquare(const torch::Tensor& in, F f) {
   return out;
 }
 
-bool Avx512Floats(const torch::Tensor& t) { return t.scalar_type() == torch::kFloat && t.numel() > 0 && CpuHasAvx512(); }
+bool Avx512Floats(const torch::Tensor& t) { return t.scalar_type() == torch::kFloat && t.numel() > 0 && UseAvx512Kernels(); }
 
 }  // namespace
 

@@ -1,16 +1,19 @@
 #pragma once
 // Internal to model/: the float dense linear algebra of training's two hot paths
-// (the rate reduction and the LSTM sequence): products and SPD factorisations. This workplace pins
-// OpenBLAS to its Haswell (AVX2) kernels (OPENBLAS_CORETYPE, set because older
-// OpenBLAS builds miscompute on some processors); on a CPU with AVX-512 these
-// run in Eigen built for AVX-512 instead, products about 1.8x faster here
-// (docs/BENCHMARKS.md). Other dtypes and CPUs use ATen.
+// (the rate reduction and the LSTM sequence): products and SPD factorisations. On the portable
+// numerical path (model/numerics.h, the default) they run in ATen on OpenBLAS's Haswell (AVX2)
+// kernels, the same sums on every AVX2 CPU; on the fastest path, on a CPU with AVX-512, in Eigen
+// built for AVX-512 instead, products about 1.8x faster (docs/BENCHMARKS.md), with other roundings.
 #include <torch/torch.h>
 
 namespace modescope::internal {
 
 // Whether the CPU has the AVX-512 subsets (F, DQ, BW, VL) the *_avx512.cpp files are built for.
 bool CpuHasAvx512();
+
+// Whether these functions use the AVX-512 kernels: the CPU has them and the environment does not
+// turn them off (MODESCOPE_AVX512=0, which the portable path sets). Read once per process.
+bool UseAvx512Kernels();
 
 // out = a b, or out += a b with accumulate. a [m, k] and b [k, n] may be
 // transposed views; out [m, n] must have unit column stride.

@@ -46,7 +46,7 @@ struct SampleStep {
   std::vector<SampleGram> grams;
 };
 
-bool FastSampleForm(const torch::Tensor& zz) { return zz.scalar_type() == torch::kFloat && CpuHasAvx512(); }
+bool FastSampleForm(const torch::Tensor& zz) { return zz.scalar_type() == torch::kFloat && UseAvx512Kernels(); }
 
 // The step's Grams, and their log det C_k into logdets [G + 1] (0 for an empty Gram).
 SampleStep SampleGrams(const torch::Tensor& z_t, const torch::Tensor& pi_t, const std::vector<double>& a,

@@ -1,0 +1,25 @@
+# Run at every build (cmake -P): writes OUT with the checkout's commit and whether tracked files
+# differ from it, only when that changed, so an unchanged checkout rebuilds nothing.
+execute_process(COMMAND git -C "${SRC}" rev-parse HEAD OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE rc ERROR_QUIET)
+if(NOT rc EQUAL 0 OR commit STREQUAL "")
+  set(commit "unknown")
+  set(dirty "unknown")
+else()
+  execute_process(COMMAND git -C "${SRC}" status --porcelain --untracked-files=no OUTPUT_VARIABLE changes
+                  ERROR_QUIET)
+  if(changes STREQUAL "")
+    set(dirty "false")
+  else()
+    set(dirty "true")
+  endif()
+endif()
+set(text "#pragma once\n#define MODESCOPE_GIT_COMMIT \"${commit}\"\n#define MODESCOPE_GIT_DIRTY \"${dirty}\"\n")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+else()
+  set(old "")
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE "${OUT}" "${text}")
+endif()

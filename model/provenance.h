@@ -1,0 +1,33 @@
+#pragma once
+// What made a checkpoint or a training log: the binary (version, commit, compiler, flags),
+// the libraries, the numerical path and CPU (model/numerics.h), the command line, and the
+// SHA-256 of every data file read. Stored as one JSON object; old checkpoints have none.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace modescope {
+
+struct Provenance {
+  std::string modescope_version, git_commit, git_dirty, compiler, flags, build_type;
+  std::string libtorch_version, openblas_config;
+  std::string numerics, cpu, openblas_core, aten_capability;
+  bool avx512_kernels = false;
+  std::string command;
+  std::vector<std::pair<std::string, std::string>> data_files;  // (path, SHA-256 hex), in reading order
+};
+
+// This process's provenance for `command`, reading and hashing `files`.
+Provenance CurrentProvenance(const std::string& command, const std::vector<std::string>& files);
+
+// One line of JSON, and back; FromJson throws UserError naming `where` for anything else.
+std::string ToJson(const Provenance& p);
+Provenance ProvenanceFromJson(const std::string& json, const std::string& where);
+
+// Human-readable lines ("  key: value\n"), as `info` and `--version` print them.
+std::string DescribeProvenance(const Provenance& p, bool with_files);
+
+// "1.13.0" and the like (the headers this binary was built against).
+std::string LibTorchVersion();
+
+}  // namespace modescope
