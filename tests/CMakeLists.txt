@@ -42,9 +42,9 @@ modescope_add_test(test_viewer
   LIBS modescope_viewer)
 
 modescope_add_test(test_cli
-  TAGS cli reliability distributed assets
+  TAGS cli reliability distributed assets numerics
   SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp cli/modes_cli_test.cpp cli/reliability_test.cpp cli/scene_cli_test.cpp
-          cli/distributed_cli_test.cpp
+          cli/distributed_cli_test.cpp cli/numerics_cli_test.cpp
   LIBS modescope_model modescope_renderer torch)
 add_dependencies(test_cli modescope)
 
@@ -57,13 +57,12 @@ set_tests_properties(browser_inspect PROPERTIES SKIP_RETURN_CODE 77)
 # The AVX-512 product shares no linkable symbol with the rest of the program (model/internal/fast_linalg.h).
 add_test(NAME avx512_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_avx512_symbols.sh ${CMAKE_BINARY_DIR})
 
-# Golden numbers (tests/golden/golden_test.cpp) on the portable numerical path: its environment is
-# set here, before the process loads OpenBLAS, as the launcher sets it for `modescope`.
-modescope_add_test(test_golden
-  SOURCES golden/golden_test.cpp
-  LIBS modescope_analysis modescope_model torch nlohmann_json::nlohmann_json)
+# Golden numbers (tests/golden/golden_test.cpp) on the portable numerical path: its main
+# (golden_main.cpp) puts itself on the path before OpenBLAS loads, as `modescope` does.
+add_executable(test_golden golden/golden_main.cpp golden/golden_test.cpp)
+target_link_libraries(test_golden PRIVATE Catch2::Catch2 modescope_analysis modescope_model torch
+  nlohmann_json::nlohmann_json modescope_warnings)
+target_compile_definitions(test_golden PRIVATE MODESCOPE_ASSETS_DIR="${MODESCOPE_ASSETS_DIR}"
+  MODESCOPE_GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.json")
 target_precompile_headers(test_golden REUSE_FROM modescope_model)
-set(portable_environment OPENBLAS_CORETYPE=Haswell OPENBLAS_NUM_THREADS=1 ATEN_CPU_CAPABILITY=avx2 ONEDNN_MAX_CPU_ISA=AVX2
-    DNNL_MAX_CPU_ISA=AVX2 OMP_NUM_THREADS=1 MODESCOPE_AVX512=0 MODESCOPE_NUMERICS=portable)
 add_test(NAME golden COMMAND test_golden "[golden]")
-set_tests_properties(golden PROPERTIES ENVIRONMENT "${portable_environment}")

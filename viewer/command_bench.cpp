@@ -184,8 +184,8 @@ std::string RunSummary(const std::string& log_path) {
   std::string line, last;
   double best_ade = 1e300, best_fde = 0, seconds = 0;
   int epochs = 0;
-  std::getline(in, line);  // header
   while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0 || line.rfind("epoch,", 0) == 0) continue;  // provenance, header
     std::vector<double> f;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(std::atof(cell.c_str()));

@@ -112,7 +112,7 @@ TEST_CASE("two local ranks on half-batches train as one process on whole batches
   // Rank 0 alone wrote the run folder, with the user's command.
   CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--store-file") == std::string::npos);
   CHECK(Predictor::Load(two + "/last.pt").Info().command.find("--nproc 2") != std::string::npos);
-  CHECK(Lines(test::Head(two + "/train.log", 10)) == 2);
+  CHECK(Lines(LogTable(two + "/train.log")) == 2);
 }
 
 TEST_CASE("three and four local ranks train as one process", "[distributed]") {

@@ -30,10 +30,11 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   REQUIRE(r.code == 0);
   CHECK(r.err.find("epoch    3") != std::string::npos);
   CHECK(r.err.find("epoch    1") == std::string::npos);  // resumed, not restarted
-  std::ifstream log(run + "/train.log");
-  int lines = 0;
-  for (std::string line; std::getline(log, line);) ++lines;
-  CHECK(lines == 4);  // header + three epochs
+  CHECK(Lines(LogTable(run + "/train.log")) == 4);  // header + three epochs
+  // What made it: the first process's provenance, then the resumption's.
+  const std::string head = test::Head(run + "/train.log", 2);
+  CHECK(head.rfind("# provenance: {", 0) == 0);
+  CHECK(head.find("\n# resumed after epoch 2: {") != std::string::npos);
 
   const std::string model = run + "/last.pt";
   r = Modescope("eval --model " + model + " --set zara1 --k 3 --json", dir);
@@ -141,7 +142,7 @@ TEST_CASE("CLI: a late social weight changes training from its epoch on, and onl
   auto epochs = [&](const std::string& flags) {
     const std::string run = dir.Path("run" + std::to_string(std::hash<std::string>()(flags)));
     REQUIRE(Modescope("train --set zara1 --epochs 2 --max-windows 16 --val-k 2 --beta 0.1 " + flags + " --out " + run, dir).code == 0);
-    std::ifstream log(run + "/train.log");
+    std::stringstream log(LogTable(run + "/train.log"));
     std::vector<std::string> rows;
     std::string line;
     std::getline(log, line);  // header

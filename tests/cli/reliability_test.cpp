@@ -29,7 +29,8 @@ std::vector<std::string> LogLines(const std::string& path) {
   std::vector<std::string> lines;
   std::string line;
   std::stringstream ls(text);
-  while (std::getline(ls, line)) lines.push_back(line);
+  while (std::getline(ls, line))
+    if (line.rfind("#", 0) != 0) lines.push_back(line);  // not the provenance lines: what made it, not what it is
   if (!text.empty()) CHECK(text.back() == '\n');  // no torn last line
   return lines;
 }

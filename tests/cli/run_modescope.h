@@ -42,4 +42,13 @@ inline Run Modescope(const std::string& args, const test::TempDir& dir) {
 
 inline size_t Lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
+// A train.log without its "# " provenance lines (model/trainer.cpp): the CSV header and rows.
+inline std::string LogTable(const std::string& path) {
+  std::ifstream in(path);
+  std::string table, line;
+  while (std::getline(in, line))
+    if (line.rfind("#", 0) != 0) table += line + "\n";
+  return table;
+}
+
 }  // namespace modescope

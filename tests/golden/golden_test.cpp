@@ -2,7 +2,7 @@
 // shipped zara1 model's samples and modes on one window, against the values committed in
 // tests/golden/golden.json. Any change to the numbers fails here; a change meant to move them
 // re-blesses the file with scripts/bless_goldens.sh in the same commit, saying why.
-// Runs on the portable numerical path only (CTest sets its environment, model/numerics.h),
+// Runs on the portable numerical path only (golden_main.cpp puts it there, model/numerics.h),
 // where the values are the same on every x86-64 CPU with AVX2.
 #include <catch2/catch.hpp>
 
@@ -25,7 +25,7 @@
 namespace modescope {
 namespace {
 
-const std::string kGoldenPath = std::string(MODESCOPE_TEST_DATA_DIR) + "/../golden/golden.json";
+const std::string kGoldenPath = MODESCOPE_GOLDEN_FILE;
 const std::string kData = std::string(MODESCOPE_ASSETS_DIR) + "/data/eth_ucy";
 constexpr int kWindows = 32, kBatch = 8, kSteps = 24;
 
@@ -174,7 +174,7 @@ TEST_CASE("the golden numbers run on the portable path", "[golden]") {
   const auto missing = MissingEnvironment(NumericPath::kPortable);
   std::string names;
   for (const auto& [name, value] : missing) names += " " + name + "=" + value;
-  INFO("set by CTest for this test; missing:" << names);
+  INFO("set by golden_main.cpp; missing:" << names);
   REQUIRE(missing.empty());
 }
 
