@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 
@@ -77,6 +78,18 @@ std::vector<std::pair<std::string, std::string>> MissingEnvironment(NumericPath 
   for (const auto& [name, value] : PortableEnvironment())
     if (Env(name) != value) missing.emplace_back(name, value);
   return missing;
+}
+
+bool LoadedBlasFollows(NumericPath path) {
+  if (path == NumericPath::kFastest) return true;
+  using SetThreads = void (*)(int);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+  const std::string core = OpenBlasString("openblas_get_corename");
+  if (core == "unknown") return true;  // not OpenBLAS: nothing a restart would change
+  std::string wanted = PortableEnvironment().front().second, lower;
+  for (char c : core) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : wanted) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == wanted;
 }
 
 NumericsReport CurrentNumerics() {

@@ -7,8 +7,9 @@
 //             ATen's AVX2 kernels, oneDNN capped at AVX2, one thread each, our AVX-512
 //             kernels off. The default.
 //   fastest   whatever each library picks for this CPU (and the environment says).
-// The environment is the pin: OpenBLAS reads it before main runs, so the launcher
-// (viewer/main.cpp) re-executes itself with it set (PinnedEnvironment) when it differs.
+// The environment is the pin: ATen, oneDNN and our kernels read it at first use, OpenBLAS when it
+// loads, before main runs; so the launcher (viewer/numerics_pin.cpp) sets it and re-executes itself
+// when the OpenBLAS it loaded chose other kernels (LoadedBlasFollows).
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +33,11 @@ constexpr const char* kAvx512Variable = "MODESCOPE_AVX512";
 // The variables (name=value) that differ from what `path` needs in this process's environment:
 // empty when it already runs on the path. The fastest path needs only kNumericsVariable.
 std::vector<std::pair<std::string, std::string>> MissingEnvironment(NumericPath path);
+
+// Once the environment holds the path: whether the OpenBLAS already loaded runs on its kernels
+// (it reads OPENBLAS_CORETYPE only when it loads; the rest is read at first use, or set here:
+// OpenBLAS's thread count). False means the process must start again to be on the path.
+bool LoadedBlasFollows(NumericPath path);
 
 // What computes this process's sums, read from the process itself (for checkpoints, logs,
 // `modescope --version` and `info`).

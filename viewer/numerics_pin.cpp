@@ -49,7 +49,7 @@ void PinNumerics(const std::string& name, char** argv) {
   }
   const auto missing = MissingEnvironment(path);
   for (const auto& [var, value] : missing) setenv(var.c_str(), value.c_str(), 1);
-  if (path == NumericPath::kPortable && !missing.empty()) restart = true;
+  if (!LoadedBlasFollows(path)) restart = true;
   if (!restart || restarted) return;  // once only, whatever the environment does
   setenv(kRestarted, "1", 1);
   execv("/proc/self/exe", argv);

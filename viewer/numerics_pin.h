@@ -12,7 +12,8 @@ namespace modescope {
 std::string TakeNumericsFlag(std::vector<std::string>& args);
 
 // Puts this process on `path` ("portable" or "fastest"): sets the variables it lacks and, where
-// OpenBLAS must see them at load, re-executes /proc/self/exe with `argv` (does not return then).
+// the OpenBLAS it loaded chose other kernels, re-executes /proc/self/exe with `argv` (does not
+// return then).
 // Throws UserError when the re-execution fails.
 void PinNumerics(const std::string& path, char** argv);
 

@@ -39,7 +39,10 @@ nlohmann::json TinyRun(const std::string& env, const std::string& flags, const t
 TEST_CASE("the portable path trains the same weights under every kernel choice the environment makes", "[numerics]") {
   test::TempDir dir;
   std::vector<std::string> envs = {"OPENBLAS_CORETYPE=Zen ATEN_CPU_CAPABILITY=default MODESCOPE_AVX512=1",
-                                   "OPENBLAS_CORETYPE=Haswell ATEN_CPU_CAPABILITY=avx2 MODESCOPE_AVX512=0"};
+                                   "OPENBLAS_CORETYPE=Haswell ATEN_CPU_CAPABILITY=avx2 MODESCOPE_AVX512=0",
+                                   // OpenBLAS already on Haswell: no restart, the rest set in the process
+                                   "OPENBLAS_CORETYPE=Haswell ATEN_CPU_CAPABILITY=default MODESCOPE_AVX512=1 "
+                                   "OPENBLAS_NUM_THREADS=2 OMP_NUM_THREADS=2"};
   if (CpuHas("avx512f")) envs.push_back("OPENBLAS_CORETYPE=SkylakeX ATEN_CPU_CAPABILITY=avx512 MODESCOPE_AVX512=1");
   std::string weights;
   for (const std::string& env : envs) {
