@@ -3,9 +3,10 @@
 # path"): one epoch of hotel seed 3 (`train --set hotel --epochs 1 --seed 3 --rotate`) under every
 # kernel choice the environment can make this machine take (OpenBLAS core Haswell, SkylakeX,
 # Cooperlake, Zen; ATen capability avx2, default; modescope's AVX-512 kernels allowed or not), on
-# the portable path (the default) and, for contrast, on the fastest. Prints one row per run: the
-# epoch's losses, val ADE and the weights' SHA-256; portable rows must be one and the same.
-#   scripts/numerics_emulation.sh [OUT.md]     (about 40 s a run, two at a time; 32 runs)
+# the portable path (the default), and for contrast on the fastest path with each OpenBLAS core
+# (ATen's own choice, AVX-512 kernels allowed). Prints one row per run: the epoch's losses, val
+# ADE and the weights' SHA-256; the portable rows must be one and the same.
+#   scripts/numerics_emulation.sh [OUT.md]     (about 40 s a run, JOBS=2 at a time; 20 runs)
 # Choices this CPU cannot run (AVX-512 kernels on a CPU without AVX-512) are left out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,16 +27,16 @@ run() {  # run PATH CORE CAPABILITY AVX512
   echo "| $1 | $2 | $3 | $4 | ${row//,/ | } | $digest |" > "$dir.row"
 }
 jobs_running() { jobs -rp | wc -l; }
-for path in portable fastest; do
-  for core in $cores; do
-    for cap in avx2 default; do
-      for avx in 1 0; do
-        while [ "$(jobs_running)" -ge 2 ]; do sleep 1; done
-        run "$path" "$core" "$cap" "$avx" &
-      done
-    done
+launch() {
+  while [ "$(jobs_running)" -ge "${JOBS:-2}" ]; do sleep 1; done
+  run "$@" &
+}
+for core in $cores; do
+  for cap in avx2 default; do
+    for avx in 1 0; do launch portable "$core" "$cap" "$avx"; done
   done
 done
+for core in $cores; do launch fastest "$core" default 1; done
 wait
 mkdir -p "$(dirname "$out")"
 {
