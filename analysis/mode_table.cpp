@@ -148,7 +148,7 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
 
 void ReadModeCsv(const std::string& path, const std::function<void(int modes)>& on_modes,
                  const std::function<void(const ModeRow&)>& row) {
-  std::istringstream in(ReadWholeFile(path, "the modes table"));
+  std::istringstream in(ReadTextFile(path, "the modes table"));
   std::string line;
   CheckUser(static_cast<bool>(std::getline(in, line)) && line.rfind("scene,step,frame,agent,neighbor,p1", 0) == 0,
             path + ":1: expected the header of a `modescope modes` CSV");

@@ -20,4 +20,13 @@ std::string ReadWholeFile(const std::string& path, const std::string& what) {
   return bytes;
 }
 
+std::string WithoutByteOrderMark(std::string text) {
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  return text;
+}
+
+std::string ReadTextFile(const std::string& path, const std::string& what) {
+  return WithoutByteOrderMark(ReadWholeFile(path, what));
+}
+
 }  // namespace modescope

@@ -109,7 +109,7 @@ Scene LoadScene(const std::string& path, const SceneOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw UserError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw UserError(path + ": is a folder, expected a trajectory file");
-  return ParseScene(ReadWholeFile(path, "the trajectory file"), path, options);
+  return ParseScene(ReadTextFile(path, "the trajectory file"), path, options);
 }
 
 std::vector<std::string> ListSceneFiles(const std::string& path) {

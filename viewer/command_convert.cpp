@@ -35,7 +35,7 @@ int RunConvert(int argc, char** argv) {
   const auto files = args["files"].as<std::vector<std::string>>();
   const std::string& in_path = files[0];
   const std::string& out_path = files[1];
-  const TrajectoryFile file = ReadTrajectory(ReadWholeFile(in_path, "the trajectory file"), in_path, FormatOf(in_path, from, "--from"));
+  const TrajectoryFile file = ReadTrajectory(ReadTextFile(in_path, "the trajectory file"), in_path, FormatOf(in_path, from, "--from"));
   const TrajectoryFormat out_format = FormatOf(out_path, to, "--to");
   WriteFileAtomically(out_path, WriteTrajectory(file, out_format));
   long unknown = 0;

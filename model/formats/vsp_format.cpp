@@ -63,7 +63,7 @@ std::vector<VspSpline> ParseVsp(const std::string& text, const std::string& path
 }
 
 std::vector<VspSpline> ReadVspFile(const std::string& path) {
-  return ParseVsp(ReadWholeFile(path, "the annotation file"), path);
+  return ParseVsp(ReadTextFile(path, "the annotation file"), path);
 }
 
 }  // namespace modescope

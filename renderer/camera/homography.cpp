@@ -75,7 +75,7 @@ Homography ParseHomography(const std::string& text, const std::string& path) {
 }
 
 Homography ReadHomographyFile(const std::string& path) {
-  return ParseHomography(ReadWholeFile(path, "the homography file"), path);
+  return ParseHomography(ReadTextFile(path, "the homography file"), path);
 }
 
 void WriteHomographyFile(const std::string& path, const Homography& h, const std::string& comment) {

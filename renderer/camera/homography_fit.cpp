@@ -13,7 +13,7 @@
 namespace modescope {
 
 std::vector<PointPair> ReadPointPairs(const std::string& path) {
-  std::istringstream in(ReadWholeFile(path, "the point list"));
+  std::istringstream in(ReadTextFile(path, "the point list"));
   std::vector<PointPair> pairs;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {

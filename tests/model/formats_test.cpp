@@ -112,3 +112,25 @@ TEST_CASE("Formats: bad input names the file and line", "[data]") {
   CHECK(ErrorOf("{\"track\": {\"f\": -5, \"p\": 1, \"x\": 1, \"y\": 2}}\n", "a.ndjson") ==
         "a.ndjson:1: column f: frame id out of range [0, 2e9], found \"-5\"");
 }
+
+TEST_CASE("Formats: a leading UTF-8 byte-order mark is skipped in every format and by LoadScene", "[data]") {
+  test::TempDir dir;
+  const std::string text = Head(test::EthUcyDir() + "/zara1/test/crowds_zara01.txt", 200);
+  const TrajectoryFile plain = ReadTrajectory(text, "z.txt", TrajectoryFormat::kText);
+  REQUIRE(plain.rows.size() > 100);
+  for (const auto& [name, format] : std::vector<std::pair<std::string, TrajectoryFormat>>{
+           {"z.txt", TrajectoryFormat::kText}, {"z.csv", TrajectoryFormat::kCsv}, {"z.ndjson", TrajectoryFormat::kNdjson}}) {
+    INFO(name);
+    const std::string path = dir.Path(name);
+    std::ofstream(path, std::ios::binary) << "\xEF\xBB\xBF" << WriteTrajectory(plain, format);
+    const Scene bom = LoadScene(path);
+    const Scene ref = ParseScene(WriteTrajectory(plain, format), path);
+    CHECK(bom.rows == ref.rows);
+    CHECK(bom.rows == static_cast<long>(plain.rows.size()));
+    CHECK(bom.first_frame == ref.first_frame);
+  }
+  // A byte-order mark anywhere else is still not text.
+  const std::string inside = dir.Path("inside.txt");
+  std::ofstream(inside, std::ios::binary) << text.substr(0, 40) << "\xEF\xBB\xBF" << text.substr(40);
+  CHECK_THROWS_WITH(LoadScene(inside), Catch::Contains("binary data (byte 0xef)"));
+}
