@@ -15,6 +15,7 @@ modescope_add_library(modescope_analysis
   mode_table.cpp
   mode_stats.cpp
   mode_agreement.cpp
+  mode_consensus.cpp
   mode_order.cpp
   track_bootstrap.cpp
   interaction_types.cpp

@@ -6,6 +6,7 @@
 
 #include "analysis/frame_modes.h"
 #include "analysis/interaction_types.h"
+#include "analysis/mode_consensus.h"
 #include "analysis/reference_partition.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
@@ -72,10 +73,67 @@ void StreamModeRows(const std::string& data, const ModeSource& source, const Rel
   }
 }
 
-std::string ModeCsvHeader(int modes) {
+void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSource>& sources,
+                             const RelationOptions& relation, const SceneOptions& scene_options,
+                             const std::function<void(int modes)>& on_modes,
+                             const std::function<void(const ModeConsensus&)>& on_runs,
+                             const std::function<void(const ModeRow&)>& row,
+                             const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  CheckUser(!sources.empty(), "modes: no model");
+  // Each run once for its modes (only the labels and the edges' keys are kept: a table can outgrow
+  // memory), then the first run again for its rows with the consensus beside them.
+  struct Key {
+    int scene, step, agent, neighbor;
+    bool operator==(const Key& o) const {
+      return scene == o.scene && step == o.step && agent == o.agent && neighbor == o.neighbor;
+    }
+  };
+  std::vector<Key> keys;
+  std::vector<std::vector<int>> runs(sources.size());
+  int modes = 0;
+  for (size_t m = 0; m < sources.size(); ++m) {
+    int scene = -1;
+    size_t e = 0;
+    std::string last_scene;
+    StreamModeRows(
+        data, sources[m], relation, scene_options,
+        [&](int g) {
+          CheckUser(m == 0 || g == modes, sources[m].model_path + ": " + std::to_string(g) + " modes, the first model " +
+                                              std::to_string(modes) + " (consensus needs runs of one recipe)");
+          modes = g;
+        },
+        [&](const ModeRow& r) {
+          if (r.scene != last_scene) ++scene, last_scene = r.scene;
+          const Key k{scene, r.step, r.agent, r.neighbor};
+          if (m == 0) keys.push_back(k);
+          else
+            CheckUser(e < keys.size() && keys[e] == k,
+                      sources[m].model_path + ": its edges differ from the first model's (another neighbourhood rule? "
+                                              "--neighborhood gives every model one)");
+          runs[m].push_back(r.mode);
+          ++e;
+        },
+        on_scene);
+    CheckUser(runs[m].size() == keys.size(), sources[m].model_path + ": its edges differ from the first model's");
+  }
+  const ModeConsensus c = ConsensusOf(runs, modes);
+  on_modes(modes);
+  if (on_runs) on_runs(c);
+  size_t e = 0;
+  StreamModeRows(data, sources[0], relation, scene_options, [](int) {}, [&](const ModeRow& r) {
+    ModeRow out = r;
+    out.consensus = c.mode[e];
+    out.agreement = c.agreement[e];
+    ++e;
+    row(out);
+  });
+}
+
+std::string ModeCsvHeader(int modes, bool consensus) {
   std::string h = "scene,step,frame,agent,neighbor";
   for (int g = 1; g <= modes; ++g) h += ",p" + std::to_string(g);
-  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction\n";
+  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction" +
+         (consensus ? ",consensus_mode,agreement\n" : "\n");
 }
 
 std::string ToCsv(const ModeRow& r) {
@@ -89,8 +147,12 @@ std::string ToCsv(const ModeRow& r) {
   s += buf;
   s += std::string(Name(r.rel.direction)) + "," + Name(r.rel.position) + "," +
        (r.rel.approaching ? "approaching" : "receding") + "," + Name(r.rel.scenario) + "," +
-       (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") + "\n";
-  return s;
+       (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
+  if (r.consensus >= 0) {
+    std::snprintf(buf, sizeof buf, ",%d,%.4f", r.consensus + 1, r.agreement);
+    s += buf;
+  }
+  return s + "\n";
 }
 
 std::string ToJsonLine(const ModeRow& r) {
@@ -102,17 +164,24 @@ std::string ToJsonLine(const ModeRow& r) {
     << ",\"direction\":\"" << Name(r.rel.direction) << "\",\"position\":\"" << Name(r.rel.position)
     << "\",\"approach\":\"" << (r.rel.approaching ? "approaching" : "receding") << "\",\"scenario\":\""
     << Name(r.rel.scenario) << "\",\"interaction\":\""
-    << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") << "\"}\n";
+    << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") << "\"";
+  if (r.consensus >= 0) o << ",\"consensus_mode\":" << r.consensus + 1 << ",\"agreement\":" << r.agreement;
+  o << "}\n";
   return o.str();
 }
 
-ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where) {
+ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where, bool consensus) {
   std::vector<std::string> f;
   std::stringstream ss(line);
   for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
   const size_t expected = 5 + modes + 8;
-  CheckUser(f.size() == expected || f.size() == expected - 1, where + ": expected " + std::to_string(expected) + " columns, found " +
-                                      std::to_string(f.size()));
+  if (consensus) {
+    CheckUser(f.size() == expected + 2, where + ": expected " + std::to_string(expected + 2) + " columns, found " +
+                                            std::to_string(f.size()));
+  } else {
+    CheckUser(f.size() == expected || f.size() == expected - 1, where + ": expected " + std::to_string(expected) + " columns, found " +
+                                        std::to_string(f.size()));
+  }
   ModeRow r;
   try {
     r.scene = f[0];
@@ -140,8 +209,18 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
   r.rel.position = static_cast<Position>(pick(f[9 + modes], kPositionNames, "position"));
   r.rel.approaching = pick(f[10 + modes], std::array<const char*, 2>{"receding", "approaching"}, "approach") == 1;
   r.rel.scenario = static_cast<Scenario>(pick(f[11 + modes], kScenarioNames, "scenario"));
-  if (f.size() == expected && f[12 + modes] != "-") {
+  if (f.size() >= expected && f[12 + modes] != "-") {
     r.interaction = pick(f[12 + modes], kInteractionTypeNames, "interaction");
+  }
+  if (consensus) {
+    try {
+      r.consensus = std::stoi(f[13 + modes]) - 1;
+      r.agreement = std::stod(f[14 + modes]);
+    } catch (const std::exception&) {
+      throw UserError(where + ": expected numbers in the consensus_mode and agreement columns");
+    }
+    CheckUser(r.consensus >= 0 && r.consensus < modes, where + ": consensus_mode out of range");
+    CheckUser(r.agreement > 0 && r.agreement <= 1, where + ": agreement out of (0, 1]");
   }
   return r;
 }
@@ -155,9 +234,12 @@ void ReadModeCsv(const std::string& path, const std::function<void(int modes)>& 
   int modes = 0;
   while (line.find(",p" + std::to_string(modes + 1) + ",") != std::string::npos) ++modes;
   CheckUser(modes >= 1, path + ":1: no probability columns p1, p2, ...");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::string tail = ",consensus_mode,agreement";
+  const bool consensus = line.size() > tail.size() && line.compare(line.size() - tail.size(), tail.size(), tail) == 0;
   on_modes(modes);
   for (int lineno = 2; std::getline(in, line); ++lineno) {
-    if (!line.empty()) row(ParseModeCsv(line, modes, path + ":" + std::to_string(lineno)));
+    if (!line.empty()) row(ParseModeCsv(line, modes, path + ":" + std::to_string(lineno), consensus));
   }
 }
 

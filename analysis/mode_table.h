@@ -23,6 +23,10 @@ struct ModeRow {
   int mode = 0;      // 0-based; written 1-based
   Relation rel;
   int interaction = -1;  // InteractionType of the edge's TrajNet++ window; -1: no full window at this step
+  // With several runs (StreamConsensusModeRows): the consensus mode (0-based, the first run's
+  // numbering; written 1-based) and the share of runs that give it; -1: one run only.
+  int consensus = -1;
+  double agreement = -1;
 };
 
 // Calls `row` for every edge of every step of `scene`, steps in order.
@@ -51,14 +55,28 @@ void StreamModeRows(const std::string& data, const ModeSource& source, const Rel
                     const std::function<void(const ModeRow&)>& row,
                     const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
 
-std::string ModeCsvHeader(int modes);  // the last column, interaction, is absent in tables before it existed
+// Several runs of one recipe on the same edges (analysis/mode_consensus.h): the rows of the first
+// source, each with its consensus mode and agreement. Every source must give the same edges (the
+// same neighbourhood rule); `on_runs` sees the relabellings and the mean agreement before any row.
+struct ModeConsensus;
+void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSource>& sources,
+                             const RelationOptions& relation, const SceneOptions& scene_options,
+                             const std::function<void(int modes)>& on_modes,
+                             const std::function<void(const ModeConsensus&)>& on_runs,
+                             const std::function<void(const ModeRow&)>& row,
+                             const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+
+// The last column, interaction, is absent in tables before it existed; consensus_mode and
+// agreement follow it in tables of several runs.
+std::string ModeCsvHeader(int modes, bool consensus = false);
 std::string ToCsv(const ModeRow& r);
 std::string ToJsonLine(const ModeRow& r);
 
 // Parses a line of our own CSV (after the header); throws UserError naming file and line.
-ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where);
+ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where, bool consensus = false);
 
-// Reads a table `modes` wrote as CSV: `on_modes` once with the mode count its header names,
+// Reads a table `modes` wrote as CSV (with or without the consensus columns): `on_modes` once with
+// the mode count its header names,
 // then `row` per row in file order. Throws UserError naming the file and line at fault.
 void ReadModeCsv(const std::string& path, const std::function<void(int modes)>& on_modes,
                  const std::function<void(const ModeRow&)>& row);

@@ -3,11 +3,13 @@
 
 #include <cstdio>
 #include <cxxopts.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "analysis/mode_consensus.h"
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
 #include "analysis/reference_partition.h"
@@ -41,6 +43,18 @@ void AddReferenceFlags(cxxopts::Options& opts, ModeSource& r) {
       ("reference-modes", "clusters (the models' mode count)", cxxopts::value(r.reference_modes)->default_value("3"));
 }
 
+// How the runs were matched to the first: "modes: consensus of 3 runs ...".
+void PrintConsensus(const ModeConsensus& c, const std::vector<std::string>& models) {
+  std::fprintf(stderr, "modes: consensus of %zu runs, mean agreement %.3f\n", models.size(), c.mean_agreement);
+  for (size_t m = 1; m < models.size(); ++m) {
+    std::string map;
+    for (size_t g = 0; g < c.relabel[m].second_to_first.size(); ++g)
+      map += (g ? ", " : "") + std::to_string(g + 1) + "->" + std::to_string(c.relabel[m].second_to_first[g] + 1);
+    std::fprintf(stderr, "  %s: its modes %s (the first run's numbers), %.1f %% of edges as the first run\n",
+                 models[m].c_str(), map.c_str(), 100 * c.relabel[m].agreement);
+  }
+}
+
 // The progress line of a scene: "modes: [i/n] NAME: E edges".
 void ScenesProgress(size_t i, size_t n, const std::string& name, long edges) {
   std::fprintf(stderr, "modes: [%zu/%zu] %s: %ld edges\n", i + 1, n, name.c_str(), edges);
@@ -55,11 +69,17 @@ int RunModes(int argc, char** argv) {
   ModeSource source;
   RelationOptions rel;
   SceneFlags scene;
+  std::vector<std::string> models;
+  double min_agreement = 0;
   AddSceneFlags(opts, scene);
   AddReferenceFlags(opts, source);
   opts.add_options()
       ("data", "trajectory file or folder", cxxopts::value(data))
-      ("model", "checkpoint", cxxopts::value(source.model_path))
+      ("model", "checkpoint; several (--model A --model B ...) of one recipe add each edge's consensus mode and "
+                "the share of runs that agree (columns consensus_mode, agreement; modes relabelled to the first run's)",
+       cxxopts::value(models))
+      ("min-agreement", "with several models: keep only the edges on which at least this share of runs agree",
+       cxxopts::value(min_agreement)->default_value("0"))
       ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)",
        cxxopts::value(source.neighborhood))
       ("format", "csv or jsonl", cxxopts::value(format)->default_value("csv"))
@@ -69,26 +89,42 @@ int RunModes(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt --out modes.csv",
+                     "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/study/zara1-default-s1.pt --model assets/models/study/zara1-default-s2.pt --model assets/models/study/zara1-default-s3.pt --out consensus.csv",
                      "modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train --reference-seed 1 --out reference.csv   (then stats --modes reference.csv)"}))
     return 0;
   CheckUser(!data.empty() && !out.empty(), "modes: --data and --out are required");
-  CheckUser(source.model_path.empty() != source.reference_fit.empty(), "modes: give --model FILE or --reference TRAIN (not both)");
+  CheckUser(models.empty() != source.reference_fit.empty(), "modes: give --model FILE or --reference TRAIN (not both)");
   CheckUser(source.reference_modes >= 1, "--reference-modes: expected at least 1");
   CheckUser(format == "csv" || format == "jsonl", "--format: expected csv or jsonl, got \"" + format + "\"");
+  CheckUser(min_agreement >= 0 && min_agreement <= 1, "--min-agreement: expected a share in [0, 1]");
+  CheckUser(min_agreement == 0 || models.size() >= 2, "--min-agreement: needs several --model runs");
   rel.Check();
   AtomicFile file(out);  // streamed: a scene's rows can outgrow memory
   int modes = 0;
   bool header = false;
+  const bool consensus = models.size() >= 2;
+  auto write = [&](const ModeRow& r) {
+    if (!header && format == "csv") file.stream() << ModeCsvHeader(modes, consensus);
+    header = true;
+    if (consensus && r.agreement < min_agreement) return;
+    file.stream() << (format == "csv" ? ToCsv(r) : ToJsonLine(r));
+  };
   SetComputeThreads(1);
-  StreamModeRows(
-      data, source, rel, SceneOptionsOf(scene), [&](int m) { modes = m; },
-      [&](const ModeRow& r) {
-        if (!header && format == "csv") file.stream() << ModeCsvHeader(modes);
-        header = true;
-        file.stream() << (format == "csv" ? ToCsv(r) : ToJsonLine(r));
-      },
-      ScenesProgress);
-  if (!header && format == "csv") file.stream() << ModeCsvHeader(modes);
+  if (consensus) {
+    std::vector<ModeSource> sources;
+    for (const std::string& m : models) {
+      ModeSource s = source;
+      s.model_path = m;
+      sources.push_back(s);
+    }
+    StreamConsensusModeRows(
+        data, sources, rel, SceneOptionsOf(scene), [&](int m) { modes = m; },
+        [&](const ModeConsensus& c) { PrintConsensus(c, models); }, write, ScenesProgress);
+  } else {
+    if (!models.empty()) source.model_path = models[0];
+    StreamModeRows(data, source, rel, SceneOptionsOf(scene), [&](int m) { modes = m; }, write, ScenesProgress);
+  }
+  if (!header && format == "csv") file.stream() << ModeCsvHeader(modes, consensus);
   file.Commit();
   std::cerr << "modes: -> " << out << "\n";
   return 0;
@@ -102,6 +138,8 @@ int RunStats(int argc, char** argv) {
   RelationOptions rel;
   StatsOptions so;
   SceneFlags scene;
+  std::vector<std::string> models;
+  double min_agreement = 1;
   AddSceneFlags(opts, scene);
   opts.add_options()
       ("modes", "a table written by `modescope modes` (CSV)", cxxopts::value(modes_csv))
@@ -111,7 +149,11 @@ int RunStats(int argc, char** argv) {
       ("permutations", "permutations of the association test (0: no test)", cxxopts::value(so.permutations)->default_value("1000"))
       ("seed", "seed of the bootstrap and permutation draws", cxxopts::value(so.bootstrap.seed)->default_value("1"))
       ("data", "or: trajectory file or folder (with --model)", cxxopts::value(data))
-      ("model", "checkpoint", cxxopts::value(source.model_path))
+      ("model", "checkpoint; several of one recipe: the statistics of each edge's consensus mode, on all edges "
+                "and in agreed/ on the edges where at least --min-agreement of the runs agree",
+       cxxopts::value(models))
+      ("min-agreement", "with several models (or a consensus table): the share of runs that must agree for an edge "
+                        "to count as agreed", cxxopts::value(min_agreement)->default_value("1"))
       ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)",
        cxxopts::value(source.neighborhood))
       ("out", "output folder", cxxopts::value(out))
@@ -128,31 +170,63 @@ int RunStats(int argc, char** argv) {
   CheckUser(modes_csv.empty() != data.empty(), "stats: give --modes FILE, or --data with --model");
   rel.Check();
   so.Check();
-  ModeStats stats;
+  CheckUser(min_agreement > 0 && min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
+  // One builder for all edges; with a consensus, each edge counts in its consensus mode and a second
+  // builder takes the agreed edges only.
+  std::unique_ptr<ModeStatsBuilder> all, agreed;
+  bool consensus = false;
+  long edges = 0;
+  auto start = [&](int modes) {
+    all = std::make_unique<ModeStatsBuilder>(modes, so);
+    agreed = std::make_unique<ModeStatsBuilder>(modes, so);
+  };
+  auto add = [&](const ModeRow& r) {
+    ++edges;
+    if (r.consensus < 0) {
+      all->Add(r);
+      return;
+    }
+    consensus = true;
+    ModeRow c = r;
+    c.mode = r.consensus;
+    all->Add(c);
+    if (r.agreement >= min_agreement - 1e-9) agreed->Add(c);
+  };
   if (!modes_csv.empty()) {
-    std::unique_ptr<ModeStatsBuilder> b;
+    CheckUser(models.empty(), "stats: give --modes FILE, or --data with --model");
     // Rows carry their step: transitions join an edge's rows at consecutive steps.
-    ReadModeCsv(modes_csv, [&](int modes) { b = std::make_unique<ModeStatsBuilder>(modes, so); },
-                [&](const ModeRow& r) { b->Add(r); });
-    stats = b->Finish();
+    ReadModeCsv(modes_csv, start, add);
   } else {
-    CheckUser(!source.model_path.empty(), "stats: --data needs --model");
-    std::unique_ptr<ModeStatsBuilder> b;
-    long edges = 0;
+    CheckUser(!models.empty(), "stats: --data needs --model");
     SetComputeThreads(1);
-    StreamModeRows(
-        data, source, rel, SceneOptionsOf(scene), [&](int modes) { b = std::make_unique<ModeStatsBuilder>(modes, so); },
-        [&](const ModeRow& r) {
-          ++edges;
-          b->Add(r);
-        },
-        ScenesProgress);
+    if (models.size() == 1) {
+      source.model_path = models[0];
+      StreamModeRows(data, source, rel, SceneOptionsOf(scene), start, add, ScenesProgress);
+    } else {
+      std::vector<ModeSource> sources;
+      for (const std::string& m : models) {
+        ModeSource one = source;
+        one.model_path = m;
+        sources.push_back(one);
+      }
+      StreamConsensusModeRows(data, sources, rel, SceneOptionsOf(scene), start,
+                              [&](const ModeConsensus& c) { PrintConsensus(c, models); }, add, ScenesProgress);
+    }
     CheckUser(edges > 0, data + ": no edges");
-    stats = b->Finish();
   }
+  const ModeStats stats = all->Finish();
   OutputFolder folder(out);  // the tables and charts land together or not at all
   WriteModeStats(stats, folder.path());
   WriteStatsCharts(stats, folder.path(), format);
+  if (consensus) {
+    const ModeStats on_agreed = agreed->Finish();
+    const std::string sub = folder.path() + "/agreed";
+    std::filesystem::create_directories(sub);
+    WriteModeStats(on_agreed, sub);
+    WriteStatsCharts(on_agreed, sub, format);
+    std::cerr << "stats: consensus modes; " << on_agreed.edges << " of " << stats.edges << " edges agreed by at least "
+              << min_agreement << " of the runs -> " << out << "/agreed/stats.md\n";
+  }
   folder.Commit();
   std::cerr << "stats: " << stats.edges << " edges -> " << out << "/stats.md\n";
   return 0;

@@ -1,10 +1,12 @@
 // End-to-end runs of agree, order-modes, stats (intervals, association) and gallery on the shipped zara1 model.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/predictor.h"
 #include "renderer/image_sink.h"
 #include "tests/cli/run_modescope.h"
 #include "tests/test_util.h"
@@ -165,4 +167,60 @@ TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the au
   CHECK(!std::filesystem::exists(dir.Path("c.csv")));
   r = Modescope("audit --fps 5 --step-s 0.4 " + ZaraTest(), dir);
   CHECK(r.err.find("--step-s and --fps: give one") != std::string::npos);
+}
+
+TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the agreed edges", "[cli]") {
+  test::TempDir dir;
+  // A relabelled copy: the same network, its modes reported in another order.
+  const std::string relabelled = dir.Path("relabelled.pt");
+  {
+    Predictor p = Predictor::Load(ZaraModel());
+    std::vector<int> order = p.Options().mode_order;
+    if (order.empty()) order = {0, 1, 2};
+    std::rotate(order.begin(), order.begin() + 1, order.end());
+    p.SetModeOrder(order);
+    p.Save(relabelled);
+  }
+  const std::string one = dir.Path("one.csv"), three = dir.Path("three.csv");
+  REQUIRE(Modescope("modes --data " + ZaraTest() + " --model " + ZaraModel() + " --out " + one, dir).code == 0);
+  const Run r = Modescope("modes --data " + ZaraTest() + " --model " + ZaraModel() + " --model " + relabelled +
+                              " --model " + ZaraModel() + " --out " + three,
+                          dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("mean agreement 1.000") != std::string::npos);
+  // Every edge: the first run's row, its consensus mode equal to its own mode, agreement 1.
+  std::stringstream a(Slurp(one)), b(Slurp(three));
+  std::string la, lb;
+  std::getline(a, la);
+  std::getline(b, lb);
+  CHECK(lb == la + ",consensus_mode,agreement");
+  long rows = 0;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    const size_t mode_col = 8;  // scene,step,frame,agent,neighbor,p1,p2,p3,mode
+    std::vector<std::string> f;
+    std::stringstream ss(la);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    REQUIRE(lb == la + "," + f[mode_col] + ",1.0000");
+    ++rows;
+  }
+  CHECK(rows == 15300);
+  CHECK(!std::getline(b, lb));
+
+  // --min-agreement keeps the agreed edges only (here all); stats writes all edges and agreed/.
+  const std::string stats = dir.Path("stats");
+  const Run s = Modescope("stats --modes " + three + " --resamples 50 --permutations 0 --out " + stats, dir);
+  REQUIRE(s.code == 0);
+  CHECK(s.err.find("15300 of 15300 edges agreed") != std::string::npos);
+  CHECK(Slurp(stats + "/scenario_modes.csv") == Slurp(stats + "/agreed/scenario_modes.csv"));
+  const Run single = Modescope("stats --modes " + one + " --resamples 50 --permutations 0 --out " + dir.Path("s1"), dir);
+  REQUIRE(single.code == 0);
+  CHECK(Slurp(stats + "/scenario_modes.csv") == Slurp(dir.Path("s1") + "/scenario_modes.csv"));
+  CHECK(!std::filesystem::exists(dir.Path("s1") + "/agreed"));
+
+  // Mistakes: --min-agreement with one model, out of range; models of another mode count.
+  Run bad = Modescope("modes --data " + ZaraTest() + " --model " + ZaraModel() + " --min-agreement 0.5 --out " + dir.Path("x.csv"), dir);
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("--min-agreement: needs several --model runs") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir.Path("x.csv")));
 }
