@@ -14,6 +14,8 @@
 
 namespace modescope {
 
+struct SceneRuns;  // analysis/mode_consensus.h
+
 struct FrameRequest {
   int agent = -1;           // pedestrian id; -1: every agent
   int trail_steps = 8;      // past steps kept behind each pedestrian
@@ -23,6 +25,9 @@ struct FrameRequest {
   uint64_t seed = 1;
   SingleForecast single = kDefaultSingleForecast;
   const Neighborhood* rule = nullptr;  // null: the model's own
+  // Other runs of the model's recipe (analysis/mode_consensus.h): the edges take their consensus
+  // mode and FrameContent::agreement its share. Null: the one model's modes.
+  const SceneRuns* runs = nullptr;
   // strict: a frame off the grid or with nobody, an absent agent, or (for fans) no window
   // ending here is a UserError; otherwise those parts are left empty (videos run through them).
   bool strict = true;
@@ -39,6 +44,9 @@ struct FrameContent {
   int agent = -1;                                    // index of the requested agent in modes, -1: none or every agent
   std::vector<std::vector<Eigen::Vector2f>> trails;  // per pedestrian of `modes`, oldest first, ending at the frame
   std::optional<FanContent> fan;
+  // With several runs: per edge of `modes`, the share of runs that give it its (consensus) mode;
+  // empty with one model.
+  std::vector<double> agreement;
 };
 
 FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame, const FrameRequest& request);

@@ -1,5 +1,7 @@
 #include "analysis/mode_consensus.h"
 
+#include <algorithm>
+
 #include "base/user_error.h"
 
 namespace modescope {
@@ -31,6 +33,60 @@ ModeConsensus ConsensusOf(const std::vector<std::vector<int>>& runs, int modes) 
   }
   c.mean_agreement = edges ? sum / edges : 0;
   return c;
+}
+
+SceneRuns MatchRuns(const Scene& scene, const Predictor& first, const std::vector<const Predictor*>& others,
+                    const Neighborhood* rule, double min_agreement) {
+  const int modes = first.Options().modes;
+  std::vector<std::vector<int>> labels(others.size() + 1);
+  for (int step = 0; step < scene.num_steps; ++step) {
+    if (scene.present[step].size() < 2) continue;
+    const FrameModes a = ModesAtStep(first, scene, step, rule);
+    for (const EdgeMode& e : a.edges) labels[0].push_back(e.mode);
+    for (size_t m = 0; m < others.size(); ++m) {
+      CheckUser(others[m]->Options().modes == modes, "--model: run " + std::to_string(m + 2) + " has " +
+                                                         std::to_string(others[m]->Options().modes) + " modes, the first " +
+                                                         std::to_string(modes));
+      const FrameModes b = ModesAtStep(*others[m], scene, step, rule);
+      CheckUser(b.edges.size() == a.edges.size(), "--model: run " + std::to_string(m + 2) +
+                                                      " has other edges than the first (another neighbourhood rule? "
+                                                      "--neighborhood gives every model one)");
+      for (const EdgeMode& e : b.edges) labels[m + 1].push_back(e.mode);
+    }
+  }
+  const ModeConsensus c = ConsensusOf(labels, modes);
+  SceneRuns runs;
+  runs.others = others;
+  for (size_t m = 1; m < c.relabel.size(); ++m) runs.to_first.push_back(c.relabel[m].second_to_first);
+  runs.min_agreement = min_agreement;
+  runs.mean_agreement = c.mean_agreement;
+  return runs;
+}
+
+std::vector<double> ApplyConsensus(FrameModes& first, const std::vector<FrameModes>& others, const SceneRuns& runs) {
+  const size_t n = first.edges.size();
+  std::vector<double> agreement(n, 1.0);
+  if (others.empty() || n == 0) return agreement;
+  const int modes = static_cast<int>(first.edges[0].probs.size());
+  std::vector<int> votes(modes);
+  for (size_t e = 0; e < n; ++e) {
+    std::fill(votes.begin(), votes.end(), 0);
+    std::vector<int> said = {first.edges[e].mode};
+    for (size_t m = 0; m < others.size(); ++m) {
+      CheckUser(others[m].edges.size() == n && others[m].edges[e].agent == first.edges[e].agent &&
+                    others[m].edges[e].neighbor == first.edges[e].neighbor,
+                "--model: run " + std::to_string(m + 2) + " has other edges than the first at step " +
+                    std::to_string(first.step));
+      said.push_back(runs.to_first[m][others[m].edges[e].mode]);
+    }
+    for (int g : said) ++votes[g];
+    int best = -1;
+    for (int g : said)
+      if (best < 0 || votes[g] > votes[best]) best = g;
+    first.edges[e].mode = best;
+    agreement[e] = static_cast<double>(votes[best]) / said.size();
+  }
+  return agreement;
 }
 
 }  // namespace modescope

@@ -5,7 +5,10 @@
 // it and the share of runs that give it that mode.
 #include <vector>
 
+#include "analysis/frame_modes.h"
 #include "analysis/mode_agreement.h"
+#include "model/predictor.h"
+#include "model/scene.h"
 
 namespace modescope {
 
@@ -20,5 +23,22 @@ struct ModeConsensus {
 // The consensus is the mode with the most runs; a tie goes to the first run's mode, else to the
 // tied mode of the earliest run. Throws UserError when the runs differ in length.
 ModeConsensus ConsensusOf(const std::vector<std::vector<int>>& runs, int modes);
+
+// The other runs of one scene's views, matched to the first run on every edge of the scene (so a
+// frame's relabelling is the whole scene's, as in `modes`), and the share of runs an edge needs to
+// count as agreed.
+struct SceneRuns {
+  std::vector<const Predictor*> others;
+  std::vector<std::vector<int>> to_first;  // per other run: its mode g -> the first run's mode
+  double min_agreement = 1;
+  double mean_agreement = 0;               // over the scene's edges
+};
+// Throws UserError when a run has another mode count or other edges (another neighbourhood rule).
+SceneRuns MatchRuns(const Scene& scene, const Predictor& first, const std::vector<const Predictor*>& others,
+                    const Neighborhood* rule, double min_agreement);
+
+// One step's edges of the first run with the others' at the same step: each edge's mode becomes the
+// consensus (ties to the first run), and its agreement is returned per edge.
+std::vector<double> ApplyConsensus(FrameModes& first, const std::vector<FrameModes>& others, const SceneRuns& runs);
 
 }  // namespace modescope

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <cxxopts.hpp>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
+#include "analysis/mode_consensus.h"
 #include "base/user_error.h"
 #include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
@@ -23,7 +25,9 @@ namespace modescope {
 namespace {
 
 struct ViewArgs {
-  std::string data, model, out, agent = "all", size = "1280x720";
+  std::string data, out, agent = "all", size = "1280x720";
+  std::vector<std::string> models;
+  double min_agreement = 1;
   float dpi = 0;
   SceneFlags scene;
   ViewOptions view;
@@ -32,7 +36,10 @@ struct ViewArgs {
 void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view) {
   opts.add_options()
       ("data", "trajectory file", cxxopts::value(a.data))
-      ("model", "checkpoint", cxxopts::value(a.model))
+      ("model", "checkpoint; several of one recipe (--model A --model B ...): edges in their consensus mode, "
+                "modes relabelled to the first run's (docs/MODES.md)", cxxopts::value(a.models))
+      ("min-agreement", "with several models: edges agreed by fewer than this share of the runs are drawn thin and grey",
+       cxxopts::value(a.min_agreement)->default_value("1"))
       ("agent", "pedestrian id, or all", cxxopts::value(a.agent)->default_value("all"))
       ("view", "modes, edges, fan or both", cxxopts::value(a.view.view)->default_value(default_view))
       ("k", "sampled futures in fans", cxxopts::value(a.view.k)->default_value("20"))
@@ -55,10 +62,21 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
   AddSceneFlags(opts, a.scene, "data-fps");
 }
 
-// Checks and completes the view arguments; returns the loaded scene and model.
-std::pair<Scene, Predictor> Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
+// What a view draws from: the scene, the model, and the other runs of its recipe with how their
+// modes map to the model's (empty with one --model).
+struct Prepared {
+  Scene scene;
+  Predictor model;
+  std::vector<Predictor> others;
+  std::unique_ptr<SceneRuns> runs;
+};
+
+// Checks and completes the view arguments; loads the scene and the models, and matches the runs.
+Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
   CheckUser(!a.data.empty(), "--data FILE is required");
-  CheckUser(!a.model.empty(), "--model CKPT is required");
+  CheckUser(!a.models.empty(), "--model CKPT is required");
+  CheckUser(a.min_agreement > 0 && a.min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
+  CheckUser(a.models.size() >= 2 || args.count("min-agreement") == 0, "--min-agreement: needs several --model runs");
   CheckUser(!a.out.empty(), "--out FILE is required");
   a.view.ParseSize(a.size);
   a.view.single = SingleForecastOf(args);
@@ -80,7 +98,18 @@ std::pair<Scene, Predictor> Prepare(ViewArgs& a, const cxxopts::ParseResult& arg
   }
   a.view.Check();
   SetComputeThreads(1);
-  return {LoadScene(a.data, SceneOptionsOf(a.scene)), Predictor::Load(a.model)};
+  Prepared p{LoadScene(a.data, SceneOptionsOf(a.scene)), Predictor::Load(a.models[0]), {}, nullptr};
+  if (a.models.size() >= 2) {
+    std::vector<const Predictor*> others;
+    for (size_t m = 1; m < a.models.size(); ++m) p.others.push_back(Predictor::Load(a.models[m]));
+    for (const Predictor& o : p.others) others.push_back(&o);
+    const std::unique_ptr<Neighborhood> rule =
+        a.view.neighborhood.empty() ? nullptr : std::make_unique<Neighborhood>(Neighborhood::Parse(a.view.neighborhood));
+    p.runs = std::make_unique<SceneRuns>(MatchRuns(p.scene, p.model, others, rule.get(), a.min_agreement));
+    std::fprintf(stderr, "consensus of %zu runs on %s: mean agreement %.3f\n", a.models.size(), p.scene.name.c_str(),
+                 p.runs->mean_agreement);
+  }
+  return p;
 }
 
 // A progress bar on a terminal; on a log file, a line at every quarter.
@@ -110,8 +139,9 @@ int RunRender(int argc, char** argv) {
                      "modescope render ... --background scene --out fig.pdf   (on the camera image, vector)"}))
     return 0;
   CheckUser(args.count("frame") > 0, "--frame F is required");
-  auto [scene, model] = Prepare(a, args);
-  SceneViewer viewer(scene, model, a.view);
+  const Prepared p = Prepare(a, args);
+  SceneViewer viewer(p.scene, p.model, a.view);
+  viewer.SetRuns(p.runs.get());
   viewer.Write(frame, a.out);
   std::cerr << "render: " << a.out << "\n";
   return 0;
@@ -134,8 +164,10 @@ int RunVideo(int argc, char** argv) {
   CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster, "--out: a video is .mp4 or .avi, got " + a.out);
   // From the start: a Ctrl-C while loading must not kill the process once the sink has a temporary file.
   CatchInterrupts();
-  auto [scene, model] = Prepare(a, args);
-  SceneViewer viewer(scene, model, a.view);
+  const Prepared p = Prepare(a, args);
+  const Scene& scene = p.scene;
+  SceneViewer viewer(p.scene, p.model, a.view);
+  viewer.SetRuns(p.runs.get());
   const ViewOptions& vo = viewer.options();
   const int width = static_cast<int>(std::lround(vo.width * vo.scale)), height = static_cast<int>(std::lround(vo.height * vo.scale));
   std::vector<int> frames;
@@ -173,8 +205,9 @@ int RunSheet(int argc, char** argv) {
   CheckUser(cols >= 1 && count >= 1, "--cols/--count: expected positive numbers");
   CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster,
             "--out: a contact sheet is an image (.png); for SVG or PDF write single views with `modescope render`");
-  auto [scene, model] = Prepare(a, args);
-  SceneViewer viewer(scene, model, a.view);
+  const Prepared p = Prepare(a, args);
+  SceneViewer viewer(p.scene, p.model, a.view);
+  viewer.SetRuns(p.runs.get());
   std::vector<int> frames;
   if (!frames_text.empty()) {
     std::stringstream ss(frames_text);

@@ -6,6 +6,7 @@
 
 #include "analysis/frame_content.h"
 #include "analysis/frame_modes.h"
+#include "analysis/mode_consensus.h"
 #include "analysis/voronoi/voronoi.h"
 #include "base/user_error.h"
 #include "renderer/figure_file.h"
@@ -232,6 +233,13 @@ void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
       const std::string name = m < static_cast<int>(o_.mode_names.size()) ? o_.mode_names[m] : "mode " + std::to_string(m + 1);
       items.push_back({name, ModeColor(m), Mark::kDisc});
     }
+    if (runs_) {
+      char note[96];
+      const size_t n = runs_->others.size() + 1;
+      if (runs_->min_agreement >= 1 - 1e-9) std::snprintf(note, sizeof note, "the %zu runs disagree", n);
+      else std::snprintf(note, sizeof note, "fewer than %.0f %% of %zu runs agree", 100 * runs_->min_agreement, n);
+      items.push_back({note, kOther, Mark::kThinLine});
+    }
   }
   if (fan) {
     items.push_back({std::to_string(o_.k) + " sampled futures", kFan.WithAlpha(0.6f), Mark::kThinLine});
@@ -270,6 +278,7 @@ FrameContent SceneViewer::Compute(int frame, bool strict) const {
   r.single = o_.single;
   r.rule = rule_.get();
   r.strict = strict;
+  r.runs = runs_;
   return ComputeFrame(scene_, model_, frame, r);
 }
 
@@ -309,11 +318,19 @@ void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
   std::vector<int> neighbour_mode(fm.ped_ids.size(), -1);
   if (modes) {
     c.BeginLayer("edges");
-    for (const EdgeMode& e : fm.edges) {
+    for (size_t i = 0; i < fm.edges.size(); ++i) {
+      const EdgeMode& e = fm.edges[i];
       if (agent >= 0 && e.agent != agent) continue;
       const Vec2 a = camera_.ToPixel(V(fm.pos_m[e.agent])), b = camera_.ToPixel(V(fm.pos_m[e.neighbor]));
-      // Opacity from the mode's probability; with every agent drawn, each half-edge shows i's mode toward j.
-      const Color col = ModeColor(e.mode).WithAlpha(0.25f + 0.75f * e.probs[e.mode]);
+      // An edge the runs do not agree on: thin and grey, its mode not claimed.
+      if (runs_ && i < content.agreement.size() && content.agreement[i] < runs_->min_agreement - 1e-9) {
+        c.DrawPolyline({a, agent >= 0 ? b : 0.5f * (a + b)}, unit * 0.06f, kOther.WithAlpha(0.8f));
+        continue;
+      }
+      // Opacity from the mode's probability (the first run's; full with several runs); with every
+      // agent drawn, each half-edge shows i's mode toward j.
+      const float alpha = runs_ ? 1.0f : 0.25f + 0.75f * e.probs[e.mode];
+      const Color col = ModeColor(e.mode).WithAlpha(alpha);
       if (agent >= 0) {
         c.DrawPolyline({a, b}, unit * 0.18f, col);
         neighbour_mode[e.neighbor] = e.mode;

@@ -66,6 +66,10 @@ class SceneViewer {
   // The options in use (the size completed from the photo with size_from_image).
   const ViewOptions& options() const { return o_; }
 
+  // Other runs of the model's recipe (analysis/mode_consensus.h; outlives the viewer): edges in their
+  // consensus mode, those agreed by fewer than runs->min_agreement of the runs thin and grey.
+  void SetRuns(const SceneRuns* runs) { runs_ = runs; }
+
   // Frames (ids) of the scene at which someone is present.
   std::vector<int> BusyFrames() const;
 
@@ -85,6 +89,7 @@ class SceneViewer {
   Camera base_camera_;                  // the whole scene (or photo)
   Camera camera_;                       // this frame's (following the agent)
   std::unique_ptr<RasterCanvas> canvas_;
+  const SceneRuns* runs_ = nullptr;
 };
 
 }  // namespace modescope

@@ -224,3 +224,35 @@ TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the ag
   CHECK(bad.err.find("--min-agreement: needs several --model runs") != std::string::npos);
   CHECK(!std::filesystem::exists(dir.Path("x.csv")));
 }
+
+TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy changes nothing", "[cli]") {
+  test::TempDir dir;
+  const std::string relabelled = dir.Path("relabelled.pt"), fresh = dir.Path("fresh.pt");
+  {
+    Predictor p = Predictor::Load(ZaraModel());
+    std::vector<int> order = p.Options().mode_order;
+    if (order.empty()) order = {0, 1, 2};
+    std::rotate(order.begin(), order.begin() + 1, order.end());
+    p.SetModeOrder(order);
+    p.Save(relabelled);
+    ModelOptions o = Predictor::Load(ZaraModel()).Options();
+    o.mode_order.clear();
+    Predictor(o, 99).Save(fresh);  // untrained: its modes have nothing to do with the trained run's
+  }
+  auto render = [&](const std::string& models, const std::string& name) {
+    const std::string out = dir.Path(name);
+    const Run r = Modescope("render --data " + ZaraTest() + models + " --frame 800 --view edges --size 640x360 --out " + out, dir);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    return ReadImage(out);
+  };
+  const std::string m = " --model " + ZaraModel();
+  const Image same = render(m + m, "same.png");
+  const Image back = render(m + " --model " + relabelled, "back.png");
+  const Image other = render(m + " --model " + fresh, "other.png");
+  CHECK(same.rgba == back.rgba);
+  CHECK(same.rgba != other.rgba);
+  const Run bad = Modescope("render --data " + ZaraTest() + m + " --min-agreement 0.5 --frame 800 --out " + dir.Path("x.png"), dir);
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("--min-agreement: needs several --model runs") != std::string::npos);
+}
