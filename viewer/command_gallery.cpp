@@ -16,11 +16,16 @@ int RunGallery(int argc, char** argv) {
                         "For each mode, the edges the model is most sure of (distinct scenes and times), each drawn "
                         "agent-centred as in the mode view (the agent red, the neighbour ringed), one contact sheet per "
                         "mode with the edge's scenario, distance, relative speed and probability under each tile.");
-  std::string model_path, data, out, size = "480x320";
+  std::string data, out, size = "480x320";
+  std::vector<std::string> models;
+  double min_agreement = 1;
   GalleryOptions go;
   GallerySheetOptions so;
   opts.add_options()
-      ("model", "checkpoint", cxxopts::value(model_path))
+      ("model", "checkpoint; several of one recipe: edges in their consensus mode, only those the runs agree on",
+       cxxopts::value(models))
+      ("min-agreement", "with several models: the share of runs that must agree on an edge's mode",
+       cxxopts::value(min_agreement)->default_value("1"))
       ("data", "trajectory file or folder", cxxopts::value(data))
       ("out", "output folder (modeN.png, gallery.json)", cxxopts::value(out))
       ("per-mode", "edges per mode", cxxopts::value(go.per_mode)->default_value("12"))
@@ -38,7 +43,9 @@ int RunGallery(int argc, char** argv) {
   if (HelpShown(opts, args, {
                      "modescope gallery --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --out gallery/"}))
     return 0;
-  CheckUser(!model_path.empty() && !data.empty() && !out.empty(), "gallery: --model, --data and --out are required");
+  CheckUser(!models.empty() && !data.empty() && !out.empty(), "gallery: --model, --data and --out are required");
+  CheckUser(min_agreement > 0 && min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
+  CheckUser(models.size() >= 2 || args.count("min-agreement") == 0, "--min-agreement: needs several --model runs");
   ViewOptions sized;
   sized.ParseSize(size);
   sized.dim = so.dim;
@@ -51,10 +58,14 @@ int RunGallery(int argc, char** argv) {
   CheckUser(so.span_m > 0, "--span: expected a positive number of metres");
   go.Check();
   SetComputeThreads(1);
-  const Predictor model = Predictor::Load(model_path);
+  const Predictor model = Predictor::Load(models[0]);
+  std::vector<Predictor> loaded;
+  for (size_t m = 1; m < models.size(); ++m) loaded.push_back(Predictor::Load(models[m]));
+  std::vector<const Predictor*> others;
+  for (const Predictor& p : loaded) others.push_back(&p);
   const std::vector<Scene> scenes = LoadScenes(data);
   OutputFolder folder(out);  // the sheets and their index land together or not at all
-  WriteGallery(model, scenes, folder.path(), go, so);
+  WriteGallery(model, scenes, folder.path(), go, so, others, min_agreement);
   folder.Commit();
   return 0;
 }

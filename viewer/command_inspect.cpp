@@ -20,9 +20,13 @@ int RunInspect(int argc, char** argv) {
                         "state lives in the URL.");
   InspectorOptions o;
   std::string size = "1280x720";
+  std::vector<std::string> models;
   opts.add_options()
       ("data", "one trajectory file (a scene)", cxxopts::value(o.data))
-      ("model", "checkpoint", cxxopts::value(o.model_path))
+      ("model", "checkpoint; several of one recipe: edges in their consensus mode, those the runs do not agree on "
+                "thin and grey, the tooltip says how many agree", cxxopts::value(models))
+      ("min-agreement", "with several models: the share of runs that must agree on an edge's mode",
+       cxxopts::value(o.min_agreement)->default_value("1"))
       ("background", "scene (the data file's shipped camera image) or an IMAGE (with --homography)",
        cxxopts::value(o.background))
       ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(o.homography))
@@ -39,6 +43,10 @@ int RunInspect(int argc, char** argv) {
                              "--model assets/models/zara1-v1.pt --out inspect/   (then open inspect/index.html)",
                              "modescope inspect --data ... --model ... --background scene --out inspect/"}))
     return 0;
+  if (!models.empty()) o.model_path = models[0];
+  o.other_models.assign(models.begin() + (models.empty() ? 0 : 1), models.end());
+  CheckUser(o.min_agreement > 0 && o.min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
+  CheckUser(models.size() >= 2 || args.count("min-agreement") == 0, "--min-agreement: needs several --model runs");
   ViewOptions sized;
   sized.ParseSize(size);
   sized.dim = o.dim;

@@ -8,6 +8,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "analysis/frame_modes.h"
+#include "analysis/mode_consensus.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "renderer/image_sink.h"
@@ -23,16 +25,36 @@ std::string GalleryCaption(const GalleryEdge& e) {
 }
 
 std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
-                                      const GalleryOptions& go, const GallerySheetOptions& so) {
+                                      const GalleryOptions& go, const GallerySheetOptions& so,
+                                      const std::vector<const Predictor*>& others, double min_agreement) {
   CheckUser(model.Options().UsesModes(), "gallery: variant " + model.Options().variant + " has no modes");
   const int g = model.Options().modes;
   std::vector<GalleryEdge> candidates;
+  std::map<std::string, SceneRuns> runs;  // per scene name, with several runs
   for (const Scene& scene : scenes) {
-    ForEachModeRow(model, scene, nullptr, RelationOptions{}, [&](const ModeRow& r) {
-      candidates.push_back({r, r.probs[r.mode]});
+    if (others.empty()) {
+      ForEachModeRow(model, scene, nullptr, RelationOptions{}, [&](const ModeRow& r) {
+        candidates.push_back({r, r.probs[r.mode]});
+      });
+      continue;
+    }
+    const SceneRuns& sr = runs[scene.name] = MatchRuns(scene, model, others, nullptr, min_agreement);
+    std::vector<double> agreement;  // of the step ForEachModeRow is in, per edge
+    size_t edge = 0;
+    auto consensus_at = [&](int step) {
+      FrameModes fm = ModesAtStep(model, scene, step);
+      std::vector<FrameModes> theirs;
+      for (const Predictor* o : others) theirs.push_back(ModesAtStep(*o, scene, step));
+      agreement = ApplyConsensus(fm, theirs, sr);
+      edge = 0;
+      return fm;
+    };
+    ForEachModeRow(scene, consensus_at, RelationOptions{}, [&](const ModeRow& r) {
+      if (agreement[edge++] >= min_agreement - 1e-9) candidates.push_back({r, r.probs[r.mode]});
     });
   }
-  CheckUser(!candidates.empty(), "gallery: no edges in the data");
+  CheckUser(!candidates.empty(), others.empty() ? "gallery: no edges in the data"
+                                                : "gallery: no edge on which the runs agree (lower --min-agreement)");
   const auto chosen = SelectGallery(std::move(candidates), g, go);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -69,6 +91,7 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
       vo.dim = so.dim;
       const Scene& scene = *by_name.at(e.row.scene);
       SceneViewer viewer(scene, model, vo);
+      if (!others.empty()) viewer.SetRuns(&runs.at(scene.name));
       const Image tile = viewer.Render(e.row.frame);
       caption->Clear({1, 1, 1, 1});
       const float size = caption_h * 0.5f;

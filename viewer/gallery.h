@@ -21,7 +21,10 @@ struct GallerySheetOptions {
 std::string GalleryCaption(const GalleryEdge& e);
 
 // Writes DIR/modeN.png for every mode with edges and DIR/gallery.json; returns the sheets' paths.
+// With `others` (runs of the model's recipe, analysis/mode_consensus.h), each edge is in its
+// consensus mode and only the edges at least `min_agreement` of the runs agree on are candidates.
 std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
-                                      const GalleryOptions& go, const GallerySheetOptions& so);
+                                      const GalleryOptions& go, const GallerySheetOptions& so,
+                                      const std::vector<const Predictor*>& others = {}, double min_agreement = 1);
 
 }  // namespace modescope

@@ -9,6 +9,8 @@
 
 #include "analysis/frame_content.h"
 #include "analysis/interaction_types.h"
+#include "analysis/frame_modes.h"
+#include "analysis/mode_consensus.h"
 #include "analysis/mode_table.h"
 #include "base/atomic_file.h"
 #include "base/base64.h"
@@ -128,11 +130,36 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   // Every step with someone present: its pedestrians and its edges, as the modes table has them.
   std::map<int, nlohmann::json> edges_at;  // step -> edges
   long edges = 0;
-  ForEachModeRow(model, scene, nullptr, RelationOptions{}, [&](const ModeRow& r) {
+  // With other runs, each edge's consensus mode and (a ninth element) the share of runs that agree.
+  std::vector<Predictor> loaded;
+  for (const std::string& m : o.other_models) loaded.push_back(Predictor::Load(m));
+  std::vector<const Predictor*> others;
+  for (const Predictor& p : loaded) others.push_back(&p);
+  std::unique_ptr<SceneRuns> runs;
+  std::vector<double> agreement;
+  size_t edge = 0;
+  auto modes_at = [&](int step) {
+    FrameModes fm = ModesAtStep(model, scene, step);
+    std::vector<FrameModes> theirs;
+    for (const Predictor* m : others) theirs.push_back(ModesAtStep(*m, scene, step));
+    agreement = runs ? ApplyConsensus(fm, theirs, *runs) : std::vector<double>();
+    edge = 0;
+    return fm;
+  };
+  if (!others.empty()) {
+    runs = std::make_unique<SceneRuns>(MatchRuns(scene, model, others, nullptr, o.min_agreement));
+    j["runs"] = others.size() + 1;
+    j["min_agreement"] = o.min_agreement;
+    j["mean_agreement"] = std::round(runs->mean_agreement * 1e4) / 1e4;
+  }
+  ForEachModeRow(scene, modes_at, RelationOptions{}, [&](const ModeRow& r) {
     std::vector<double> p;
     for (float x : r.probs) p.push_back(std::round(x * 1e5) / 1e5);
-    edges_at[r.step].push_back({r.agent, r.neighbor, r.mode + 1, p, Fixed4(r.rel.distance_m), Fixed4(r.rel.rel_speed_mps),
-                                static_cast<int>(r.rel.scenario), r.interaction});
+    nlohmann::json e = {r.agent, r.neighbor, r.mode + 1, p, Fixed4(r.rel.distance_m), Fixed4(r.rel.rel_speed_mps),
+                        static_cast<int>(r.rel.scenario), r.interaction};
+    if (runs) e.push_back(std::round(agreement[edge] * 1e4) / 1e4);
+    ++edge;
+    edges_at[r.step].push_back(e);
     ++edges;
   });
   nlohmann::json frames = nlohmann::json::array();

@@ -5,6 +5,7 @@
 // (data.js beside index.html); the page (assets/inspector/) only draws them.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "model/predictor.h"
 
@@ -13,6 +14,10 @@ namespace modescope {
 struct InspectorOptions {
   std::string data;                    // one trajectory file: the scene
   std::string model_path;
+  // Other runs of the model's recipe: each edge in its consensus mode with the share of runs that
+  // agree (analysis/mode_consensus.h); edges below min_agreement are drawn thin and grey.
+  std::vector<std::string> other_models;
+  double min_agreement = 1;
   std::string background, homography;  // as the views: "scene", or an IMAGE with its homography
   float dim = 0.3f;
   int width = 1280, height = 720;      // the view; with a background its width follows the photo

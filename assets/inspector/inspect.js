@@ -77,7 +77,9 @@
   const timeline = document.getElementById('timeline');
   timeline.max = frames.length - 1;
   document.getElementById('scene-name').textContent = D.scene;
-  document.getElementById('model-name').textContent = 'model ' + D.model + ', K = ' + D.k + ' sampled futures per window';
+  document.getElementById('model-name').textContent = 'model ' + D.model +
+    (D.runs ? ' and ' + (D.runs - 1) + ' more runs of its recipe (consensus modes, mean agreement ' + D.mean_agreement + ')' : '') +
+    ', K = ' + D.k + ' sampled futures per window';
   let image = null;
   if (D.view.image) {
     image = new Image();
@@ -114,6 +116,12 @@
     row.append(swatch(D.mode_colors[g]), document.createTextNode(n));
     legend.append(row);
   });
+  if (D.runs) {
+    const row = document.createElement('div');
+    row.append(swatch('rgb(160,160,160)'), document.createTextNode(D.min_agreement >= 1 ? 'the ' + D.runs + ' runs disagree'
+      : 'fewer than ' + Math.round(100 * D.min_agreement) + ' % of ' + D.runs + ' runs agree'));
+    legend.append(row);
+  }
   [['rgb(220,30,30)', 'selected pedestrian'], ['rgba(40,90,200,0.6)', D.k + ' sampled futures'],
    ['rgb(40,90,200)', 'single forecast'], [kText, 'ground truth (dashed)']].forEach(([c, n]) => {
     const row = document.createElement('div');
@@ -208,7 +216,12 @@
     const neighbourMode = new Map();
     for (const d of drawnEdges()) {
       const e = d.e, p = e[3][e[2] - 1];
-      line([d.a, d.b], unit * (sel >= 0 ? 0.18 : 0.14), hexAlpha(D.mode_colors[e[2] - 1], 0.25 + 0.75 * p));
+      // Several runs (D.runs): an edge they do not agree on is thin and grey, its mode not claimed.
+      if (D.runs && e[8] < D.min_agreement - 1e-9) {
+        line([d.a, d.b], unit * 0.06, rgba(kOther, 0.8));
+        continue;
+      }
+      line([d.a, d.b], unit * (sel >= 0 ? 0.18 : 0.14), hexAlpha(D.mode_colors[e[2] - 1], D.runs ? 1 : 0.25 + 0.75 * p));
       if (sel >= 0) neighbourMode.set(e[1], e[2] - 1);
     }
     // The selected agent's window: its K sampled futures, the single forecast and the ground truth.
@@ -265,8 +278,8 @@
   function edgeText(e) {
     const probs = e[3].map((p, g) => 'p' + (g + 1) + ' ' + p.toFixed(3)).join('  ');
     return 'edge ' + e[0] + ' -> ' + e[1] + '\n' +
-           'mode ' + e[2] + '\n' +
-           probs + '\n' +
+           'mode ' + e[2] + (D.runs ? ' (consensus of ' + D.runs + ' runs, ' + Math.round(e[8] * D.runs) + ' agree)' : '') + '\n' +
+           probs + (D.runs ? ' (first run)' : '') + '\n' +
            'distance ' + e[4] + ' m\n' +
            'relative speed ' + e[5] + ' m/s\n' +
            'scenario ' + D.scenarios[e[6]] + '\n' +

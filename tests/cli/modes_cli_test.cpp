@@ -256,3 +256,23 @@ TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy 
   CHECK(bad.code == 1);
   CHECK(bad.err.find("--min-agreement: needs several --model runs") != std::string::npos);
 }
+
+TEST_CASE("CLI: gallery of several runs keeps the agreed edges in their consensus mode", "[cli]") {
+  test::TempDir dir;
+  const std::string relabelled = dir.Path("relabelled.pt");
+  {
+    Predictor p = Predictor::Load(ZaraModel());
+    std::vector<int> order = p.Options().mode_order;
+    if (order.empty()) order = {0, 1, 2};
+    std::rotate(order.begin(), order.begin() + 1, order.end());
+    p.SetModeOrder(order);
+    p.Save(relabelled);
+  }
+  const std::string flags = " --data " + ZaraTest() + " --per-mode 3 --size 240x160 --out ";
+  REQUIRE(Modescope("gallery --model " + ZaraModel() + flags + dir.Path("one"), dir).code == 0);
+  const Run r = Modescope("gallery --model " + ZaraModel() + " --model " + relabelled + flags + dir.Path("two"), dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  // A relabelled copy agrees on every edge: the same edges chosen, in the same modes.
+  CHECK(Slurp(dir.Path("one") + "/gallery.json") == Slurp(dir.Path("two") + "/gallery.json"));
+}
