@@ -1,6 +1,7 @@
 // `report`: parses its options and writes the report (viewer/report.h).
 #include <cxxopts.hpp>
 
+#include "base/user_error.h"
 #include "model/predictor.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
@@ -22,11 +23,14 @@ int RunReport(int argc, char** argv) {
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
       ("background", "scene: views, gallery and video on the set's shipped camera image", cxxopts::value(o.background))
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(o.dim)->default_value("0.3"))
+      ("consensus-model", "a run of one recipe for the section \"What the seeds agree on\" (give two or more, "
+                          "e.g. assets/models/study/zara1-default-s{1,2,3}.pt)", cxxopts::value(o.consensus_models))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {"modescope report --model assets/models/zara1-v1.pt --set zara1 --out report/",
                              "modescope report --model assets/models/zara1-v1.pt --set zara1 --background scene --out report/"}))
     return 0;
+  CheckUser(o.consensus_models.size() != 1, "--consensus-model: give two or more runs (or none)");
   o.set_name = set;
   o.test_dir = data_root + "/" + set + "/test";
   o.inspector_page_dir = AssetsDir() + "/inspector";

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "analysis/audit.h"
+#include "analysis/frame_modes.h"
 #include "analysis/html.h"
+#include "analysis/mode_consensus.h"
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
 #include "analysis/neighborhood_compare.h"
@@ -49,6 +51,12 @@ struct BusyFrame {
 std::string F3(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+
+std::string Percent1(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", v);
   return b;
 }
 
@@ -171,6 +179,72 @@ void GallerySection(Report& r) {
   }
 }
 
+// What several runs of one recipe agree on: each test scene's edges in their consensus mode, the
+// statistics of the unanimous edges, and the busiest frame drawn with the disagreed edges grey.
+void ConsensusSection(Report& r, const std::vector<BusyFrame>& busy) {
+  if (r.o.consensus_models.size() < 2) return;
+  std::cerr << "report: consensus of " << r.o.consensus_models.size() << " runs\n";
+  std::vector<Predictor> loaded;
+  for (const std::string& m : r.o.consensus_models) loaded.push_back(Predictor::Load(m));
+  std::vector<const Predictor*> others;
+  for (size_t m = 1; m < loaded.size(); ++m) others.push_back(&loaded[m]);
+  const Predictor& first = loaded[0];
+  ModeStatsBuilder all(first.Options().modes), agreed(first.Options().modes);
+  std::vector<SceneRuns> runs;
+  long edges = 0, unanimous = 0;
+  for (const Scene& scene : r.scenes) {
+    runs.push_back(MatchRuns(scene, first, others, nullptr, 1.0));
+    std::vector<double> agreement;
+    size_t e = 0;
+    auto modes_at = [&](int step) {
+      FrameModes fm = ModesAtStep(first, scene, step);
+      std::vector<FrameModes> theirs;
+      for (const Predictor* o : others) theirs.push_back(ModesAtStep(*o, scene, step));
+      agreement = ApplyConsensus(fm, theirs, runs.back());
+      e = 0;
+      return fm;
+    };
+    ForEachModeRow(scene, modes_at, RelationOptions{}, [&](const ModeRow& row) {
+      ++edges;
+      all.Add(row);
+      if (agreement[e++] >= 1 - 1e-9) {
+        ++unanimous;
+        agreed.Add(row);
+      }
+    });
+  }
+  const std::string sub = r.dir + "/consensus";
+  std::filesystem::create_directories(sub + "/agreed");
+  WriteModeStats(all.Finish(), sub);
+  const ModeStats on_agreed = agreed.Finish();
+  const std::string md = WriteModeStats(on_agreed, sub + "/agreed");
+  WriteStatsCharts(on_agreed, sub + "/agreed");
+  r.html << "<h2>What the seeds agree on</h2>\n<p>" << r.o.consensus_models.size() << " runs of one recipe (";
+  for (size_t m = 0; m < r.o.consensus_models.size(); ++m)
+    r.html << (m ? ", " : "") << "<code>" << EscapeHtml(r.o.consensus_models[m]) << "</code>";
+  r.html << "), each run's modes relabelled to the first's by <code>agree</code>'s best matching. They give the same "
+            "mode to "
+         << unanimous << " of " << edges << " test edges (" << Percent1(edges ? 100.0 * unanimous / edges : 0)
+         << " %). A mode's colour means something a reader can check only on those edges: the view draws the "
+            "others thin and grey, and the statistics below are of the unanimous edges in their consensus mode "
+            "(<a href=\"consensus/stats.md\">all edges</a>, <a href=\"consensus/agreed/stats.md\">agreed</a>).</p>\n"
+         << "<img src=\"consensus/agreed/scenario_modes.png\" alt=\"consensus modes per scenario, agreed edges\">\n";
+  if (!busy.empty()) {
+    const BusyFrame b = *std::max_element(busy.begin(), busy.end());
+    ViewOptions vo;
+    vo.view = "edges";
+    vo.background = r.o.background;
+    vo.dim = r.o.dim;
+    vo.size_from_image = !r.o.background.empty();
+    SceneViewer viewer(r.scenes[b.scene], first, vo);
+    viewer.SetRuns(&runs[b.scene]);
+    WriteImage(sub + "/view.png", viewer.Render(b.frame));
+    r.html << "<p>" << EscapeHtml(r.scenes[b.scene].name) << ", frame " << b.frame
+           << ": consensus modes, edges the runs disagree on grey</p><img src=\"consensus/view.png\">\n";
+  }
+  r.html << MarkdownToHtml(md);
+}
+
 // The busiest frames that have a window (fans need 12 future steps), at least 200 frames apart;
 // returns the frames shown, the first one's scene in *first_scene.
 std::vector<int> ViewsSection(Report& r, const ViewOptions& vo, std::vector<BusyFrame> busy, size_t* first_scene) {
@@ -279,6 +353,7 @@ void WriteReport(const ReportOptions& o) {
   std::vector<BusyFrame> busy;
   const ModeStats stats = StatsSection(r, &busy);
   RateCheckSection(r);
+  ConsensusSection(r, busy);
   GallerySection(r);
   ViewOptions vo;
   vo.view = "both";

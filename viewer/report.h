@@ -5,6 +5,7 @@
 // an inspector page of the first scene.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace modescope {
 
@@ -19,6 +20,9 @@ struct ReportOptions {
   std::string background;  // "scene": views, gallery and video on the set's shipped camera image
   float dim = 0.3f;
   std::string inspector_page_dir;  // the inspector page's sources (assets/inspector)
+  // Runs of one recipe for the section "What the seeds agree on" (analysis/mode_consensus.h):
+  // their consensus modes, statistics on the agreed edges and a view; empty: no such section.
+  std::vector<std::string> consensus_models;
   void Check() const;      // throws UserError naming the option at fault
 };
 

@@ -83,10 +83,16 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   r = Modescope("neighborhoods --data " + ZaraTest() + " --rules radius:4,voronoi", dir);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("| voronoi |") != std::string::npos);
-  r = Modescope("report --model " + model + " --set zara1 --k 2 --views 2 --out " + dir.Path("report"), dir);
+  // Two copies of one run for the consensus section: they agree on every edge.
+  r = Modescope("report --model " + model + " --set zara1 --k 2 --views 2 --consensus-model " + model +
+                    " --consensus-model " + model + " --out " + dir.Path("report"),
+                dir);
   REQUIRE(r.code == 0);
   std::ifstream html_in(dir.Path("report/index.html"));
   const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  CHECK(html.find("<h2>What the seeds agree on</h2>") != std::string::npos);
+  CHECK(html.find(" test edges (100.0 %)") != std::string::npos);
+  CHECK(Modescope("report --model " + model + " --consensus-model " + model + " --out " + dir.Path("r1"), dir).code == 1);
   // Every image the page names exists beside it.
   int images = 0;
   for (size_t p = html.find("<img src=\""); p != std::string::npos; p = html.find("<img src=\"", p + 1)) {
