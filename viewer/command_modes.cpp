@@ -224,8 +224,8 @@ int RunStats(int argc, char** argv) {
     std::filesystem::create_directories(sub);
     WriteModeStats(on_agreed, sub);
     WriteStatsCharts(on_agreed, sub, format);
-    std::cerr << "stats: consensus modes; " << on_agreed.edges << " of " << stats.edges << " edges agreed by at least "
-              << min_agreement << " of the runs -> " << out << "/agreed/stats.md\n";
+    std::fprintf(stderr, "stats: consensus modes; %ld of %ld edges agreed by at least %.0f %% of the runs -> %s/agreed/stats.md\n",
+                 on_agreed.edges, stats.edges, 100 * min_agreement, out.c_str());
   }
   folder.Commit();
   std::cerr << "stats: " << stats.edges << " edges -> " << out << "/stats.md\n";

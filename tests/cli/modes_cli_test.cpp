@@ -211,7 +211,7 @@ TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the ag
   const std::string stats = dir.Path("stats");
   const Run s = Modescope("stats --modes " + three + " --resamples 50 --permutations 0 --out " + stats, dir);
   REQUIRE(s.code == 0);
-  CHECK(s.err.find("15300 of 15300 edges agreed") != std::string::npos);
+  CHECK(s.err.find("15300 of 15300 edges agreed by at least 100 % of the runs") != std::string::npos);
   CHECK(Slurp(stats + "/scenario_modes.csv") == Slurp(stats + "/agreed/scenario_modes.csv"));
   const Run single = Modescope("stats --modes " + one + " --resamples 50 --permutations 0 --out " + dir.Path("s1"), dir);
   REQUIRE(single.code == 0);
