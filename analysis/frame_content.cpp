@@ -15,13 +15,11 @@ FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame,
   c.step = (frame - scene.first_frame) / scene.options.frame_step;
   CheckUser(!r.strict || (c.step < scene.num_steps && !scene.present[c.step].empty()),
             "--frame: nobody is present in " + scene.name + " at frame " + std::to_string(frame));
-  c.modes = r.edges ? ModesAtStep(model, scene, c.step, r.rule) : PedestriansAtStep(scene, c.step);
+  if (r.edges && r.runs && c.step < scene.num_steps)
+    c.modes = ConsensusModesAtStep(model, *r.runs, scene, c.step, r.rule, &c.agreement);
+  else
+    c.modes = r.edges ? ModesAtStep(model, scene, c.step, r.rule) : PedestriansAtStep(scene, c.step);
   c.modes.frame = frame;
-  if (r.edges && r.runs && c.step < scene.num_steps) {
-    std::vector<FrameModes> others;
-    for (const Predictor* m : r.runs->others) others.push_back(ModesAtStep(*m, scene, c.step, r.rule));
-    c.agreement = ApplyConsensus(c.modes, others, *r.runs);
-  }
   c.agent = r.agent >= 0 ? c.modes.IndexOf(r.agent) : -1;
   CheckUser(!r.strict || r.agent < 0 || c.agent >= 0,
             "--agent: pedestrian " + std::to_string(r.agent) + " is not present in " + scene.name + " at frame " +

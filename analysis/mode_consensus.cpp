@@ -1,10 +1,45 @@
 #include "analysis/mode_consensus.h"
 
-#include <algorithm>
-
 #include "base/user_error.h"
 
 namespace modescope {
+
+namespace {
+
+// The consensus of one edge: `said` is each run's mode in the first run's numbering, runs in order.
+// The mode most runs give wins, a tie goes to the earliest run's; *share is its share of the runs.
+int Vote(const std::vector<int>& said, int modes, double* share) {
+  std::vector<int> votes(modes, 0);
+  for (int g : said) ++votes[g];
+  int best = -1;
+  for (int g : said)
+    if (best < 0 || votes[g] > votes[best]) best = g;
+  *share = static_cast<double>(votes[best]) / said.size();
+  return best;
+}
+
+// One step's edges of the first run with the others' at the same step: each edge's mode becomes the
+// consensus, and its agreement is returned per edge.
+std::vector<double> Consensus(FrameModes& first, const std::vector<FrameModes>& others, const SceneRuns& runs) {
+  const size_t n = first.edges.size();
+  std::vector<double> agreement(n, 1.0);
+  if (others.empty() || n == 0) return agreement;
+  const int modes = static_cast<int>(first.edges[0].probs.size());
+  for (size_t e = 0; e < n; ++e) {
+    std::vector<int> said = {first.edges[e].mode};
+    for (size_t m = 0; m < others.size(); ++m) {
+      CheckUser(others[m].edges.size() == n && others[m].edges[e].agent == first.edges[e].agent &&
+                    others[m].edges[e].neighbor == first.edges[e].neighbor,
+                "--model: run " + std::to_string(m + 2) + " has other edges than the first at step " +
+                    std::to_string(first.step));
+      said.push_back(runs.to_first[m][others[m].edges[e].mode]);
+    }
+    first.edges[e].mode = Vote(said, modes, &agreement[e]);
+  }
+  return agreement;
+}
+
+}  // namespace
 
 ModeConsensus ConsensusOf(const std::vector<std::vector<int>>& runs, int modes) {
   CheckUser(!runs.empty(), "consensus: no runs");
@@ -17,18 +52,11 @@ ModeConsensus ConsensusOf(const std::vector<std::vector<int>>& runs, int modes) 
   }
   c.mode.resize(edges);
   c.agreement.resize(edges);
-  std::vector<int> votes(modes);
+  std::vector<int> said(runs.size());
   double sum = 0;
   for (size_t e = 0; e < edges; ++e) {
-    std::fill(votes.begin(), votes.end(), 0);
-    for (size_t m = 0; m < runs.size(); ++m) ++votes[c.relabel[m].second_to_first[runs[m][e]]];
-    int best = -1;
-    for (size_t m = 0; m < runs.size(); ++m) {  // runs in order: the first run's mode wins a tie
-      const int g = c.relabel[m].second_to_first[runs[m][e]];
-      if (best < 0 || votes[g] > votes[best]) best = g;
-    }
-    c.mode[e] = best;
-    c.agreement[e] = static_cast<double>(votes[best]) / runs.size();
+    for (size_t m = 0; m < runs.size(); ++m) said[m] = c.relabel[m].second_to_first[runs[m][e]];
+    c.mode[e] = Vote(said, modes, &c.agreement[e]);
     sum += c.agreement[e];
   }
   c.mean_agreement = edges ? sum / edges : 0;
@@ -63,30 +91,13 @@ SceneRuns MatchRuns(const Scene& scene, const Predictor& first, const std::vecto
   return runs;
 }
 
-std::vector<double> ApplyConsensus(FrameModes& first, const std::vector<FrameModes>& others, const SceneRuns& runs) {
-  const size_t n = first.edges.size();
-  std::vector<double> agreement(n, 1.0);
-  if (others.empty() || n == 0) return agreement;
-  const int modes = static_cast<int>(first.edges[0].probs.size());
-  std::vector<int> votes(modes);
-  for (size_t e = 0; e < n; ++e) {
-    std::fill(votes.begin(), votes.end(), 0);
-    std::vector<int> said = {first.edges[e].mode};
-    for (size_t m = 0; m < others.size(); ++m) {
-      CheckUser(others[m].edges.size() == n && others[m].edges[e].agent == first.edges[e].agent &&
-                    others[m].edges[e].neighbor == first.edges[e].neighbor,
-                "--model: run " + std::to_string(m + 2) + " has other edges than the first at step " +
-                    std::to_string(first.step));
-      said.push_back(runs.to_first[m][others[m].edges[e].mode]);
-    }
-    for (int g : said) ++votes[g];
-    int best = -1;
-    for (int g : said)
-      if (best < 0 || votes[g] > votes[best]) best = g;
-    first.edges[e].mode = best;
-    agreement[e] = static_cast<double>(votes[best]) / said.size();
-  }
-  return agreement;
+FrameModes ConsensusModesAtStep(const Predictor& first, const SceneRuns& runs, const Scene& scene, int step,
+                                const Neighborhood* rule, std::vector<double>* agreement) {
+  FrameModes modes = ModesAtStep(first, scene, step, rule);
+  std::vector<FrameModes> others;
+  for (const Predictor* m : runs.others) others.push_back(ModesAtStep(*m, scene, step, rule));
+  *agreement = Consensus(modes, others, runs);
+  return modes;
 }
 
 }  // namespace modescope

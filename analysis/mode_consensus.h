@@ -37,8 +37,10 @@ struct SceneRuns {
 SceneRuns MatchRuns(const Scene& scene, const Predictor& first, const std::vector<const Predictor*>& others,
                     const Neighborhood* rule, double min_agreement);
 
-// One step's edges of the first run with the others' at the same step: each edge's mode becomes the
-// consensus (ties to the first run), and its agreement is returned per edge.
-std::vector<double> ApplyConsensus(FrameModes& first, const std::vector<FrameModes>& others, const SceneRuns& runs);
+// One step's edges under `rule` (null: the first run's own), each in its consensus mode (every run's
+// mode at the step relabelled to the first's; ties to the first run), and in *agreement the share
+// of runs that give each edge that mode.
+FrameModes ConsensusModesAtStep(const Predictor& first, const SceneRuns& runs, const Scene& scene, int step,
+                                const Neighborhood* rule, std::vector<double>* agreement);
 
 }  // namespace modescope

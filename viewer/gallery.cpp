@@ -8,7 +8,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "analysis/frame_modes.h"
 #include "analysis/mode_consensus.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
@@ -42,12 +41,8 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
     std::vector<double> agreement;  // of the step ForEachModeRow is in, per edge
     size_t edge = 0;
     auto consensus_at = [&](int step) {
-      FrameModes fm = ModesAtStep(model, scene, step);
-      std::vector<FrameModes> theirs;
-      for (const Predictor* o : others) theirs.push_back(ModesAtStep(*o, scene, step));
-      agreement = ApplyConsensus(fm, theirs, sr);
       edge = 0;
-      return fm;
+      return ConsensusModesAtStep(model, sr, scene, step, nullptr, &agreement);
     };
     ForEachModeRow(scene, consensus_at, RelationOptions{}, [&](const ModeRow& r) {
       if (agreement[edge++] >= min_agreement - 1e-9) candidates.push_back({r, r.probs[r.mode]});

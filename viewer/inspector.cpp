@@ -139,12 +139,8 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   std::vector<double> agreement;
   size_t edge = 0;
   auto modes_at = [&](int step) {
-    FrameModes fm = ModesAtStep(model, scene, step);
-    std::vector<FrameModes> theirs;
-    for (const Predictor* m : others) theirs.push_back(ModesAtStep(*m, scene, step));
-    agreement = runs ? ApplyConsensus(fm, theirs, *runs) : std::vector<double>();
     edge = 0;
-    return fm;
+    return runs ? ConsensusModesAtStep(model, *runs, scene, step, nullptr, &agreement) : ModesAtStep(model, scene, step);
   };
   if (!others.empty()) {
     runs = std::make_unique<SceneRuns>(MatchRuns(scene, model, others, nullptr, o.min_agreement));

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "analysis/audit.h"
-#include "analysis/frame_modes.h"
 #include "analysis/html.h"
 #include "analysis/mode_consensus.h"
 #include "analysis/mode_stats.h"
@@ -197,12 +196,8 @@ void ConsensusSection(Report& r, const std::vector<BusyFrame>& busy) {
     std::vector<double> agreement;
     size_t e = 0;
     auto modes_at = [&](int step) {
-      FrameModes fm = ModesAtStep(first, scene, step);
-      std::vector<FrameModes> theirs;
-      for (const Predictor* o : others) theirs.push_back(ModesAtStep(*o, scene, step));
-      agreement = ApplyConsensus(fm, theirs, runs.back());
       e = 0;
-      return fm;
+      return ConsensusModesAtStep(first, runs.back(), scene, step, nullptr, &agreement);
     };
     ForEachModeRow(scene, modes_at, RelationOptions{}, [&](const ModeRow& row) {
       ++edges;
