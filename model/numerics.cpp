@@ -1,6 +1,10 @@
 #include "model/numerics.h"
 
 #include <dlfcn.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cctype>
 #include <cstdlib>
@@ -105,6 +109,29 @@ NumericsReport CurrentNumerics() {
   r.aten_capability = aten.empty() ? "detected" : aten;
   r.avx512_kernels = internal::UseAvx512Kernels();
   return r;
+}
+
+void PinNumericPath(NumericPath path, char** argv) {
+  constexpr const char* kRestarted = "MODESCOPE_NUMERICS_RESTARTED";
+  const bool restarted = std::getenv(kRestarted) != nullptr;
+  unsetenv(kRestarted);  // the processes this one starts pin themselves afresh
+  bool restart = false;
+  if (path == NumericPath::kFastest) {
+    // A process started by a portable one inherits its pins: the fastest path drops them.
+    const char* inherited = std::getenv(kNumericsVariable);
+    if (inherited && !std::strcmp(inherited, "portable")) {
+      for (const auto& [var, value] : PortableEnvironment()) unsetenv(var.c_str());
+      restart = true;
+    }
+  }
+  const auto missing = MissingEnvironment(path);
+  for (const auto& [var, value] : missing) setenv(var.c_str(), value.c_str(), 1);
+  if (!LoadedBlasFollows(path)) restart = true;
+  if (!restart || restarted) return;  // once only, whatever the environment does
+  setenv(kRestarted, "1", 1);
+  execv("/proc/self/exe", argv);
+  throw UserError(std::string("--numerics ") + Name(path) + ": cannot restart modescope with its environment (" +
+                  std::strerror(errno) + "); set it yourself (docs/RELIABILITY.md) or use --numerics fastest");
 }
 
 }  // namespace modescope

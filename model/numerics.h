@@ -8,8 +8,8 @@
 //             kernels off. The default.
 //   fastest   whatever each library picks for this CPU (and the environment says).
 // The environment is the pin: ATen, oneDNN and our kernels read it at first use, OpenBLAS when it
-// loads, before main runs; so the launcher (viewer/numerics_pin.cpp) sets it and re-executes itself
-// when the OpenBLAS it loaded chose other kernels (LoadedBlasFollows).
+// loads, before main runs; so the launcher sets it and re-executes itself when the OpenBLAS it loaded
+// chose other kernels (PinNumericPath, LoadedBlasFollows).
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +38,12 @@ std::vector<std::pair<std::string, std::string>> MissingEnvironment(NumericPath 
 // (it reads OPENBLAS_CORETYPE only when it loads; the rest is read at first use, or set here:
 // OpenBLAS's thread count). False means the process must start again to be on the path.
 bool LoadedBlasFollows(NumericPath path);
+
+// Puts this process on `path`: sets the variables it lacks (a fastest process started by a portable
+// one first drops the inherited pins) and, where the OpenBLAS it loaded chose other kernels,
+// re-executes /proc/self/exe with `argv` once (does not return then). `modescope` and the golden
+// test call it first thing. Throws UserError when the re-execution fails.
+void PinNumericPath(NumericPath path, char** argv);
 
 // What computes this process's sums, read from the process itself (for checkpoints, logs,
 // `modescope --version` and `info`).

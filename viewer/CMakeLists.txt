@@ -1,7 +1,7 @@
 # viewer: the `modescope` command; composes views from analysis, model and renderer.
 modescope_add_library(modescope_viewer
   commands.cpp
-  numerics_pin.cpp
+  numerics_flag.cpp
   command_help.cpp
   command_audit.cpp
   command_train.cpp

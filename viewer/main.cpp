@@ -9,8 +9,9 @@
 #include <iostream>
 
 #include "base/user_error.h"
+#include "model/numerics.h"
 #include "viewer/commands.h"
-#include "viewer/numerics_pin.h"
+#include "viewer/numerics_flag.h"
 
 namespace {
 
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   try {
     const std::string numerics = modescope::TakeNumericsFlag(all);
     const bool help = all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help";
-    if (!help) modescope::PinNumerics(numerics, argv);  // may start this process again, pinned
+    if (!help) modescope::PinNumericPath(modescope::ParseNumericPath(numerics), argv);  // may start this process again, pinned
   } catch (const modescope::UserError& e) {
     std::cerr << "modescope: error: " << e.what() << "\n";
     return 2;

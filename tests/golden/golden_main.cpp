@@ -1,23 +1,18 @@
 // The golden test's main: it runs on the portable numerical path, which OpenBLAS reads from the
-// environment when the process loads; so, like `modescope` (viewer/numerics_pin.cpp), it sets the
-// path's variables (model/numerics.h, the one list) and starts itself again when OpenBLAS chose
-// other kernels at load.
+// environment when the process loads; so, like `modescope`, it puts itself on the path first
+// (PinNumericPath, model/numerics.h: the one list, and a restart when OpenBLAS chose other kernels).
 #define CATCH_CONFIG_RUNNER
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cstdio>
-#include <cstdlib>
 
+#include "base/user_error.h"
 #include "model/numerics.h"
 
 int main(int argc, char** argv) {
-  const auto path = modescope::NumericPath::kPortable;
-  for (const auto& [name, value] : modescope::MissingEnvironment(path)) setenv(name.c_str(), value.c_str(), 1);
-  if (!modescope::LoadedBlasFollows(path) && !std::getenv("MODESCOPE_NUMERICS_RESTARTED")) {
-    setenv("MODESCOPE_NUMERICS_RESTARTED", "1", 1);
-    execv("/proc/self/exe", argv);
-    std::perror("test_golden: cannot restart itself on the portable path");
+  try {
+    modescope::PinNumericPath(modescope::NumericPath::kPortable, argv);
+  } catch (const modescope::UserError& e) {
+    std::fprintf(stderr, "test_golden: %s\n", e.what());
     return 1;
   }
   return Catch::Session().run(argc, argv);
