@@ -6,13 +6,15 @@
 #include <utility>
 #include <vector>
 
+#include "base/build_info.h"
+#include "model/numerics.h"
+
 namespace modescope {
 
 struct Provenance {
-  std::string modescope_version, git_commit, git_dirty, compiler, flags, build_type;
-  std::string libtorch_version, openblas_config;
-  std::string numerics, cpu, openblas_core, aten_capability;
-  bool avx512_kernels = false;
+  BuildInfo build;           // base/build_info.h
+  std::string libtorch_version;
+  NumericsReport numerics;   // model/numerics.h
   std::string command;
   std::vector<std::pair<std::string, std::string>> data_files;  // (path, SHA-256 hex), in reading order
 };
@@ -20,7 +22,8 @@ struct Provenance {
 // This process's provenance for `command`, reading and hashing `files`.
 Provenance CurrentProvenance(const std::string& command, const std::vector<std::string>& files);
 
-// One line of JSON, and back; FromJson throws UserError naming `where` for anything else.
+// One line of JSON, and back (a field a record lacks reads "not recorded"); FromJson throws
+// UserError naming `where` for anything else.
 std::string ToJson(const Provenance& p);
 Provenance ProvenanceFromJson(const std::string& json, const std::string& where);
 
