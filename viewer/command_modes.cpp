@@ -43,6 +43,16 @@ void AddReferenceFlags(cxxopts::Options& opts, ModeSource& r) {
       ("reference-modes", "clusters (the models' mode count)", cxxopts::value(r.reference_modes)->default_value("3"));
 }
 
+// One source per --model, the rest of `source` (neighbourhood) shared.
+std::vector<ModeSource> SourcesOf(const ModeSource& source, const std::vector<std::string>& models) {
+  std::vector<ModeSource> sources;
+  for (const std::string& m : models) {
+    sources.push_back(source);
+    sources.back().model_path = m;
+  }
+  return sources;
+}
+
 // How the runs were matched to the first: "modes: consensus of 3 runs ...".
 void PrintConsensus(const ModeConsensus& c, const std::vector<std::string>& models) {
   std::fprintf(stderr, "modes: consensus of %zu runs, mean agreement %.3f\n", models.size(), c.mean_agreement);
@@ -111,14 +121,8 @@ int RunModes(int argc, char** argv) {
   };
   SetComputeThreads(1);
   if (consensus) {
-    std::vector<ModeSource> sources;
-    for (const std::string& m : models) {
-      ModeSource s = source;
-      s.model_path = m;
-      sources.push_back(s);
-    }
     StreamConsensusModeRows(
-        data, sources, rel, SceneOptionsOf(scene), [&](int m) { modes = m; },
+        data, SourcesOf(source, models), rel, SceneOptionsOf(scene), [&](int m) { modes = m; },
         [&](const ModeConsensus& c) { PrintConsensus(c, models); }, write, ScenesProgress);
   } else {
     if (!models.empty()) source.model_path = models[0];
@@ -203,13 +207,7 @@ int RunStats(int argc, char** argv) {
       source.model_path = models[0];
       StreamModeRows(data, source, rel, SceneOptionsOf(scene), start, add, ScenesProgress);
     } else {
-      std::vector<ModeSource> sources;
-      for (const std::string& m : models) {
-        ModeSource one = source;
-        one.model_path = m;
-        sources.push_back(one);
-      }
-      StreamConsensusModeRows(data, sources, rel, SceneOptionsOf(scene), start,
+      StreamConsensusModeRows(data, SourcesOf(source, models), rel, SceneOptionsOf(scene), start,
                               [&](const ModeConsensus& c) { PrintConsensus(c, models); }, add, ScenesProgress);
     }
     CheckUser(edges > 0, data + ": no edges");

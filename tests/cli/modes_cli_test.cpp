@@ -25,6 +25,19 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
+// A relabelled copy of the shipped zara1 model in `dir`: the same network, its modes reported in
+// another order (rotated by one).
+std::string RelabelledCopy(const test::TempDir& dir) {
+  const std::string path = dir.Path("relabelled.pt");
+  Predictor p = Predictor::Load(ZaraModel());
+  std::vector<int> order = p.Options().mode_order;
+  if (order.empty()) order = {0, 1, 2};
+  std::rotate(order.begin(), order.begin() + 1, order.end());
+  p.SetModeOrder(order);
+  p.Save(path);
+  return path;
+}
+
 }  // namespace
 
 TEST_CASE("CLI: order-modes relabels only, agree sees the relabelling", "[cli]") {
@@ -171,16 +184,7 @@ TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the au
 
 TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the agreed edges", "[cli]") {
   test::TempDir dir;
-  // A relabelled copy: the same network, its modes reported in another order.
-  const std::string relabelled = dir.Path("relabelled.pt");
-  {
-    Predictor p = Predictor::Load(ZaraModel());
-    std::vector<int> order = p.Options().mode_order;
-    if (order.empty()) order = {0, 1, 2};
-    std::rotate(order.begin(), order.begin() + 1, order.end());
-    p.SetModeOrder(order);
-    p.Save(relabelled);
-  }
+  const std::string relabelled = RelabelledCopy(dir);
   const std::string one = dir.Path("one.csv"), three = dir.Path("three.csv");
   REQUIRE(Modescope("modes --data " + ZaraTest() + " --model " + ZaraModel() + " --out " + one, dir).code == 0);
   const Run r = Modescope("modes --data " + ZaraTest() + " --model " + ZaraModel() + " --model " + relabelled +
@@ -227,14 +231,8 @@ TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the ag
 
 TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy changes nothing", "[cli]") {
   test::TempDir dir;
-  const std::string relabelled = dir.Path("relabelled.pt"), fresh = dir.Path("fresh.pt");
+  const std::string relabelled = RelabelledCopy(dir), fresh = dir.Path("fresh.pt");
   {
-    Predictor p = Predictor::Load(ZaraModel());
-    std::vector<int> order = p.Options().mode_order;
-    if (order.empty()) order = {0, 1, 2};
-    std::rotate(order.begin(), order.begin() + 1, order.end());
-    p.SetModeOrder(order);
-    p.Save(relabelled);
     ModelOptions o = Predictor::Load(ZaraModel()).Options();
     o.mode_order.clear();
     Predictor(o, 99).Save(fresh);  // untrained: its modes have nothing to do with the trained run's
@@ -259,15 +257,7 @@ TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy 
 
 TEST_CASE("CLI: gallery of several runs keeps the agreed edges in their consensus mode", "[cli]") {
   test::TempDir dir;
-  const std::string relabelled = dir.Path("relabelled.pt");
-  {
-    Predictor p = Predictor::Load(ZaraModel());
-    std::vector<int> order = p.Options().mode_order;
-    if (order.empty()) order = {0, 1, 2};
-    std::rotate(order.begin(), order.begin() + 1, order.end());
-    p.SetModeOrder(order);
-    p.Save(relabelled);
-  }
+  const std::string relabelled = RelabelledCopy(dir);
   const std::string flags = " --data " + ZaraTest() + " --per-mode 3 --size 240x160 --out ";
   REQUIRE(Modescope("gallery --model " + ZaraModel() + flags + dir.Path("one"), dir).code == 0);
   const Run r = Modescope("gallery --model " + ZaraModel() + " --model " + relabelled + flags + dir.Path("two"), dir);
