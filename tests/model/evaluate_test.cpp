@@ -56,6 +56,9 @@ TEST_CASE("Baselines: CV and Kalman on a straight constant-speed walk have zero 
   const Metrics m = ScoreFutures({&turn}, {PredictConstantVelocity(turn, 8, 12)}, 8);
   CHECK(m.fde_ped == Approx((1.2 + 0.0) / 2).epsilon(1e-5));       // agent 0 off by 1.2 m at the end, agent 1 exact
   CHECK(m.ade_ped == Approx((0.65 + 0.0) / 2).epsilon(1e-5));      // mean of 0.1..1.2 is 0.65
+  // CV's single forecast is the same line: its K = 1 errors too, the FDE at the last step (1.2 m, not 1.1).
+  CHECK(m.fde_k1 == Approx((1.2 + 0.0) / 2).epsilon(1e-5));
+  CHECK(m.ade_k1 == Approx((0.65 + 0.0) / 2).epsilon(1e-5));
 }
 
 TEST_CASE("ADE/FDE: both best-of-K conventions on hand-made predictions", "[model]") {
