@@ -30,7 +30,8 @@ std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::v
   }
   auto pass = [&] {
     for (size_t i = 0; i < batches.size(); ++i)
-      internal::TrainStep(net, optimizer, batches[i], draws[i], options.beta, options.anchor, 10.0, ranks.get(), false);
+      internal::TrainStep(net, optimizer, batches[i], draws[i], {options.beta, options.anchor, 0.0}, 10.0, ranks.get(),
+                          false);
   };
   for (int w = 0; w < warmup; ++w) pass();
   if (ranks) ranks->ResetTiming();

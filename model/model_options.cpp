@@ -45,6 +45,8 @@ void ModelOptions::Check() const {
             "--social-feature: expected slice or shared, got \"" + social_feature + "\"");
   CheckUser(social_membership == "sampled" || social_membership == "soft" || social_membership == "hard",
             "--social-membership: expected sampled, soft or hard, got \"" + social_membership + "\"");
+  CheckUser(offset_base == "zero" || offset_base == "cv",
+            "--offset-base: expected zero or cv, got \"" + offset_base + "\"");
   CheckUser(balance >= 0, "--balance: expected a non-negative weight");
   CheckUser(anchor >= 0, "--anchor: expected a non-negative weight");
   CheckUser(anchor == 0 || reference.Modes() == modes,
@@ -66,6 +68,7 @@ std::string ModelOptions::ToJson() const {
                       {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
                       {"min_agents", window.min_agents}};
   if (!mode_order.empty()) j["mode_order"] = mode_order;
+  if (offset_base != "zero") j["offset_base"] = offset_base;  // absent for the paper's: older digests stay
   if (!PaperSocialTerm()) {  // absent for the paper's term, so that older checkpoints' digests stay as they were
     j["social_feature"] = social_feature;
     j["social_membership"] = social_membership;
@@ -96,6 +99,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.log_sigma_min = j.at("log_sigma_min");
     o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
     o.mode_order = j.value("mode_order", std::vector<int>{});  // absent before mode orders existed
+    o.offset_base = j.value("offset_base", std::string("zero"));  // absent: the paper's
     o.social_feature = j.value("social_feature", std::string("slice"));  // these four absent: the paper's term
     o.social_membership = j.value("social_membership", std::string("sampled"));
     o.social_detach = j.value("social_detach", false);

@@ -53,6 +53,10 @@ struct ModelOptions {
   double anchor = 0.0;
   ReferencePartition reference;
   double log_sigma_min = -2.5;   // floor of log sigma, 0.08 m (SPEC pitfall: sigma keeps shrinking)
+  // What the mixture is over (docs/MODEL.md, "Offsets as corrections of constant velocity"):
+  // "zero", the next offset itself (the paper's); "cv", its deviation from the agent's last
+  // observed offset, so that a model whose mixture means are zero forecasts constant velocity.
+  std::string offset_base = "zero";
   // Inference only: each drawn offset's sigma is multiplied by this (1: the mixture as
   // learned). Best-of-K rewards a spread matched to the error; choose it on val.
   double sample_sigma_scale = 1.0;
@@ -72,6 +76,7 @@ struct ModelOptions {
   bool UsesEdges() const { return variant != "lstm"; }
   bool SoftModes() const { return variant == "v5"; }
   bool MseLoss() const { return variant == "v5"; }
+  bool OffsetsFromCv() const { return offset_base == "cv"; }
   // The network's mode reported as mode k (0-based).
   int NetworkMode(int k) const { return mode_order.empty() ? k : mode_order[k]; }
   void Check() const;

@@ -45,7 +45,8 @@ std::string SerializedOptimizer(const torch::optim::Optimizer& optimizer, const 
   return bytes.str();
 }
 
-const char* const kLogHeader = "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best\n";
+// The first eight columns are the log's since its first version; readers cut by position.
+const char* const kLogHeader = "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best,val_single_ade,val_single_fde\n";
 
 // The log's complete lines of epochs up to `last_epoch` (a killed run may have
 // logged an epoch whose checkpoint never landed, or left a torn line), with its
@@ -67,7 +68,9 @@ std::string LogUpTo(const std::string& path, int last_epoch) {
     } catch (const std::exception&) {
       break;
     }
-    if (used == 0 || line[used] != ',' || epoch > last_epoch || std::count(line.begin(), line.end(), ',') != 7) break;
+    // Seven commas: a row from before the single forecast's columns.
+    const auto commas = std::count(line.begin(), line.end(), ',');
+    if (used == 0 || line[used] != ',' || epoch > last_epoch || (commas != 9 && commas != 7)) break;
     rows += line + "\n";
   }
   return comments + kLogHeader + rows;
@@ -76,7 +79,7 @@ std::string LogUpTo(const std::string& path, int last_epoch) {
 std::string LogLine(const EpochReport& r) {
   std::ostringstream o;
   o << r.epoch << "," << r.mdn << "," << r.social << "," << r.grad_norm << "," << r.val_ade << "," << r.val_fde << ","
-    << r.seconds << "," << (r.best ? 1 : 0) << "\n";
+    << r.seconds << "," << (r.best ? 1 : 0) << "," << r.val_single_ade << "," << r.val_single_fde << "\n";
   return o.str();
 }
 
@@ -108,6 +111,7 @@ std::string RunFingerprint(const TrainOptions& o, const std::string& trained_on,
     << "\n--lr-schedule=" << static_cast<int>(o.lr_schedule) << "\n--clip=" << o.clip
     << "\n--free-run=" << o.free_run_max << "/" << o.free_run_warmup << "\n--rotate=" << o.rotate
     << "\n--late-beta=" << o.late_beta << " from " << o.late_beta_from << "\n--anchor-epochs=" << o.anchor_epochs
+    << "\n--rollout=" << o.rollout << "\n--select-by=" << Name(o.select_by)
     << "\n--max-windows=" << o.max_windows << "\nthe model options=" << o.model.ToJson()
     << "\nthe epoch it resumes after=" << start_epoch - 1 << "\nthe starting weights=" << weights << "\n";
   return f.str();
@@ -154,10 +158,36 @@ void TrainOptions::Check() const {
             "--late-beta-from: needs the social loss from the start (--variant v1 with --beta > 0)");
   CheckUser(anchor_epochs >= 0, "--anchor-epochs: expected an epoch count (0: throughout)");
   CheckUser(anchor_epochs == 0 || model.anchor > 0, "--anchor-epochs: needs --anchor WEIGHT");
+  CheckUser(rollout >= 0 && std::isfinite(rollout), "--rollout: expected a non-negative weight");
   CheckUser(train_dir.empty() == val_dir.empty(),
             train_dir.empty() ? "--val: needs --train DIR" : "--train: needs --val DIR (the best epoch is chosen on it)");
   model.Check();
   ranks.Check();
+}
+
+TrainOptions::SelectBy ParseSelectBy(const std::string& name) {
+  if (name == "best-of-k") return TrainOptions::SelectBy::kBestOfK;
+  if (name == "single") return TrainOptions::SelectBy::kSingle;
+  if (name == "mix") return TrainOptions::SelectBy::kMix;
+  throw UserError("--select-by: expected best-of-k, single or mix, got '" + name + "'");
+}
+
+const char* Name(TrainOptions::SelectBy s) {
+  switch (s) {
+    case TrainOptions::SelectBy::kBestOfK: return "best-of-k";
+    case TrainOptions::SelectBy::kSingle: return "single";
+    case TrainOptions::SelectBy::kMix: return "mix";
+  }
+  return "?";
+}
+
+double SelectionScore(TrainOptions::SelectBy s, double best_of_k_ade, double single_ade) {
+  switch (s) {
+    case TrainOptions::SelectBy::kBestOfK: return best_of_k_ade;
+    case TrainOptions::SelectBy::kSingle: return single_ade;
+    case TrainOptions::SelectBy::kMix: return 0.5 * (best_of_k_ade + single_ade);
+  }
+  return best_of_k_ade;
 }
 
 double LearningRateAt(const TrainOptions& o, int epoch) {
@@ -261,7 +291,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     std::shuffle(order.begin(), order.end(), rng);
     const double free_share = o.free_run_max * std::min(1.0, (epoch - 1.0) / o.free_run_warmup);
     std::uniform_real_distribution<double> coin(0.0, 1.0);
-    double sum_mdn = 0, sum_social = 0, sum_norm = 0;
+    double sum_mdn = 0, sum_social = 0, sum_norm = 0, sum_rollout = 0;
     int batches = 0;
     for (size_t i = 0; i < order.size(); i += o.batch) {
       std::vector<const Window*> chunk;
@@ -276,13 +306,15 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
         for (double& r : draws.radians) r = angle(rng);
       }
       draws.free_run = coin(rng) < free_share;
-      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, BetaAt(o, epoch), AnchorAt(o, epoch),
-                                                            o.clip, ranks.get(), o.stop_requested && o.stop_requested());
+      const internal::LossWeights weights{BetaAt(o, epoch), AnchorAt(o, epoch), o.rollout};
+      const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, weights, o.clip, ranks.get(),
+                                                            o.stop_requested && o.stop_requested());
       CheckUser(!step.stopped, "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
                                    std::to_string(epoch - 1) + " (continue with --resume)");
       sum_norm += step.grad_norm;
       sum_mdn += step.mdn;
       sum_social += step.social;
+      sum_rollout += step.rollout;
       ++batches;
     }
     net->eval();
@@ -296,14 +328,18 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     report.grad_norm = sum_norm / batches;
     report.val_ade = m.ade_ped;
     report.val_fde = m.fde_ped;
-    report.best = report.val_ade < best_ade;
+    report.val_single_ade = m.ade_k1;
+    report.val_single_fde = m.fde_k1;
+    report.rollout = sum_rollout / batches;
+    report.selection = SelectionScore(o.select_by, m.ade_ped, m.ade_k1);
+    report.best = report.selection < best_ade;
     info.epoch = epoch;
-    info.val_ade = report.val_ade;
+    info.val_ade = report.selection;
     model.SetInfo(info);
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     report.eta_s = report.seconds * (o.epochs - epoch);
     if (report.best) {
-      best_ade = report.val_ade;
+      best_ade = report.selection;
       model.Save(best_path);
     }
     const std::string opt_path = OptimizerPath(o.out_dir, epoch);

@@ -40,6 +40,13 @@ struct TrainOptions {
   // The anchor term (ModelOptions::anchor) weighs in epochs 1..anchor_epochs only (0: throughout),
   // so that the memberships start from the reference partition and the social term takes over.
   int anchor_epochs = 0;
+  // Weight of the rollout term beside L_mdn (internal: TeacherOutput::rollout; docs/MODEL.md): the mean
+  // distance of the fed-back single forecast to the truth, with its gradient. 0: none.
+  double rollout = 0.0;
+  // What picks best.pt on val (docs/MODEL.md, "Choosing the epoch"): best-of-K ADE (val_k samples, per
+  // pedestrian), the single forecast's ADE (the default single forecast, kDefaultSingleForecast), or
+  // their mean. The checkpoint's val_ade is that number.
+  enum class SelectBy { kBestOfK, kSingle, kMix } select_by = SelectBy::kBestOfK;
   long max_windows = 0;         // use only the first N train/val windows (0: all); for tests and benches
   bool resume = false;
   std::string command;          // stored in checkpoints
@@ -56,8 +63,18 @@ struct TrainOptions {
 struct EpochReport {
   int epoch = 0;
   double mdn = 0, social = 0, grad_norm = 0, val_ade = 0, val_fde = 0, seconds = 0, eta_s = 0;
+  double val_single_ade = 0, val_single_fde = 0;  // the default single forecast's, same pass
+  double rollout = 0;                             // the rollout term's mean (0 when it does not weigh)
+  double selection = 0;                           // what select_by compares
   bool best = false;
 };
+
+// Parses --select-by (best-of-k, single, mix); throws UserError naming it.
+TrainOptions::SelectBy ParseSelectBy(const std::string& name);
+const char* Name(TrainOptions::SelectBy s);
+
+// The number select_by compares, from one validation pass's ADEs.
+double SelectionScore(TrainOptions::SelectBy s, double best_of_k_ade, double single_ade);
 
 // The learning rate used throughout `epoch` (1-based) under o.lr_schedule.
 double LearningRateAt(const TrainOptions& o, int epoch);

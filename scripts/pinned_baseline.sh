@@ -2,7 +2,7 @@
 # Issue 33's baseline: the default recipe (40 epochs, --rotate, calibrated, modes ordered) with seeds
 # 1-3 on all five sets, retrained on the portable numerical path by one frozen binary, into
 # runs/study33/ (scripts/social_study.sh train). The shipped models' seeds go first (eth 1, hotel 3,
-# univ 2, zara1 1, zara2 1). A run is done when its ordered.pt exists; a killed one resumes.
+# univ 2, zara1 1, zara2 1), then the other seeds of hotel and zara1 (issue 35 screens on them). A run is done when its ordered.pt exists; a killed one resumes.
 #   MODESCOPE=runs/bin/modescope-COMMIT scripts/pinned_baseline.sh worker   start one per core (two here)
 #   scripts/pinned_baseline.sh reset                                        forget the claims of killed workers
 #   STUDY=study33 SETTINGS=default scripts/social_study.sh measure SET      then measure, per set
@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export STUDY=study33
 runs=runs/$STUDY
-queue="hotel:3 univ:2 eth:1 zara1:1 zara2:1 hotel:1 hotel:2 univ:1 univ:3 eth:2 eth:3 zara1:2 zara1:3 zara2:2 zara2:3"
+queue="hotel:3 univ:2 eth:1 zara1:1 zara2:1 hotel:1 hotel:2 zara1:2 zara1:3 zara2:2 zara2:3 univ:1 univ:3 eth:2 eth:3"
 mkdir -p "$runs"
 case "${1:-}" in
   reset) rm -rf "$runs"/*.claim; exit 0 ;;

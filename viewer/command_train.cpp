@@ -44,6 +44,10 @@ void AddTrainFlags(cxxopts::Options& opts, TrainOptions& o, int& nproc) {
        "(k-means on the training split's edge descriptors, docs/MODES.md)", cxxopts::value<double>()->default_value("0"))
       ("anchor-epochs", "the anchor term weighs in the first N epochs only (0: throughout)",
        cxxopts::value(o.anchor_epochs)->default_value("0"))
+      ("rollout", "weight of the rollout term: the mean distance (m) of the single forecast, fed back with its "
+       "gradient, to the true positions (docs/MODEL.md; 0: none)", cxxopts::value(o.rollout)->default_value("0"))
+      ("select-by", "what picks best.pt on val: best-of-k (ADE of --val-k samples), single (the single forecast's "
+       "ADE) or mix (their mean)", cxxopts::value<std::string>()->default_value("best-of-k"))
       ("reference-seed", "the k-means seed of the reference partition (default: --seed)", cxxopts::value<uint64_t>())
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
@@ -81,12 +85,17 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
             "--lr-schedule: expected constant or cosine, got '" + schedule + "'");
   o.lr_schedule = schedule == "cosine" ? TrainOptions::LrSchedule::kCosine : TrainOptions::LrSchedule::kConstant;
   o.resume = args.count("resume") > 0;
+  o.select_by = ParseSelectBy(args["select-by"].as<std::string>());
 }
 
 void PrintEpoch(const EpochReport& r) {  // rank 0's epochs only
-  std::fprintf(stderr, "epoch %4d  mdn %8.4f  social %8.4f  |grad| %7.2f  val ADE %.3f FDE %.3f  %5.1fs  ETA %s%s\n",
-               r.epoch, r.mdn, r.social, r.grad_norm, r.val_ade, r.val_fde, r.seconds, FormatDuration(r.eta_s).c_str(),
-               r.best ? "  *best" : "");
+  char rollout[32] = "";
+  if (r.rollout > 0) std::snprintf(rollout, sizeof rollout, "  rollout %.3f", r.rollout);
+  std::fprintf(stderr,
+               "epoch %4d  mdn %8.4f  social %8.4f%s  |grad| %7.2f  val ADE %.3f FDE %.3f  single %.3f/%.3f  %5.1fs  ETA "
+               "%s%s\n",
+               r.epoch, r.mdn, r.social, rollout, r.grad_norm, r.val_ade, r.val_fde, r.val_single_ade, r.val_single_fde,
+               r.seconds, FormatDuration(r.eta_s).c_str(), r.best ? "  *best" : "");
 }
 
 }  // namespace

@@ -28,6 +28,9 @@ void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
       ("social-detach", "stop L_social's gradient at Z, so that only the memberships learn from it")
       ("balance", "weight of KL(a step's mean membership || uniform) in L_social, against collapse",
        cxxopts::value<double>()->default_value(s(d.balance)))
+      ("offset-base", "what the mixture is over: zero (the next offset, the paper's) or cv (its deviation from the "
+       "agent's last observed offset: an unsure model forecasts constant velocity)",
+       cxxopts::value<std::string>()->default_value(d.offset_base))
       ("log-sigma-min", "floor of log sigma", cxxopts::value<double>()->default_value(s(d.log_sigma_min)))
       ("neighborhood", "radius:METRES or all", cxxopts::value<std::string>()->default_value(d.neighborhood.ToString()));
 }
@@ -44,6 +47,7 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.lambda = a["lambda"].as<double>();
   o.beta = a["beta"].as<double>();
   o.log_sigma_min = a["log-sigma-min"].as<double>();
+  o.offset_base = a["offset-base"].as<std::string>();
   o.social_feature = a["social-feature"].as<std::string>();
   o.social_membership = a["social-membership"].as<std::string>();
   o.social_detach = a.count("social-detach") > 0;

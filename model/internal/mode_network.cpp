@@ -141,7 +141,7 @@ torch::Tensor ModeNetworkImpl::MdnLoss(const Mixture& mixture, const torch::Tens
 }
 
 TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run,
-                                             const BatchShare* share) {
+                                             const BatchShare* share, bool rollout) {
   const int64_t n = b.NumAgents(), obs = o_.window.obs_steps, steps = o_.window.Steps();
   TeacherOutput out;
   out.social = torch::zeros({});
@@ -201,6 +201,15 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     return s.eta;
   };
 
+  // With offset_base "cv" the mixture is over each offset's deviation from the agent's last observed one.
+  const torch::Tensor base = o_.OffsetsFromCv() ? b.offset.select(1, early) : torch::Tensor();
+  auto lstm_cell = [&](const torch::Tensor& offset, const torch::Tensor& eta, torch::Tensor& h, torch::Tensor& c) {
+    auto f = torch::relu(offset_embed_(offset));
+    if (eta.defined()) f = f + eta;
+    auto hc = lstm_(f, std::make_tuple(h, c));
+    h = std::get<0>(hc);
+    c = std::get<1>(hc);
+  };
   std::vector<torch::Tensor> losses;
   if (!free_run) {
     // Teacher forcing: every step's input is known before the recurrence starts, so the LSTM
@@ -218,32 +227,61 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     const int64_t pred = inputs - early;
     auto mixture = SplitMixture(head_(hs.narrow(0, early, pred).transpose(0, 1)), o_.components, o_.log_sigma_min);
     auto target = b.pos.narrow(1, early + 1, pred) - b.pos.narrow(1, early, pred);
+    if (base.defined()) target = target - base.unsqueeze(1);
     losses = {MdnLoss(mixture, target)};
   } else {
     auto h = torch::zeros({n, o_.hidden});
     auto c = torch::zeros({n, o_.hidden});
-    auto lstm_step = [&](const torch::Tensor& offset, const torch::Tensor& eta) {
-      auto f = torch::relu(offset_embed_(offset));
-      if (eta.defined()) f = f + eta;
-      auto hc = lstm_(f, std::make_tuple(h, c));
-      h = std::get<0>(hc);
-      c = std::get<1>(hc);
-    };
-    for (int64_t t = 0; t < early; ++t) lstm_step(b.offset.select(1, t), eta_t[t]);
+    for (int64_t t = 0; t < early; ++t) lstm_cell(b.offset.select(1, t), eta_t[t], h, c);
     auto pos = b.pos.select(1, early);
     auto offset = b.offset.select(1, early);
     for (int64_t t = early; t < inputs; ++t) {
-      lstm_step(offset, social_step(pos, offset));
+      lstm_cell(offset, social_step(pos, offset), h, c);
       auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
       // The target is the offset that reaches the true next position from where the agent is now,
       // which corrects the drift of a free-running pass.
       auto target = b.pos.select(1, t + 1) - pos;
-      losses.push_back(MdnLoss(mixture, target));
+      losses.push_back(MdnLoss(mixture, base.defined() ? target - base : target));
       torch::NoGradGuard no_grad;
       offset = o_.MseLoss() ? MixtureMean(mixture) : MostLikelyMean(mixture);
+      if (base.defined()) offset = offset + base;
       pos = pos + offset;
     }
     if (share && share->rows_ready) share->rows_ready(out);
+  }
+  if (rollout) {
+    // The single forecast as Predictor::Sample makes it by default (the mixture's mean, fed back; each
+    // predicted step's edges from the fed-back positions), with its gradient, scored by its distance to
+    // the true positions: unlike scheduled sampling's NLL of correction targets, this cannot be lowered
+    // by widening sigma. Step 4's noise continues each window's stream, so the teacher pass is unchanged.
+    auto rollout_eta = [&](const torch::Tensor& pos, const torch::Tensor& offset) {
+      torch::Tensor eta;
+      if (!o_.UsesEdges()) return eta;
+      Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
+      if (edges.agent.size(0) == 0) return eta;
+      return Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen,
+                    noise_for(edges))
+          .eta;
+    };
+    auto h = torch::zeros({n, o_.hidden});
+    auto c = torch::zeros({n, o_.hidden});
+    for (int64_t t = 0; t < early; ++t) lstm_cell(b.offset.select(1, t), eta_t[t], h, c);
+    auto pos = b.pos.select(1, early);
+    auto offset = b.offset.select(1, early);
+    std::vector<torch::Tensor> errors;
+    for (int64_t t = early; t < inputs; ++t) {
+      // The last observed step's inputs are true ones: a teacher pass has its eta already.
+      const bool known = t == early && !free_run && static_cast<int64_t>(eta_t.size()) > early;
+      lstm_cell(offset, known ? eta_t[early] : rollout_eta(pos, offset), h, c);
+      auto mixture = SplitMixture(head_(h), o_.components, o_.log_sigma_min);
+      offset = MixtureMean(mixture);
+      if (base.defined()) offset = offset + base;
+      pos = pos + offset;
+      // + 1e-12 keeps the square root's gradient finite where a forecast is exact.
+      errors.push_back(((pos - b.pos.select(1, t + 1)).pow(2).sum(-1) + 1e-12).sqrt());
+    }
+    auto error = torch::stack(errors, 1);  // [N, pred]
+    out.rollout = share ? error.sum() / static_cast<double>(share->batch_agents * (inputs - early)) : error.mean();
   }
   auto mdn = torch::stack(losses, 1);
   // A share's part of the whole batch's mean: the ranks' parts sum to it.
@@ -290,6 +328,15 @@ torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::T
                                        at::Generator& gen, bool mixture_mean, torch::Tensor* log_density) {
   const int64_t obs = o_.window.obs_steps, pred = o_.window.pred_steps;
   auto pos = b.pos.select(1, obs - 1);
+  // With offset_base "cv" each drawn deviation is added to the last observed offset, and the positions
+  // are constant velocity, made as the cv baseline makes it (model/baselines.cpp, in double), plus the
+  // deviations so far: a model whose deviations are zero forecasts the baseline's positions exactly.
+  torch::Tensor base, last, velocity, deviations;
+  if (o_.OffsetsFromCv()) {
+    base = b.offset.select(1, obs - 1);
+    last = pos.to(torch::kDouble);
+    velocity = last - b.pos.select(1, obs - 2).to(torch::kDouble);
+  }
   // The state after the last observed step already predicts the first future offset.
   auto raw = head_(h);
   std::vector<torch::Tensor> out;
@@ -302,7 +349,13 @@ torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::T
       auto ll = -MixtureNll(mixture, offset);
       *log_density = t == 0 ? ll : *log_density + ll;
     }
-    pos = pos + offset;
+    if (base.defined()) {
+      deviations = t == 0 ? offset : deviations + offset;
+      offset = offset + base;
+      pos = (last + velocity * static_cast<double>(t + 1)).to(torch::kFloat) + deviations;
+    } else {
+      pos = pos + offset;
+    }
     out.push_back(pos);
     if (t + 1 < pred) raw = Step(pos, offset, b, h, c, pick, gen);
   }

@@ -26,6 +26,10 @@ struct TeacherOutput {
   // scalar, the anchor term: the cross-entropy of p(G | E) against the reference partition's labels,
   // summed over the social term's edges, over the batch's predicted agent-steps (undefined when unused).
   torch::Tensor anchor;
+  // scalar, the rollout term: the mean distance (m) of the single forecast fed back with gradients (the
+  // mixture's mean, as Predictor::Sample makes it) to the true positions, over the batch's predicted
+  // agent-steps (undefined unless asked for).
+  torch::Tensor rollout;
   // With a BatchShare: step 5's inputs of each predicted step, this share's rows only
   // (possibly none): the rows Z [E_t, R] and memberships Pi [E_t, G] (social_term.h).
   std::vector<torch::Tensor> step_slices, step_modes;
@@ -64,8 +68,9 @@ class ModeNetworkImpl : public torch::nn::Module {
   // free_run the prediction steps feed back the model's own most likely offsets
   // (scheduled sampling against the K = 1 drift; docs/MODEL.md, "Scheduled sampling").
   // Step 4's noise comes from b.window_noise_seed's streams when b has them, else from gen.
+  // With rollout, also the rollout term (TeacherOutput::rollout; docs/MODEL.md, "A rollout term").
   TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run = false,
-                               const BatchShare* share = nullptr);
+                               const BatchShare* share = nullptr, bool rollout = false);
 
   // Encodes the observed steps; returns the LSTM state after the last one.
   std::pair<torch::Tensor, torch::Tensor> Encode(const Batch& b, ModePick pick, at::Generator& gen);

@@ -17,13 +17,14 @@ Batch BatchOf(const std::vector<const Window*>& windows, const BatchDraws& draws
 }
 
 StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
-                     const BatchDraws& draws, double beta, double anchor, double clip) {
+                     const BatchDraws& draws, const LossWeights& w, double clip) {
   Batch b = BatchOf(windows, draws, 0, windows.size());
   auto gen = MakeGenerator(0);  // unused: the batch's windows carry their noise streams
-  auto out = net->ForwardTeacher(b, gen, draws.free_run);
+  auto out = net->ForwardTeacher(b, gen, draws.free_run, nullptr, w.rollout > 0);
   // Step 9: L_all = L_mdn + beta * L_social.
-  auto loss = out.mdn + beta * out.social;
-  if (out.anchor.defined()) loss = loss + anchor * out.anchor;
+  auto loss = out.mdn + w.beta * out.social;
+  if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
+  if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
   optimizer.zero_grad();
   loss.backward();
   StepResult r;
@@ -31,6 +32,7 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   optimizer.step();
   r.mdn = out.mdn.item<double>();
   r.social = out.social.item<double>();
+  if (out.rollout.defined()) r.rollout = out.rollout.item<double>();
   return r;
 }
 
@@ -57,8 +59,8 @@ std::pair<size_t, size_t> ShareOf(const std::vector<const Window*>& windows, int
 }
 
 StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
-                         const std::vector<const Window*>& windows, const BatchDraws& draws, double beta,
-                         double anchor, double clip, Ranks& ranks, bool stop_requested) {
+                         const std::vector<const Window*>& windows, const BatchDraws& draws, const LossWeights& w,
+                         double clip, Ranks& ranks, bool stop_requested) {
   const ModelOptions& o = net->options();
   const auto [lo, hi] = ShareOf(windows, ranks.size(), ranks.rank());
   BatchShare share;
@@ -72,7 +74,7 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   if (hi > lo) {
     Batch b = BatchOf(windows, draws, lo, hi);
     auto gen = MakeGenerator(0);  // unused: the windows carry their noise streams
-    out = net->ForwardTeacher(b, gen, draws.free_run, &share);
+    out = net->ForwardTeacher(b, gen, draws.free_run, &share, w.rollout > 0);
   }
   torch::Tensor social;
   if (o.UsesSocialLoss()) social = social_term.Finish(out);
@@ -83,21 +85,24 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   if (out.mdn.defined()) {
     // The MDN term and this rank's rows' share of beta * L_social's gradient.
     auto loss = out.mdn;
-    if (out.anchor.defined()) loss = loss + anchor * out.anchor;  // like the MDN term, a share of the batch's
-    if (social.defined() && social.requires_grad()) loss = loss + beta * social;
+    // Like the MDN term, the anchor and rollout terms are shares of the batch's.
+    if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
+    if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
+    if (social.defined() && social.requires_grad()) loss = loss + w.beta * social;
     loss.backward();
   }
   // The parameters' gradients, the losses and the stop flag, summed over ranks in one collective.
   std::vector<torch::Tensor> params = net->parameters(), flat;
   for (auto& p : params) flat.push_back(p.grad().defined() ? p.grad().reshape(-1) : torch::zeros({p.numel()}));
   flat.push_back(torch::tensor({out.mdn.defined() ? out.mdn.item<float>() : 0.f, static_cast<float>(social_part),
-                                stop_requested ? 1.f : 0.f}));
+                                out.rollout.defined() ? out.rollout.item<float>() : 0.f, stop_requested ? 1.f : 0.f}));
   auto sum = torch::cat(flat);
   ranks.SumInPlace(sum);
   const int64_t k = sum.size(0);
   StepResult r;
-  r.mdn = sum[k - 3].item<double>();
-  r.social = sum[k - 2].item<double>();
+  r.mdn = sum[k - 4].item<double>();
+  r.social = sum[k - 3].item<double>();
+  r.rollout = sum[k - 2].item<double>();
   r.stopped = sum[k - 1].item<double>() > 0;
   if (r.stopped) return r;
   int64_t at = 0;
@@ -115,16 +120,16 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
 }  // namespace
 
 StepResult TrainStep(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
-                     const BatchDraws& draws, double beta, double anchor, double clip, Ranks* ranks,
+                     const BatchDraws& draws, const LossWeights& weights, double clip, Ranks* ranks,
                      bool stop_requested) {
   if (ranks && ranks->size() > 1)
-    return StepOverRanks(net, optimizer, windows, draws, beta, anchor, clip, *ranks, stop_requested);
+    return StepOverRanks(net, optimizer, windows, draws, weights, clip, *ranks, stop_requested);
   StepResult r;
   if (stop_requested) {
     r.stopped = true;
     return r;
   }
-  return StepAlone(net, optimizer, windows, draws, beta, anchor, clip);
+  return StepAlone(net, optimizer, windows, draws, weights, clip);
 }
 
 }  // namespace modescope::internal

@@ -22,8 +22,14 @@ struct BatchDraws {
   bool free_run = false;
 };
 
+// The weights of L_all's terms in a step: L_mdn + beta L_social + anchor (anchor term) + rollout (rollout term).
+struct LossWeights {
+  double beta = 0, anchor = 0, rollout = 0;
+};
+
 struct StepResult {
   double mdn = 0, social = 0, grad_norm = 0;  // the whole batch's, on every rank
+  double rollout = 0;                         // the rollout term's value (0 when it does not weigh)
   bool stopped = false;                       // some rank asked to stop: no step was taken
 };
 
@@ -33,9 +39,9 @@ struct StepResult {
 // the one rank that takes that step's coding rates, laid out in one process's
 // order, and the rates' gradients come back to the rows' ranks; the parameter
 // gradients are summed. So W ranks take the step one process would, up to the
-// order of float sums. beta weighs L_social, anchor the anchor term (TeacherOutput).
+// order of float sums. `weights` weigh the terms (TeacherOutput).
 StepResult TrainStep(ModeNetwork& net, torch::optim::Optimizer& optimizer, const std::vector<const Window*>& windows,
-                     const BatchDraws& draws, double beta, double anchor, double clip, Ranks* ranks,
+                     const BatchDraws& draws, const LossWeights& weights, double clip, Ranks* ranks,
                      bool stop_requested);
 
 }  // namespace modescope::internal

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
 
 #include "model/predictor.h"
 #include "renderer/image_sink.h"
@@ -230,4 +231,36 @@ TEST_CASE("CLI: train, eval and calibrate on a split layout of one's own", "[cli
   r = Modescope("train --train " + mine + "/select --val " + mine + "/fit --epochs 2 --max-windows 24 --val-k 2 --resume --out " + run, dir);
   CHECK(r.code == 1);
   CHECK(r.err.find("trained on " + mine + "/fit") != std::string::npos);
+}
+
+TEST_CASE("CLI: --select-by single keeps the epoch with the best single-forecast ADE on val", "[cli]") {
+  test::TempDir dir;
+  const std::string run = dir.Path("run");
+  Run r = Modescope("train --set hotel --epochs 3 --max-windows 24 --val-k 2 --offset-base cv --rollout 1 "
+                    "--select-by single --out " + run, dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("rollout ") != std::string::npos);
+  // The log's single-forecast columns (9 and 10) and its best flags follow them, not the best-of-K ADE.
+  std::istringstream log(LogTable(run + "/train.log"));
+  std::string line;
+  std::getline(log, line);
+  CHECK(line == "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best,val_single_ade,val_single_fde");
+  double best = 1e300;
+  int best_epoch = 0;
+  while (std::getline(log, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    REQUIRE(f.size() == 10);
+    const double single = std::stod(f[8]);
+    CHECK((f[7] == "1") == (single < best));
+    if (single < best) best = single, best_epoch = std::stoi(f[0]);
+  }
+  const Predictor kept = Predictor::Load(run + "/best.pt");
+  CHECK(kept.Info().epoch == best_epoch);
+  CHECK(kept.Info().val_ade == Approx(best).epsilon(1e-5));
+  CHECK(kept.Options().offset_base == "cv");
+  r = Modescope("train --set hotel --epochs 1 --max-windows 24 --select-by fde --out " + dir.Path("bad"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--select-by") != std::string::npos);
 }

@@ -44,6 +44,7 @@ struct TrainCase {
   void (*options)(ModelOptions&);
   bool rotate = false;
   bool free_run = false;
+  double rollout = 0;  // the rollout term's weight
 };
 
 const TrainCase kCases[] = {
@@ -65,6 +66,7 @@ const TrainCase kCases[] = {
      },
      false, false},
     {"zara2-free-run-rotate", "zara2", [](ModelOptions&) {}, true, true},
+    {"hotel-cv-rollout-rotate", "hotel", [](ModelOptions& o) { o.offset_base = "cv"; }, true, false, 1.0},
 };
 
 struct TrainRecord {
@@ -101,7 +103,8 @@ TrainRecord RunCase(const TrainCase& c, bool nudge = false) {
       if (c.rotate) draws.radians.push_back(0.7 * step + 0.3 * j);
     }
     draws.free_run = c.free_run && step % 2 == 1;
-    const internal::StepResult s = internal::TrainStep(net, optimizer, chunk, draws, o.beta, o.anchor, 10.0, nullptr, false);
+    const internal::StepResult s = internal::TrainStep(net, optimizer, chunk, draws, {o.beta, o.anchor, c.rollout}, 10.0, nullptr,
+                                                       false);
     r.steps.push_back({s.mdn, s.social, s.grad_norm});
   }
   r.weights = model.WeightsDigest();
