@@ -2,7 +2,7 @@
 # Remakes a shipped model from its documented command and checks it is the one shipped:
 #   scripts/reproduce.sh SET [RUN_DIR]      (SET: eth, hotel, univ, zara1, zara2; about 15-30 min)
 # Builds if needed, then `train --set SET --epochs 40 --seed SEED --rotate` (the seed documented
-# for SET in docs/RESULTS.md), `calibrate` and `order-modes`, exactly as scripts/pinned_baseline.sh
+# for SET in docs/RESULTS.md), `calibrate` and `order-modes`, exactly as scripts/study_queue.sh
 # made assets/models/study/SET-default-sSEED.pt, of which assets/models/SET-v1.pt is a copy.
 # Compares, bit for bit: every row of the training log but its seconds column (the "# " provenance
 # lines name the machine and are left out), and the final checkpoint's weights' SHA-256, σ scale and
