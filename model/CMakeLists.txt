@@ -17,6 +17,7 @@ modescope_add_library(modescope_model
   model_options.cpp
   predictor.cpp
   evaluate.cpp
+  edge_effects.cpp
   sigma_calibration.cpp
   baselines.cpp
   trainer.cpp

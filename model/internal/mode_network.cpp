@@ -119,6 +119,35 @@ torch::Tensor ModeNetworkImpl::Eta(const torch::Tensor& features, const torch::T
   return eta;
 }
 
+torch::Tensor ModeNetworkImpl::EtaWithModes(const torch::Tensor& features, const torch::Tensor& row_of_edge,
+                                           int64_t rows, const torch::Tensor& forced) {
+  TORCH_CHECK(o_.variant == "v1" || o_.variant == "v3", "modes can be set only in v1 and v3");
+  torch::NoGradGuard no_grad;
+  const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
+  auto eta = torch::zeros({rows, r}, features.options());
+  if (e == 0) return eta;
+  // As in Eta: the chosen slice times its pattern row, summed per row in edge order.
+  auto pattern = (pattern_embed_->weight.t() + pattern_embed_->bias).contiguous();  // [G, R]
+  auto emb = edge_embed_(features).relu_().view({e * g, r});
+  auto argmax = emb.mv(mode_score_->weight.reshape({r})).view({e, g}).argmax(-1);
+  auto idx = torch::where(forced >= 0, forced, argmax);
+  auto kept = (forced != kDropEdge).nonzero().squeeze(1);
+  idx = idx.index_select(0, kept);
+  auto slice = emb.index_select(0, kept * g + idx);
+  eta.index_add_(0, row_of_edge.index_select(0, kept), slice * pattern.index_select(0, idx));
+  return eta;
+}
+
+torch::Tensor ModeNetworkImpl::CellStep(const torch::Tensor& offset, const torch::Tensor& eta, torch::Tensor& h,
+                                        torch::Tensor& c) {
+  auto f = torch::relu(offset_embed_(offset));
+  if (eta.defined()) f = f + eta;
+  auto hc = lstm_(f, std::make_tuple(h, c));
+  h = std::get<0>(hc);
+  c = std::get<1>(hc);
+  return head_(h);
+}
+
 torch::Tensor ModeNetworkImpl::Slices(const torch::Tensor& features) {
   return torch::relu(edge_embed_(features)).view({features.size(0), o_.modes, o_.mode_dim});
 }

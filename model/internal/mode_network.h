@@ -83,6 +83,15 @@ class ModeNetworkImpl : public torch::nn::Module {
   torch::Tensor Rollout(const Batch& b, torch::Tensor h, torch::Tensor c, bool sampled, ModePick pick,
                         at::Generator& gen, bool mixture_mean = false, torch::Tensor* log_density = nullptr);
 
+  // Inference only: Eta with some edges' modes set from outside (docs/MODEL.md, "What a mode does"):
+  // forced [E] int64, a network mode, kKeepMode for the argmax, kDropEdge to leave the edge out. v1, v3.
+  static constexpr int64_t kKeepMode = -1, kDropEdge = -2;
+  torch::Tensor EtaWithModes(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows,
+                             const torch::Tensor& forced);
+
+  // Inference only: step 7 for rows whose eta is given (undefined: no edges); returns the head output.
+  torch::Tensor CellStep(const torch::Tensor& offset, const torch::Tensor& eta, torch::Tensor& h, torch::Tensor& c);
+
   const ModelOptions& options() const { return o_; }
   void set_sample_sigma_scale(double scale) { o_.sample_sigma_scale = scale; }
 
