@@ -18,6 +18,8 @@ modescope_add_library(modescope_analysis
   mode_consensus.cpp
   mode_order.cpp
   track_bootstrap.cpp
+  cluster_bootstrap.cpp
+  mode_effects.cpp
   interaction_types.cpp
   shared_edges.cpp
   mode_gallery.cpp

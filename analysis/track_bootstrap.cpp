@@ -9,9 +9,7 @@
 #include "base/user_error.h"
 
 namespace modescope {
-namespace {
 
-// The percentile interval of `values` at `level`; invalid when there are none.
 Interval Percentiles(std::vector<double>& values, double level) {
   Interval r;
   if (values.empty()) return r;
@@ -28,6 +26,8 @@ Interval Percentiles(std::vector<double>& values, double level) {
   r.valid = true;
   return r;
 }
+
+namespace {
 
 // One track's counts, flattened: [mode * categories + category], then per shift
 // cell (from * modes + to): n, sum of d_distance, sum of d_rel_speed.

@@ -25,6 +25,10 @@ struct Interval {
   bool valid = false;  // false: no resample had data for it
 };
 
+// The percentile interval of `values` at `level` (linear between order statistics; sorts them);
+// invalid when there are none.
+Interval Percentiles(std::vector<double>& values, double level);
+
 struct BootstrapOptions {
   int resamples = 1000;
   double level = 0.95;

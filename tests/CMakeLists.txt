@@ -21,7 +21,7 @@ modescope_add_test(test_analysis
   SOURCES analysis/audit_test.cpp analysis/relation_test.cpp analysis/voronoi_test.cpp
           analysis/rule_accuracy_test.cpp analysis/mode_agreement_test.cpp analysis/track_bootstrap_test.cpp
           analysis/interaction_types_test.cpp analysis/mode_order_test.cpp analysis/rate_reduction_check_test.cpp
-          analysis/mode_stats_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
+          analysis/mode_stats_test.cpp analysis/mode_effects_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
           analysis/mode_consensus_test.cpp
   LIBS modescope_analysis)
 
@@ -45,7 +45,7 @@ modescope_add_test(test_viewer
 modescope_add_test(test_cli
   TAGS cli reliability distributed assets numerics
   SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp cli/modes_cli_test.cpp cli/reliability_test.cpp cli/scene_cli_test.cpp
-          cli/distributed_cli_test.cpp cli/numerics_cli_test.cpp
+          cli/distributed_cli_test.cpp cli/numerics_cli_test.cpp cli/effects_cli_test.cpp
   LIBS modescope_model modescope_renderer torch)
 add_dependencies(test_cli modescope)
 

@@ -23,6 +23,8 @@ modescope_add_library(modescope_viewer
   command_inspect.cpp
   command_agree.cpp
   command_rate_check.cpp
+  command_effects.cpp
+  effects_figure.cpp
   command_order_modes.cpp
   command_gallery.cpp
   gallery.cpp

@@ -17,6 +17,7 @@
 #include "base/user_error.h"
 #include "model/bench.h"
 #include "model/distributed/launch.h"
+#include "model/edge_effects.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 #include "renderer/image_sink.h"
@@ -343,17 +344,45 @@ int BenchInspect(BenchArgs& a) {
   return 0;
 }
 
+// The effects of every edge of a split's windows (model/edge_effects.h): G + 2 counterfactual
+// rollouts per edge. Medians of `repeats` passes.
+int BenchEffects(BenchArgs& a) {
+  const std::string path = a.model_path.empty() ? AssetsDir() + "/models/zara1-v1.pt" : a.model_path;
+  const Predictor model = Predictor::Load(path);
+  const std::string folder = a.folder.empty() ? AssetsDir() + "/data/eth_ucy/zara1/test" : a.folder;
+  const std::vector<Window> windows = BuildFolderWindows(folder, model.Options().window);
+  CheckUser(!windows.empty(), folder + ": no windows");
+  std::vector<const Window*> ptrs;
+  for (const Window& w : windows) ptrs.push_back(&w);
+  std::vector<double> seconds;
+  long edges = 0;
+  for (int r = 0; r < a.repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto effects = EdgeEffects(model, ptrs);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    edges = 0;
+    for (const auto& e : effects) edges += static_cast<long>(e.size());
+  }
+  const double median = Median(seconds);
+  std::printf("bench effects: %s on %s: %zu windows, %ld edges, %d counterfactuals each: %.2f s (median of %d), "
+              "%.0f edges/s\n",
+              path.c_str(), folder.c_str(), windows.size(), edges, model.Options().modes + 2, median, a.repeats,
+              edges / median);
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(int argc, char** argv) {
   cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
                                            "`bench training` (a whole training, one process against --nproc N), "
                                            "`bench sample` (K-sample rollouts of windows per second), `bench render` (frames per second) or "
-                                           "`bench inspect` (the inspector page's size, first draw and scrubbing in headless Chromium).");
+                                           "`bench inspect` (the inspector page's size, first draw and scrubbing in headless Chromium) or "
+                                           "`bench effects` (every edge's counterfactual forecasts of a split, `effects`).");
   std::string what;
   BenchArgs a;
   opts.add_options()
-      ("what", "train, training, sample, render or inspect", cxxopts::value(what))
+      ("what", "train, training, sample, render, inspect or effects", cxxopts::value(what))
       ("data", "split folder", cxxopts::value(a.folder))
       ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(a.model_path))
       ("windows", "windows per pass", cxxopts::value(a.windows)->default_value("400"))
@@ -383,15 +412,18 @@ int RunBench(int argc, char** argv) {
                      "modescope bench train",
                      "modescope bench training --set eth --epochs 40 --nproc 2",
                      "modescope bench sample --k 20",
-                     "modescope bench inspect --repeats 5"}))
+                     "modescope bench inspect --repeats 5",
+                     "modescope bench effects --repeats 5   (the shipped zara1 model on zara1/test)"}))
     return 0;
-  CheckUser(what == "train" || what == "training" || what == "sample" || what == "render" || what == "inspect",
-            "bench: expected `train`, `training`, `sample`, `render` or `inspect`, got \"" + what + "\"");
+  CheckUser(what == "train" || what == "training" || what == "sample" || what == "render" || what == "inspect" ||
+                what == "effects",
+            "bench: expected `train`, `training`, `sample`, `render`, `inspect` or `effects`, got \"" + what + "\"");
   ApplyModelFlags(args, a.model);
   SetComputeThreads(1);
   if (what == "render") return BenchRender(a.model_path, a.model, a.repeats);
   if (what == "inspect") return BenchInspect(a);
   if (what == "training") return BenchTraining(a);
+  if (what == "effects") return BenchEffects(a);
   if (a.folder.empty()) a.folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
   a.ws = FolderWindows(a.folder, a.model.window, a.windows);
   CheckUser(!a.ws.empty(), a.folder + ": no windows");

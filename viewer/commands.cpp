@@ -21,6 +21,7 @@ const std::vector<Command>& Commands() {
       {"modes", RunModes, "per-edge modes and relation indicators for every step, as CSV or JSON lines"},
       {"stats", RunStats, "mode distribution per scenario, mode labels, transitions, per-frame shares"},
       {"agree", RunAgree, "agreement of several models' modes on the same edges (ARI, NMI, relabelling)"},
+      {"effects", RunEffects, "what each mode does to the forecast: every edge held in each mode, with intervals"},
       {"rate-check", RunRateCheck, "does the social loss see the modes? rate reduction of the model's partition against random ones"},
       {"order-modes", RunOrderModes, "number a model's modes by the stated rule and store the order"},
       {"gallery", RunGallery, "per mode, the edges the model is most sure of, as contact sheets"},

@@ -32,6 +32,7 @@ int RunNeighborhoods(int argc, char** argv);
 int RunReport(int argc, char** argv);
 int RunAgree(int argc, char** argv);
 int RunRateCheck(int argc, char** argv);
+int RunEffects(int argc, char** argv);
 int RunOrderModes(int argc, char** argv);
 int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);

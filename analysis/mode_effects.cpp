@@ -1,0 +1,337 @@
+#include "analysis/mode_effects.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "analysis/interaction_types.h"
+#include "base/user_error.h"
+#include "model/edge_effects.h"
+#include "model/window.h"
+
+namespace modescope {
+
+namespace {
+
+constexpr int kParts = 6;  // final, path, away, along, side, nothing
+constexpr int kScenarios = 5;
+// The groups of edges each mode is summarised over: every edge, each scenario, each interaction
+// type (edges held in the mode), and the edges the model puts in it (as it has them).
+constexpr int kHeld = 0, kScenario0 = 1, kInteraction0 = kScenario0 + kScenarios,
+              kAsModelled = kInteraction0 + kInteractionTypes, kGroups = kAsModelled + 1;
+
+int Stat(int group, int mode, int part, int modes) { return (group * modes + mode) * kParts + part; }
+
+void AddParts(ClusterMeans& m, int unit, int group, int mode, int modes, const EffectParts& p, double nothing_m) {
+  const double values[kParts] = {p.final_m, p.path_m, p.away_m, p.along_m, p.side_m, p.final_m < nothing_m ? 1.0 : 0.0};
+  for (int k = 0; k < kParts; ++k) m.Add(unit, Stat(group, mode, k, modes), values[k]);
+}
+
+EffectSummary SummaryOf(const std::vector<double>& mean, const std::vector<long>& n, const std::vector<Interval>& ci,
+                        int group, int mode, int modes) {
+  auto stat = [&](int part) {
+    const int s = Stat(group, mode, part, modes);
+    EffectStat e;
+    e.mean = mean[s];
+    e.n = n[s];
+    e.ci = ci[s];
+    return e;
+  };
+  return {stat(0), stat(1), stat(2), stat(3), stat(4), stat(5)};
+}
+
+}  // namespace
+
+const char* const kEffectLabelRule =
+    "a mode is \"no interaction\" when the upper end of its mean final effect's interval is under the "
+    "does-nothing threshold; \"avoiding\" when its mean away-from-neighbour effect is positive and its "
+    "interval lies above every other mode's; \"slowing\" (\"speeding\") when its mean along-heading effect "
+    "is negative (positive) and its interval lies below (above) every other mode's; otherwise unlabelled. "
+    "Effects are the edge held in the mode against the neighbour left out, every edge, 95 % intervals from "
+    "resampled agent-neighbour tracks";
+
+void EffectsOptions::Check() const {
+  relation.Check();
+  bootstrap.Check();
+  CheckUser(nothing_m > 0, "--nothing: expected a positive distance in metres");
+}
+
+EffectParts EffectOf(const std::vector<float>& forecast, const std::vector<float>& left_out,
+                     const Eigen::Vector2d& agent_pos, const Eigen::Vector2d& agent_offset,
+                     const Eigen::Vector2d& neighbor_pos, double standing_step_m) {
+  EffectParts p;
+  const size_t steps = forecast.size() / 2;
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();
+  for (size_t t = 0; t < steps; ++t) {
+    d = Eigen::Vector2d(double(forecast[2 * t]) - left_out[2 * t], double(forecast[2 * t + 1]) - left_out[2 * t + 1]);
+    p.path_m += d.norm();
+  }
+  p.path_m /= std::max<size_t>(steps, 1);
+  p.final_m = d.norm();
+  const Eigen::Vector2d apart = agent_pos - neighbor_pos;
+  p.away_m = apart.norm() > 0 ? d.dot(apart.normalized()) : std::nan("");
+  if (agent_offset.norm() < standing_step_m) {
+    p.along_m = p.side_m = std::nan("");
+  } else {
+    const Eigen::Vector2d heading = agent_offset.normalized(), left(-heading.y(), heading.x());
+    p.along_m = d.dot(heading);
+    // The side away from the neighbour: right of the heading when the neighbour is on the left.
+    const double neighbor_left = left.dot(neighbor_pos - agent_pos);
+    p.side_m = d.dot(neighbor_left > 0 ? Eigen::Vector2d(-left) : left);
+  }
+  return p;
+}
+
+void ForEachEffectRow(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
+                      const std::function<void(const EffectRow&)>& row,
+                      const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  o.Check();
+  const ModelOptions& mo = model.Options();
+  const int g = mo.modes, obs = mo.window.obs_steps;
+  for (size_t si = 0; si < scenes.size(); ++si) {
+    const Scene& scene = scenes[si];
+    const std::vector<Window> windows = BuildWindows(scene, mo.window);
+    std::vector<const Window*> ptrs;
+    for (const Window& w : windows) ptrs.push_back(&w);
+    const auto effects = EdgeEffects(model, ptrs);
+    InteractionClassifier interaction(scene);
+    const double standing_step_m = o.relation.standing_mps * scene.options.step_s;
+    long edges = 0;
+    for (size_t wi = 0; wi < windows.size(); ++wi) {
+      const Window& w = windows[wi];
+      const int step = w.start_step + obs - 1;
+      for (const EdgeEffect& e : effects[wi]) {
+        auto at = [&](int a, bool offset) {
+          return Eigen::Vector2d(offset ? w.Offset(a, obs - 1, 0) : w.Pos(a, obs - 1, 0),
+                                 offset ? w.Offset(a, obs - 1, 1) : w.Pos(a, obs - 1, 1));
+        };
+        EffectRow r;
+        r.scene = scene.name;
+        r.frame = scene.FrameOfStep(step);
+        r.agent = w.ped_ids[e.agent];
+        r.neighbor = w.ped_ids[e.neighbor];
+        r.mode = e.mode;
+        r.rel = Relate(at(e.agent, false), at(e.agent, true), at(e.neighbor, false), at(e.neighbor, true),
+                       scene.options.step_s, o.relation);
+        r.interaction = interaction.TypeAt(step, r.agent, r.neighbor);
+        const std::vector<float>& left_out = e.forecast_m[LeftOutIndex(g)];
+        for (int c = 0; c <= g; ++c) {
+          const int which = c < g ? c : AsModelledIndex(g);
+          r.effect.push_back(
+              EffectOf(e.forecast_m[which], left_out, at(e.agent, false), at(e.agent, true), at(e.neighbor, false),
+                       standing_step_m));
+        }
+        row(r);
+        ++edges;
+      }
+    }
+    if (on_scene) on_scene(si, scenes.size(), scene.name, edges);
+  }
+}
+
+ModeEffectsBuilder::ModeEffectsBuilder(int modes, const EffectsOptions& o)
+    : modes_(modes), o_(o), own_(modes, 0), means_(kGroups * modes * kParts) {}
+
+void ModeEffectsBuilder::Add(const EffectRow& r) {
+  const auto key = std::make_tuple(r.scene, r.agent, r.neighbor);
+  auto it = unit_.find(key);
+  if (it == unit_.end()) it = unit_.emplace(key, static_cast<int>(unit_.size())).first;
+  const int unit = it->second;
+  ++edges_;
+  ++own_[r.mode];
+  for (int g = 0; g < modes_; ++g) {
+    AddParts(means_, unit, kHeld, g, modes_, r.effect[g], o_.nothing_m);
+    AddParts(means_, unit, kScenario0 + static_cast<int>(r.rel.scenario), g, modes_, r.effect[g], o_.nothing_m);
+    if (r.interaction >= 0) AddParts(means_, unit, kInteraction0 + r.interaction, g, modes_, r.effect[g], o_.nothing_m);
+  }
+  AddParts(means_, unit, kAsModelled, r.mode, modes_, r.effect[modes_], o_.nothing_m);
+}
+
+ModeEffects ModeEffectsBuilder::Finish() const {
+  ModeEffects e;
+  e.modes = modes_;
+  e.edges = edges_;
+  e.tracks = static_cast<long>(unit_.size());
+  e.own = own_;
+  e.options = o_;
+  const std::vector<double> mean = means_.Means();
+  const std::vector<long> n = means_.Counts();
+  const std::vector<Interval> ci = means_.Intervals(o_.bootstrap);
+  for (int g = 0; g < modes_; ++g) {
+    e.held.push_back(SummaryOf(mean, n, ci, kHeld, g, modes_));
+    e.as_modelled.push_back(SummaryOf(mean, n, ci, kAsModelled, g, modes_));
+  }
+  e.held_by_scenario.resize(kScenarios);
+  for (int s = 0; s < kScenarios; ++s)
+    for (int g = 0; g < modes_; ++g) e.held_by_scenario[s].push_back(SummaryOf(mean, n, ci, kScenario0 + s, g, modes_));
+  e.held_by_interaction.resize(kInteractionTypes);
+  for (int t = 0; t < kInteractionTypes; ++t)
+    for (int g = 0; g < modes_; ++g)
+      e.held_by_interaction[t].push_back(SummaryOf(mean, n, ci, kInteraction0 + t, g, modes_));
+  e.labels = LabelModesByEffect(e.held, o_.nothing_m);
+  return e;
+}
+
+std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& held, double nothing_m) {
+  const int modes = static_cast<int>(held.size());
+  // Mode g's interval of `part` lies above (sign +1) or below (-1) every other mode's.
+  auto apart = [&](int g, EffectStat EffectSummary::*part, int sign) {
+    const EffectStat& s = held[g].*part;
+    if (!s.ci.valid || modes < 2) return false;
+    for (int h = 0; h < modes; ++h) {
+      if (h == g) continue;
+      const EffectStat& o = held[h].*part;
+      if (!o.ci.valid) return false;
+      if (sign > 0 ? !(s.ci.lo > o.ci.hi) : !(s.ci.hi < o.ci.lo)) return false;
+    }
+    return true;
+  };
+  std::vector<std::string> labels;
+  for (int g = 0; g < modes; ++g) {
+    std::vector<std::string> names;
+    if (held[g].final_m.ci.valid && held[g].final_m.ci.hi < nothing_m) names.push_back("no interaction");
+    if (held[g].away_m.mean > 0 && apart(g, &EffectSummary::away_m, +1)) names.push_back("avoiding");
+    if (held[g].along_m.mean < 0 && apart(g, &EffectSummary::along_m, -1)) names.push_back("slowing");
+    if (held[g].along_m.mean > 0 && apart(g, &EffectSummary::along_m, +1)) names.push_back("speeding");
+    std::string label;
+    for (const std::string& n : names) label += (label.empty() ? "" : ", ") + n;
+    labels.push_back(label.empty() ? "unlabelled" : label);
+  }
+  return labels;
+}
+
+std::string EffectCsvHeader(int modes) {
+  std::string h = "scene,frame,agent,neighbor,mode,scenario,interaction";
+  for (int c = 0; c <= modes; ++c) {
+    const std::string name = c < modes ? "mode" + std::to_string(c + 1) : "own";
+    for (const char* part : {"final_m", "path_m", "away_m", "along_m", "side_m"}) h += "," + name + "_" + part;
+  }
+  return h + "\n";
+}
+
+std::string ToCsv(const EffectRow& r) {
+  std::ostringstream o;
+  o << r.scene << "," << r.frame << "," << r.agent << "," << r.neighbor << "," << r.mode + 1 << "," << Name(r.rel.scenario)
+    << "," << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
+  char buf[32];
+  auto put = [&](double v) {
+    if (std::isnan(v)) o << ",";
+    else {
+      std::snprintf(buf, sizeof buf, ",%.5f", v);
+      o << buf;
+    }
+  };
+  for (const EffectParts& p : r.effect) {
+    put(p.final_m);
+    put(p.path_m);
+    put(p.away_m);
+    put(p.along_m);
+    put(p.side_m);
+  }
+  o << "\n";
+  return o.str();
+}
+
+namespace {
+
+nlohmann::json StatJson(const EffectStat& s) {
+  nlohmann::json j = {{"n", s.n}};
+  j["mean"] = s.n > 0 ? nlohmann::json(s.mean) : nlohmann::json(nullptr);
+  if (s.ci.valid) j["ci95"] = {s.ci.lo, s.ci.hi};
+  return j;
+}
+
+nlohmann::json SummaryJson(const EffectSummary& s) {
+  return {{"final_m", StatJson(s.final_m)}, {"path_m", StatJson(s.path_m)}, {"away_m", StatJson(s.away_m)},
+          {"along_m", StatJson(s.along_m)}, {"side_m", StatJson(s.side_m)}, {"does_nothing_share", StatJson(s.nothing)}};
+}
+
+std::string Cell(const EffectStat& s, double scale, const char* format) {
+  if (s.n == 0) return "–";
+  char buf[96];
+  if (s.ci.valid) {
+    char f[64];
+    std::snprintf(f, sizeof f, "%s [%s, %s]", format, format, format);
+    std::snprintf(buf, sizeof buf, f, s.mean * scale, s.ci.lo * scale, s.ci.hi * scale);
+  } else {
+    std::snprintf(buf, sizeof buf, format, s.mean * scale);
+  }
+  return buf;
+}
+
+void SummaryTable(std::ostringstream& o, const std::vector<EffectSummary>& rows, const std::vector<std::string>& names) {
+  o << "| mode | final (cm) | path (cm) | away (cm) | along heading (cm) | sideways, away (cm) | does nothing |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  for (size_t g = 0; g < rows.size(); ++g) {
+    const EffectSummary& s = rows[g];
+    o << "| " << names[g] << " | " << Cell(s.final_m, 100, "%.1f") << " | " << Cell(s.path_m, 100, "%.1f") << " | "
+      << Cell(s.away_m, 100, "%.1f") << " | " << Cell(s.along_m, 100, "%.1f") << " | " << Cell(s.side_m, 100, "%.1f")
+      << " | " << Cell(s.nothing, 100, "%.0f %%") << " |\n";
+  }
+}
+
+}  // namespace
+
+std::string ToJson(const ModeEffects& e) {
+  nlohmann::json j;
+  j["modes"] = e.modes;
+  j["edges"] = e.edges;
+  j["tracks"] = e.tracks;
+  j["does_nothing_m"] = e.options.nothing_m;
+  j["bootstrap"] = {{"unit", "agent-neighbour track of one scene"}, {"resamples", e.options.bootstrap.resamples},
+                    {"level", e.options.bootstrap.level}, {"seed", e.options.bootstrap.seed}};
+  j["label_rule"] = kEffectLabelRule;
+  for (int g = 0; g < e.modes; ++g) {
+    nlohmann::json m = {{"mode", g + 1}, {"label", e.labels[g]}, {"own_edges", e.own[g]}};
+    m["held"] = SummaryJson(e.held[g]);
+    m["as_modelled"] = SummaryJson(e.as_modelled[g]);
+    for (size_t s = 0; s < e.held_by_scenario.size(); ++s)
+      m["held_by_scenario"][kScenarioNames[s]] = SummaryJson(e.held_by_scenario[s][g]);
+    for (size_t t = 0; t < e.held_by_interaction.size(); ++t)
+      m["held_by_interaction"][kInteractionTypeNames[t]] = SummaryJson(e.held_by_interaction[t][g]);
+    j["by_mode"].push_back(m);
+  }
+  return j.dump(1) + "\n";
+}
+
+std::string ToMarkdown(const ModeEffects& e) {
+  std::ostringstream o;
+  std::vector<std::string> names;
+  for (int g = 0; g < e.modes; ++g) names.push_back(std::to_string(g + 1) + " (" + e.labels[g] + ")");
+  o << "# What each mode does to the forecast\n\n"
+    << e.edges << " edges (" << e.tracks << " agent-neighbour tracks). An effect is the agent's single forecast "
+    << "with the edge in the mode, minus its forecast with the neighbour left out, in the agent's frame at its last "
+    << "observed step; means with 95 % intervals from " << e.options.bootstrap.resamples
+    << " resamples of whole tracks. \"Does nothing\": a final effect under " << e.options.nothing_m * 100 << " cm.\n\n"
+    << "## Every edge held in each mode\n\n";
+  SummaryTable(o, e.held, names);
+  o << "\nLabels: " << kEffectLabelRule << ".\n\n## The edges the model puts in each mode, as it has them\n\n";
+  std::vector<std::string> own_names;
+  for (int g = 0; g < e.modes; ++g) own_names.push_back(std::to_string(g + 1) + " (" + std::to_string(e.own[g]) + " edges)");
+  SummaryTable(o, e.as_modelled, own_names);
+  o << "\n## Held in each mode, per scenario (mean final effect away from the neighbour, cm)\n\n| mode |";
+  for (const char* s : kScenarioNames) o << " " << s << " |";
+  o << "\n|---|";
+  for (size_t s = 0; s < kScenarioNames.size(); ++s) o << "---|";
+  o << "\n";
+  for (int g = 0; g < e.modes; ++g) {
+    o << "| " << g + 1 << " |";
+    for (size_t s = 0; s < e.held_by_scenario.size(); ++s) o << " " << Cell(e.held_by_scenario[s][g].away_m, 100, "%.1f") << " |";
+    o << "\n";
+  }
+  o << "\n## Held in each mode, per TrajNet++ interaction type (mean final effect away from the neighbour, cm)\n\n| mode |";
+  for (const char* t : kInteractionTypeNames) o << " " << t << " |";
+  o << "\n|---|";
+  for (size_t t = 0; t < kInteractionTypeNames.size(); ++t) o << "---|";
+  o << "\n";
+  for (int g = 0; g < e.modes; ++g) {
+    o << "| " << g + 1 << " |";
+    for (size_t t = 0; t < e.held_by_interaction.size(); ++t)
+      o << " " << Cell(e.held_by_interaction[t][g].away_m, 100, "%.1f") << " |";
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace modescope
