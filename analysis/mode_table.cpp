@@ -54,8 +54,9 @@ void StreamModeRows(const std::string& data, const ModeSource& source, const Rel
   }
   if (!source.neighborhood.empty()) rule = Neighborhood::Parse(source.neighborhood);
   if (!model) {
-    partition = FitReferencePartition(EdgeDescriptors(LoadScenes(source.reference_fit, scene_options), rule),
-                                      source.reference_modes, source.reference_seed);
+    partition = FitReferencePartition(
+        EdgeDescriptors(LoadScenes(source.reference_fit, scene_options), rule, source.reference_frame),
+        source.reference_modes, source.reference_seed, source.reference_frame);
   }
   on_modes(model ? model->Options().modes : source.reference_modes);
   const auto files = ListSceneFiles(data);

@@ -44,6 +44,7 @@ struct ModeSource {
   std::string reference_fit;  // instead of model_path
   uint64_t reference_seed = 1;
   int reference_modes = 3;
+  ReferenceFrame reference_frame = ReferenceFrame::kWorld;  // the descriptors' frame (model/edge_descriptor.h)
   std::string neighborhood;   // a rule's text; empty: the model's own (radius:4 for the reference)
 };
 

@@ -1,5 +1,6 @@
 #include "analysis/reference_partition.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 
@@ -9,32 +10,32 @@ namespace modescope {
 
 namespace {
 
-EdgeDescriptor DescriptorOf(const FrameModes& f, int agent, int neighbor) {
-  const Eigen::Vector2d dp = f.pos_m[agent] - f.pos_m[neighbor];
-  const Eigen::Vector2d dv = f.offset_m[agent] - f.offset_m[neighbor];
-  return {dp.x(), dp.y(), dv.x(), dv.y()};
+EdgeDescriptor DescriptorOf(ReferenceFrame frame, const FrameModes& f, int agent, int neighbor) {
+  return DescribeEdge(frame, f.pos_m[agent], f.offset_m[agent], f.pos_m[neighbor], f.offset_m[neighbor]);
 }
 
 }  // namespace
 
-std::vector<EdgeDescriptor> EdgeDescriptors(const std::vector<Scene>& scenes, const Neighborhood& rule) {
+std::vector<EdgeDescriptor> EdgeDescriptors(const std::vector<Scene>& scenes, const Neighborhood& rule,
+                                            ReferenceFrame frame) {
   std::vector<EdgeDescriptor> out;
   for (const Scene& scene : scenes) {
     for (int step = 0; step < scene.num_steps; ++step) {
       if (scene.present[step].size() < 2) continue;
       const FrameModes f = PedestriansAtStep(scene, step);
-      for (const auto& [i, j] : NeighborPairs(rule, f.pos_m)) out.push_back(DescriptorOf(f, i, j));
+      for (const auto& [i, j] : NeighborPairs(rule, f.pos_m)) out.push_back(DescriptorOf(frame, f, i, j));
     }
   }
   return out;
 }
 
 ReferencePartition FitReferencePartition(const std::vector<EdgeDescriptor>& descriptors, int k, uint64_t seed,
-                                         int attempts) {
+                                         ReferenceFrame frame, int attempts) {
   const int n = static_cast<int>(descriptors.size());
   CheckUser(k >= 1 && n >= k, "reference partition: " + std::to_string(n) + " edges, too few for " +
                                   std::to_string(k) + " clusters");
   ReferencePartition r;
+  r.frame = frame;
   r.seed = seed;
   r.mean.assign(4, 0.0);
   r.scale.assign(4, 0.0);
@@ -55,6 +56,21 @@ ReferencePartition FitReferencePartition(const std::vector<EdgeDescriptor>& desc
   for (int m = 0; m < k; ++m)
     for (int c = 0; c < 4; ++c) r.centroids.push_back(centers.at<float>(m, c));
   r.compactness = compactness / n;
+  if (frame == ReferenceFrame::kAgent) {
+    // k-means numbers its clusters by chance: number them by their centroid's relative heading
+    // (same direction first), then by distance.
+    std::vector<int> order(k);
+    for (int m = 0; m < k; ++m) order[m] = m;
+    auto at = [&](int m, int c) { return r.centroids[m * 4 + c]; };
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return at(a, 2) != at(b, 2) ? at(a, 2) < at(b, 2) : at(a, 0) < at(b, 0);
+    });
+    std::vector<double> sorted;
+    for (int m : order)
+      for (int c = 0; c < 4; ++c) sorted.push_back(at(m, c));
+    r.centroids = sorted;
+    return r;
+  }
   // Every edge (i, j) comes with its reverse (j, i), whose descriptor is the negative: the data are
   // symmetric about 0, so a solution and its mirror image (every centroid negated) fit equally
   // well, and k-means returns one or the other by chance (measured: ARI 0.25 between the two on
@@ -73,7 +89,7 @@ ReferencePartition FitReferencePartition(const std::vector<EdgeDescriptor>& desc
 }
 
 int ReferenceLabel(const ReferencePartition& reference, const FrameModes& f, int agent, int neighbor) {
-  const EdgeDescriptor d = DescriptorOf(f, agent, neighbor);
+  const EdgeDescriptor d = DescriptorOf(reference.frame, f, agent, neighbor);
   return reference.Label(d.data());
 }
 
@@ -82,7 +98,7 @@ FrameModes ReferenceModesAtStep(const ReferencePartition& reference, const Scene
   FrameModes f = PedestriansAtStep(scene, step);
   if (f.ped_ids.size() < 2) return f;
   for (const auto& [i, j] : NeighborPairs(rule, f.pos_m)) {
-    const EdgeDescriptor d = DescriptorOf(f, i, j);
+    const EdgeDescriptor d = DescriptorOf(reference.frame, f, i, j);
     EdgeMode e;
     e.agent = i;
     e.neighbor = j;

@@ -1,6 +1,7 @@
 #pragma once
 // The reference partition (docs/MODES.md): a plain clustering of the same edges the model
-// labels, k-means on the standardised edge descriptors [dp, dv], so that every study of
+// labels, k-means on the standardised edge descriptors (model/edge_descriptor.h: the world
+// frame's [dp, dv] or the agent frame's), so that every study of
 // the learned modes has a baseline to compare with (agree, stats, gallery), and training
 // can anchor its memberships to it (--anchor).
 #include <array>
@@ -9,22 +10,24 @@
 
 #include "analysis/frame_modes.h"
 #include "analysis/neighborhood.h"
+#include "model/edge_descriptor.h"
 #include "model/model_options.h"
 #include "model/scene.h"
 
 namespace modescope {
 
-using EdgeDescriptor = std::array<double, 4>;  // agent minus neighbour: dx, dy (m), du, dv (m per step)
+// Every edge of every step of the scenes under `rule`, described in `frame`.
+std::vector<EdgeDescriptor> EdgeDescriptors(const std::vector<Scene>& scenes, const Neighborhood& rule,
+                                            ReferenceFrame frame = ReferenceFrame::kWorld);
 
-// Every edge of every step of the scenes under `rule`.
-std::vector<EdgeDescriptor> EdgeDescriptors(const std::vector<Scene>& scenes, const Neighborhood& rule);
-
-// k-means with k-means++ starts (OpenCV, `attempts` restarts, the best kept) on the descriptors,
-// each column standardised by its mean and standard deviation; the draws from `seed`. Of a
-// solution and its mirror image, which fit the reverse-symmetric edges equally well, a fixed
-// one is kept (reference_partition.cpp). Throws UserError with fewer descriptors than k.
+// k-means with k-means++ starts (OpenCV, `attempts` restarts, the best kept) on the descriptors
+// (of `frame`), each column standardised by its mean and standard deviation; the draws from
+// `seed`. One fixed numbering of a solution is kept (reference_partition.cpp): in the world
+// frame, of a solution and its mirror image, which fit the reverse-symmetric edges equally
+// well; in the agent frame, the clusters by their centroid's relative heading, then distance.
+// Throws UserError with fewer descriptors than k.
 ReferencePartition FitReferencePartition(const std::vector<EdgeDescriptor>& descriptors, int k, uint64_t seed,
-                                         int attempts = 10);
+                                         ReferenceFrame frame = ReferenceFrame::kWorld, int attempts = 10);
 
 // The reference's label of the edge (agent, neighbor), indices into f's pedestrians.
 int ReferenceLabel(const ReferencePartition& reference, const FrameModes& f, int agent, int neighbor);

@@ -15,6 +15,7 @@ modescope_add_library(modescope_model
   numerics.cpp
   provenance.cpp
   model_options.cpp
+  edge_descriptor.cpp
   predictor.cpp
   evaluate.cpp
   edge_effects.cpp

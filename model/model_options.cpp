@@ -7,6 +7,14 @@
 
 namespace modescope {
 
+const char* Name(ReferenceFrame f) { return f == ReferenceFrame::kAgent ? "agent" : "world"; }
+
+ReferenceFrame ParseReferenceFrame(const std::string& name, const std::string& option) {
+  if (name == "world") return ReferenceFrame::kWorld;
+  if (name == "agent") return ReferenceFrame::kAgent;
+  throw UserError(option + ": expected world or agent, got '" + name + "'");
+}
+
 int ReferencePartition::Label(const double* x) const {
   int best = 0;
   double best_d = 0;
@@ -75,9 +83,12 @@ std::string ModelOptions::ToJson() const {
     j["social_detach"] = social_detach;
     j["balance"] = balance;
     j["anchor"] = anchor;
-    if (!reference.Empty())
+    if (!reference.Empty()) {
       j["reference"] = {{"mean", reference.mean}, {"scale", reference.scale}, {"centroids", reference.centroids},
                         {"seed", reference.seed}, {"compactness", reference.compactness}};
+      // Absent for the world frame, so that older checkpoints' digests stay as they were.
+      if (reference.frame != ReferenceFrame::kWorld) j["reference"]["frame"] = Name(reference.frame);
+    }
   }
   return j.dump();
 }
@@ -112,6 +123,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
       o.reference.centroids = r.at("centroids").get<std::vector<double>>();
       o.reference.seed = r.at("seed").get<uint64_t>();
       o.reference.compactness = r.value("compactness", 0.0);
+      o.reference.frame = ParseReferenceFrame(r.value("frame", std::string("world")), source + ": reference frame");
     }
     o.neighborhood = Neighborhood::ParseModelRule(j.at("neighborhood").get<std::string>(), source);
     o.window.obs_steps = j.at("obs_steps");

@@ -11,11 +11,19 @@
 
 namespace modescope {
 
+// The frame of the reference partition's edge descriptors (model/edge_descriptor.h): the world
+// frame's [dp, dv], the network's own edge features; or the agent's own frame, invariant to the
+// scene's orientation and to mirroring: distance, bearing, relative heading, closing speed.
+enum class ReferenceFrame { kWorld, kAgent };
+const char* Name(ReferenceFrame f);
+// Parses "world" or "agent"; throws UserError naming `option`.
+ReferenceFrame ParseReferenceFrame(const std::string& name, const std::string& option);
+
 // A plain clustering of the edges (docs/MODES.md, "The reference partition"): k-means
-// centroids on the standardised edge descriptors [dp, dv] (agent minus neighbour: position
-// in m, offset in m per step, the network's own edge features). Fitted in analysis/;
+// centroids on the standardised edge descriptors of `frame`. Fitted in analysis/;
 // stored here so that training can anchor the memberships to it and a checkpoint says which.
 struct ReferencePartition {
+  ReferenceFrame frame = ReferenceFrame::kWorld;
   std::vector<double> mean, scale;  // 4 each
   std::vector<double> centroids;    // [k][4], standardised
   uint64_t seed = 0;                // the k-means seed it was fitted with

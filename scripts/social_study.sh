@@ -26,11 +26,13 @@ flags_of() {
     shared) echo "--social-feature shared --social-membership soft --social-detach --balance 1" ;;
     # The same, with the memberships pulled towards the reference partition in the first 10 epochs.
     anchor) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10" ;;
+    # Issue 34's screen: the anchor with the reference partition in the agent's own frame (docs/MODES.md).
+    anchor-agent) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10 --reference-frame agent" ;;
     # Issue 35's screen (docs/RESULTS.md, "Forecasts worth drawing"): the mixture over deviations from
     # constant velocity; and with the rollout term, the epoch chosen by best-of-K and single ADE together.
     cv) echo "--offset-base cv" ;;
     cv-rollout) echo "--offset-base cv --rollout 1 --select-by mix" ;;
-    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, cv, cv-rollout)" >&2; exit 2 ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, cv, cv-rollout)" >&2; exit 2 ;;
   esac
 }
 

@@ -21,7 +21,7 @@ modescope_add_test(test_analysis
   SOURCES analysis/audit_test.cpp analysis/relation_test.cpp analysis/voronoi_test.cpp
           analysis/rule_accuracy_test.cpp analysis/mode_agreement_test.cpp analysis/track_bootstrap_test.cpp
           analysis/interaction_types_test.cpp analysis/mode_order_test.cpp analysis/rate_reduction_check_test.cpp
-          analysis/mode_stats_test.cpp analysis/mode_effects_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
+          analysis/mode_stats_test.cpp analysis/mode_effects_test.cpp analysis/reference_partition_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
           analysis/mode_consensus_test.cpp
   LIBS modescope_analysis)
 

@@ -35,6 +35,8 @@ int RunAgree(int argc, char** argv) {
        "[dp, dv], fitted on this file or folder (a training split; docs/MODES.md)", cxxopts::value(reference_fit))
       ("reference-seed", "the reference's k-means seed (default 1; give it several times for one reference per seed)",
        cxxopts::value(reference_seeds))
+      ("reference-frame", "the reference's descriptors: world ([dp, dv]) or agent (distance, bearing, relative "
+       "heading, closing speed)", cxxopts::value<std::string>()->default_value("world"))
       ("json", "print JSON")
       ("out", "also write the output to FILE", cxxopts::value(out))
       ("h,help", "show this help");
@@ -62,10 +64,12 @@ int RunAgree(int argc, char** argv) {
   if (!reference_fit.empty()) {
     const Neighborhood fit_rule = rule ? *rule : models[0].Options().neighborhood;  // the edges the labels are compared on
     if (reference_seeds.empty()) reference_seeds.push_back(1);
-    const auto descriptors = EdgeDescriptors(LoadScenes(reference_fit), fit_rule);
+    const ReferenceFrame frame = ParseReferenceFrame(args["reference-frame"].as<std::string>(), "--reference-frame");
+    const auto descriptors = EdgeDescriptors(LoadScenes(reference_fit), fit_rule, frame);
     for (uint64_t seed : reference_seeds) {
-      references.push_back(FitReferencePartition(descriptors, models[0].Options().modes, seed));
-      names.push_back("reference (k-means on " + reference_fit + ", seed " + std::to_string(seed) + ")");
+      references.push_back(FitReferencePartition(descriptors, models[0].Options().modes, seed, frame));
+      names.push_back("reference (k-means on " + reference_fit + ", " + Name(frame) + " frame, seed " +
+                      std::to_string(seed) + ")");
       counts.push_back(references.back().Modes());
     }
   }

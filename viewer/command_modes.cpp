@@ -37,8 +37,10 @@ void AddRelationFlags(cxxopts::Options& opts, RelationOptions& r) {
 // The reference partition instead of a model (--reference TRAIN): k-means fitted on TRAIN's edges.
 void AddReferenceFlags(cxxopts::Options& opts, ModeSource& r) {
   opts.add_options("Reference partition (instead of --model; docs/MODES.md)")
-      ("reference", "label the edges with k-means on the standardised edge descriptors [dp, dv], fitted on this file "
+      ("reference", "label the edges with k-means on the standardised edge descriptors, fitted on this file "
        "or folder (a training split)", cxxopts::value(r.reference_fit))
+      ("reference-frame", "the descriptors: world ([dp, dv]) or agent (distance, bearing, relative heading, closing "
+       "speed; invariant to rotation and mirroring)", cxxopts::value<std::string>()->default_value("world"))
       ("reference-seed", "the k-means seed", cxxopts::value(r.reference_seed)->default_value("1"))
       ("reference-modes", "clusters (the models' mode count)", cxxopts::value(r.reference_modes)->default_value("3"));
 }
@@ -100,11 +102,13 @@ int RunModes(int argc, char** argv) {
   if (HelpShown(opts, args, {
                      "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt --out modes.csv",
                      "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/study/zara1-default-s1.pt --model assets/models/study/zara1-default-s2.pt --model assets/models/study/zara1-default-s3.pt --out consensus.csv",
-                     "modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train --reference-seed 1 --out reference.csv   (then stats --modes reference.csv)"}))
+                     "modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train --reference-seed 1 --out reference.csv   (then stats --modes reference.csv)",
+                     "modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train --reference-frame agent --out reference-agent.csv"}))
     return 0;
   CheckUser(!data.empty() && !out.empty(), "modes: --data and --out are required");
   CheckUser(models.empty() != source.reference_fit.empty(), "modes: give --model FILE or --reference TRAIN (not both)");
   CheckUser(source.reference_modes >= 1, "--reference-modes: expected at least 1");
+  source.reference_frame = ParseReferenceFrame(args["reference-frame"].as<std::string>(), "--reference-frame");
   CheckUser(format == "csv" || format == "jsonl", "--format: expected csv or jsonl, got \"" + format + "\"");
   CheckUser(min_agreement >= 0 && min_agreement <= 1, "--min-agreement: expected a share in [0, 1]");
   CheckUser(min_agreement == 0 || models.size() >= 2, "--min-agreement: needs several --model runs");

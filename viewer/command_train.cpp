@@ -49,6 +49,8 @@ void AddTrainFlags(cxxopts::Options& opts, TrainOptions& o, int& nproc) {
       ("select-by", "what picks best.pt on val: best-of-k (ADE of --val-k samples), single (the single forecast's "
        "ADE) or mix (their mean)", cxxopts::value<std::string>()->default_value("best-of-k"))
       ("reference-seed", "the k-means seed of the reference partition (default: --seed)", cxxopts::value<uint64_t>())
+      ("reference-frame", "the reference partition's descriptors: world ([dp, dv]) or agent (distance, bearing, "
+       "relative heading, closing speed; docs/MODES.md)", cxxopts::value<std::string>()->default_value("world"))
       ("resume", "continue the run in --out where it stopped")
       ("h,help", "show this help");
   opts.add_options("Data-parallel training (docs/DISTRIBUTED.md; Gloo has no authentication: trusted networks only)")
@@ -72,12 +74,14 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
   o.model.anchor = args["anchor"].as<double>();
   CheckUser(o.model.anchor >= 0, "--anchor: expected a non-negative weight");
   CheckUser(o.model.anchor > 0 || args.count("reference-seed") == 0, "--reference-seed: needs --anchor WEIGHT");
+  CheckUser(o.model.anchor > 0 || args.count("reference-frame") == 0, "--reference-frame: needs --anchor WEIGHT");
+  const ReferenceFrame frame = ParseReferenceFrame(args["reference-frame"].as<std::string>(), "--reference-frame");
   if (o.model.anchor > 0) {
     // Fitted on the training split with the model's own neighbourhood, the same on every rank and on resume.
     const std::string train = o.train_dir.empty() ? o.data_root + "/" + o.set + "/train" : o.train_dir;
     const Neighborhood& rule = o.model.neighborhood;
     const uint64_t seed = args.count("reference-seed") ? args["reference-seed"].as<uint64_t>() : o.seed;
-    o.model.reference = FitReferencePartition(EdgeDescriptors(LoadScenes(train), rule), o.model.modes, seed);
+    o.model.reference = FitReferencePartition(EdgeDescriptors(LoadScenes(train), rule, frame), o.model.modes, seed, frame);
   }
   o.rotate = args.count("rotate") > 0;
   const std::string schedule = args["lr-schedule"].as<std::string>();

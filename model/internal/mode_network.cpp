@@ -1,5 +1,6 @@
 #include "model/internal/mode_network.h"
 
+#include "model/edge_descriptor.h"
 #include "model/internal/coding_rate.h"
 #include "model/internal/edge_head.h"
 #include "model/internal/lstm_sequence.h"
@@ -154,13 +155,28 @@ torch::Tensor ModeNetworkImpl::Slices(const torch::Tensor& features) {
 
 torch::Tensor ModeNetworkImpl::SharedFeature(const torch::Tensor& features) { return Slices(features).mean(1); }
 
-torch::Tensor ModeNetworkImpl::ReferenceLabels(const torch::Tensor& features) const {
+torch::Tensor ModeNetworkImpl::ReferenceLabels(const Edges& edges, const torch::Tensor& pos, const torch::Tensor& offset,
+                                              const torch::Tensor& features) const {
   const ReferencePartition& r = o_.reference;
-  auto f = features.detach().to(torch::kDouble).contiguous();
-  auto labels = torch::empty({f.size(0)}, torch::kLong);
-  const double* x = f.data_ptr<double>();
+  auto labels = torch::empty({features.size(0)}, torch::kLong);
   int64_t* out = labels.data_ptr<int64_t>();
-  for (int64_t e = 0; e < f.size(0); ++e) out[e] = r.Label(x + 4 * e);
+  if (r.frame == ReferenceFrame::kWorld) {
+    auto f = features.detach().to(torch::kDouble).contiguous();
+    const double* x = f.data_ptr<double>();
+    for (int64_t e = 0; e < f.size(0); ++e) out[e] = r.Label(x + 4 * e);
+    return labels;
+  }
+  auto p = pos.detach().to(torch::kDouble).contiguous(), v = offset.detach().to(torch::kDouble).contiguous();
+  const double* pp = p.data_ptr<double>();
+  const double* pv = v.data_ptr<double>();
+  const int64_t* ea = edges.agent.data_ptr<int64_t>();
+  const int64_t* en = edges.neighbor.data_ptr<int64_t>();
+  auto vec = [](const double* base, int64_t i) { return Eigen::Vector2d(base[2 * i], base[2 * i + 1]); };
+  for (int64_t e = 0; e < edges.agent.size(0); ++e) {
+    const EdgeDescriptor d =
+        DescribeEdge(r.frame, vec(pp, ea[e]), vec(pv, ea[e]), vec(pp, en[e]), vec(pv, en[e]));
+    out[e] = r.Label(d.data());
+  }
   return labels;
 }
 
@@ -219,7 +235,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     auto features = EdgeFeatures(edges, pos, offset);
     SocialOutput s = Social(features, edges.agent, n, /*training=*/true, ModePick::kArgmax, gen, noise_for(edges));
     if (o_.anchor > 0 && s.log_p.defined())
-      anchor_terms.push_back(-s.log_p.gather(1, ReferenceLabels(features).unsqueeze(1)).sum());
+      anchor_terms.push_back(-s.log_p.gather(1, ReferenceLabels(edges, pos, offset, features).unsqueeze(1)).sum());
     if (o_.UsesSocialLoss() && (share || edges.agent.size(0) >= 2)) {
       auto z = o_.social_feature == "shared" ? SharedFeature(features) : s.slice;
       auto pi = SocialMemberships(s.log_p, s.chosen, o_);

@@ -102,8 +102,10 @@ class ModeNetworkImpl : public torch::nn::Module {
   // whatever the edge's mode.
   torch::Tensor SharedFeature(const torch::Tensor& features);
 
-  // The reference partition's label of each edge [E] (ModelOptions::reference).
-  torch::Tensor ReferenceLabels(const torch::Tensor& features) const;
+  // The reference partition's label of each edge [E] (ModelOptions::reference): its features, or
+  // in the agent frame the positions and offsets [N, 2] of the step the edges are of.
+  torch::Tensor ReferenceLabels(const Edges& edges, const torch::Tensor& pos, const torch::Tensor& offset,
+                                const torch::Tensor& features) const;
 
  private:
   // One LSTM step of all agents from (pos, offset) [N, 2], edges from b's pairs; returns the head output.
