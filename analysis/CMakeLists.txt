@@ -20,6 +20,7 @@ modescope_add_library(modescope_analysis
   track_bootstrap.cpp
   cluster_bootstrap.cpp
   mode_effects.cpp
+  mode_outcomes.cpp
   interaction_types.cpp
   shared_edges.cpp
   mode_gallery.cpp

@@ -235,19 +235,32 @@ std::string ToCsv(const EffectRow& r) {
 
 namespace {
 
-nlohmann::json StatJson(const EffectStat& s) {
+nlohmann::json SummaryJson(const EffectSummary& s) {
+  return {{"final_m", ToJsonValue(s.final_m)}, {"path_m", ToJsonValue(s.path_m)}, {"away_m", ToJsonValue(s.away_m)},
+          {"along_m", ToJsonValue(s.along_m)}, {"side_m", ToJsonValue(s.side_m)}, {"does_nothing_share", ToJsonValue(s.nothing)}};
+}
+
+void SummaryTable(std::ostringstream& o, const std::vector<EffectSummary>& rows, const std::vector<std::string>& names) {
+  o << "| mode | final (cm) | path (cm) | away (cm) | along heading (cm) | sideways, away (cm) | does nothing |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  for (size_t g = 0; g < rows.size(); ++g) {
+    const EffectSummary& s = rows[g];
+    o << "| " << names[g] << " | " << FormatEffectStat(s.final_m, 100, "%.1f") << " | " << FormatEffectStat(s.path_m, 100, "%.1f") << " | "
+      << FormatEffectStat(s.away_m, 100, "%.1f") << " | " << FormatEffectStat(s.along_m, 100, "%.1f") << " | " << FormatEffectStat(s.side_m, 100, "%.1f")
+      << " | " << FormatEffectStat(s.nothing, 100, "%.0f %%") << " |\n";
+  }
+}
+
+}  // namespace
+
+nlohmann::json ToJsonValue(const EffectStat& s) {
   nlohmann::json j = {{"n", s.n}};
   j["mean"] = s.n > 0 ? nlohmann::json(s.mean) : nlohmann::json(nullptr);
   if (s.ci.valid) j["ci95"] = {s.ci.lo, s.ci.hi};
   return j;
 }
 
-nlohmann::json SummaryJson(const EffectSummary& s) {
-  return {{"final_m", StatJson(s.final_m)}, {"path_m", StatJson(s.path_m)}, {"away_m", StatJson(s.away_m)},
-          {"along_m", StatJson(s.along_m)}, {"side_m", StatJson(s.side_m)}, {"does_nothing_share", StatJson(s.nothing)}};
-}
-
-std::string Cell(const EffectStat& s, double scale, const char* format) {
+std::string FormatEffectStat(const EffectStat& s, double scale, const char* format) {
   if (s.n == 0) return "–";
   char buf[96];
   if (s.ci.valid) {
@@ -259,19 +272,6 @@ std::string Cell(const EffectStat& s, double scale, const char* format) {
   }
   return buf;
 }
-
-void SummaryTable(std::ostringstream& o, const std::vector<EffectSummary>& rows, const std::vector<std::string>& names) {
-  o << "| mode | final (cm) | path (cm) | away (cm) | along heading (cm) | sideways, away (cm) | does nothing |\n"
-    << "|---|---|---|---|---|---|---|\n";
-  for (size_t g = 0; g < rows.size(); ++g) {
-    const EffectSummary& s = rows[g];
-    o << "| " << names[g] << " | " << Cell(s.final_m, 100, "%.1f") << " | " << Cell(s.path_m, 100, "%.1f") << " | "
-      << Cell(s.away_m, 100, "%.1f") << " | " << Cell(s.along_m, 100, "%.1f") << " | " << Cell(s.side_m, 100, "%.1f")
-      << " | " << Cell(s.nothing, 100, "%.0f %%") << " |\n";
-  }
-}
-
-}  // namespace
 
 std::string ToJson(const ModeEffects& e) {
   nlohmann::json j;
@@ -317,7 +317,7 @@ std::string ToMarkdown(const ModeEffects& e) {
   o << "\n";
   for (int g = 0; g < e.modes; ++g) {
     o << "| " << g + 1 << " |";
-    for (size_t s = 0; s < e.held_by_scenario.size(); ++s) o << " " << Cell(e.held_by_scenario[s][g].away_m, 100, "%.1f") << " |";
+    for (size_t s = 0; s < e.held_by_scenario.size(); ++s) o << " " << FormatEffectStat(e.held_by_scenario[s][g].away_m, 100, "%.1f") << " |";
     o << "\n";
   }
   o << "\n## Held in each mode, per TrajNet++ interaction type (mean final effect away from the neighbour, cm)\n\n| mode |";
@@ -328,7 +328,7 @@ std::string ToMarkdown(const ModeEffects& e) {
   for (int g = 0; g < e.modes; ++g) {
     o << "| " << g + 1 << " |";
     for (size_t t = 0; t < e.held_by_interaction.size(); ++t)
-      o << " " << Cell(e.held_by_interaction[t][g].away_m, 100, "%.1f") << " |";
+      o << " " << FormatEffectStat(e.held_by_interaction[t][g].away_m, 100, "%.1f") << " |";
     o << "\n";
   }
   return o.str();

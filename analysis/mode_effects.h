@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 #include <map>
 #include <tuple>
@@ -101,6 +102,11 @@ class ModeEffectsBuilder {
 
 // The rule of the labels, as printed with them.
 extern const char* const kEffectLabelRule;
+
+// One statistic as JSON ({"n", "mean", "ci95"}) and as a table cell ("mean [lo, hi]" times `scale`,
+// each number in `format`; "–" without rows); shared with analysis/mode_outcomes.h.
+nlohmann::json ToJsonValue(const EffectStat& s);
+std::string FormatEffectStat(const EffectStat& s, double scale, const char* format);
 
 // Names each mode from the intervals of its effects held on every edge (kEffectLabelRule).
 std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& held, double nothing_m);

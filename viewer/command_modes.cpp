@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_outcomes.h"
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
 #include "analysis/reference_partition.h"
@@ -182,23 +184,28 @@ int RunStats(int argc, char** argv) {
   // One builder for all edges; with a consensus, each edge counts in its consensus mode and a second
   // builder takes the agreed edges only.
   std::unique_ptr<ModeStatsBuilder> all, agreed;
+  // With the data at hand, what follows each mode in it (analysis/mode_outcomes.h).
+  std::unique_ptr<ModeOutcomesBuilder> outcomes;
+  std::map<std::string, Scene> scenes;
+  if (!data.empty())
+    for (Scene& sc : LoadScenes(data, SceneOptionsOf(scene))) scenes.emplace(sc.name, std::move(sc));
   bool consensus = false;
   long edges = 0;
   auto start = [&](int modes) {
     all = std::make_unique<ModeStatsBuilder>(modes, so);
     agreed = std::make_unique<ModeStatsBuilder>(modes, so);
+    if (!scenes.empty()) outcomes = std::make_unique<ModeOutcomesBuilder>(modes, so.bootstrap, rel.standing_mps);
   };
   auto add = [&](const ModeRow& r) {
     ++edges;
-    if (r.consensus < 0) {
-      all->Add(r);
-      return;
-    }
-    consensus = true;
     ModeRow c = r;
-    c.mode = r.consensus;
+    if (r.consensus >= 0) {
+      consensus = true;
+      c.mode = r.consensus;
+      if (r.agreement >= min_agreement - 1e-9) agreed->Add(c);
+    }
     all->Add(c);
-    if (r.agreement >= min_agreement - 1e-9) agreed->Add(c);
+    if (outcomes) outcomes->Add(scenes.at(c.scene), c);
   };
   if (!modes_csv.empty()) {
     CheckUser(models.empty(), "stats: give --modes FILE, or --data with --model");
@@ -218,8 +225,14 @@ int RunStats(int argc, char** argv) {
   }
   const ModeStats stats = all->Finish();
   OutputFolder folder(out);  // the tables and charts land together or not at all
-  WriteModeStats(stats, folder.path());
+  const std::string md = WriteModeStats(stats, folder.path());
   WriteStatsCharts(stats, folder.path(), format);
+  if (outcomes) {
+    const ModeOutcomes o = outcomes->Finish();
+    WriteFileAtomically(folder.File("outcomes.json"), ToJson(o));
+    WriteFileAtomically(folder.File("outcomes.md"), ToMarkdown(o));
+    WriteFileAtomically(folder.File("stats.md"), md + "\n" + ToMarkdown(o));
+  }
   if (consensus) {
     const ModeStats on_agreed = agreed->Finish();
     const std::string sub = folder.path() + "/agreed";

@@ -1,9 +1,11 @@
 // Effects in the agent's frame, their summary over whole tracks, and the labels read off them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/cluster_bootstrap.h"
 #include "analysis/mode_effects.h"
+#include "analysis/mode_outcomes.h"
 
 using namespace modescope;
 
@@ -73,4 +75,43 @@ TEST_CASE("Effects: labels from intervals apart", "[analysis]") {
   CHECK(labels[2] == "unlabelled");
   held[2].along_m = stat(0.05, 0.02, 0.1);    // now apart from both: speeding
   CHECK(LabelModesByEffect(held, 0.05)[2] == "speeding");
+}
+
+TEST_CASE("Outcomes: the true future against constant velocity, by hand", "[analysis]") {
+  // Pedestrian 1 walks +x at 0.4 m per step and from step 3 on drifts +0.1 m per step in y;
+  // pedestrian 2 stands at (3, -2), on its right.
+  std::string text;
+  for (int t = 0; t <= 14; ++t) {
+    char row[96];
+    std::snprintf(row, sizeof row, "%d 1 %.2f %.2f\n%d 2 3.0 -2.0\n", 10 * t, 0.4 * t, t > 2 ? 0.1 * (t - 2) : 0.0,
+                  10 * t);
+    text += row;
+  }
+  const Scene scene = ParseScene(text, "walk.txt");
+  OutcomeParts o;
+  REQUIRE(OutcomeOf(scene, 2, 1, 2, 12, 0.04, &o));
+  CHECK(o.deviation.final_m == Approx(1.2));
+  CHECK(o.deviation.along_m == Approx(0.0).margin(1e-9));
+  CHECK(o.deviation.side_m == Approx(1.2));  // to the left, away from a neighbour on the right
+  CHECK(o.deviation.away_m == Approx(1.2 * 2 / std::hypot(2.2, 2.0)));
+  CHECK(o.closest_m == Approx(std::sqrt(0.6 * 0.6 + 2.4 * 2.4)));  // four steps on
+  // No velocity at step 0, no full future at step 3.
+  CHECK(!OutcomeOf(scene, 0, 1, 2, 12, 0.04, &o));
+  CHECK(!OutcomeOf(scene, 3, 1, 2, 12, 0.04, &o));
+  // The builder: one edge in mode 2, one without a future.
+  ModeOutcomesBuilder b(3, BootstrapOptions{}, 0.1);
+  ModeRow r;
+  r.scene = "walk.txt";
+  r.step = 2;
+  r.agent = 1;
+  r.neighbor = 2;
+  r.mode = 1;
+  b.Add(scene, r);
+  r.step = 5;
+  b.Add(scene, r);
+  const ModeOutcomes m = b.Finish();
+  CHECK(m.edges == 1);
+  CHECK(m.without_future == 1);
+  CHECK(m.by_mode[1].deviation.final_m.mean == Approx(1.2));
+  CHECK(m.by_mode[0].deviation.final_m.n == 0);
 }
