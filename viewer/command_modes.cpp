@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_effects.h"
 #include "analysis/mode_outcomes.h"
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
@@ -229,9 +230,31 @@ int RunStats(int argc, char** argv) {
   WriteStatsCharts(stats, folder.path(), format);
   if (outcomes) {
     const ModeOutcomes o = outcomes->Finish();
+    std::string all_md = md + "\n" + ToMarkdown(o);
     WriteFileAtomically(folder.File("outcomes.json"), ToJson(o));
     WriteFileAtomically(folder.File("outcomes.md"), ToMarkdown(o));
-    WriteFileAtomically(folder.File("stats.md"), md + "\n" + ToMarkdown(o));
+    if (models.size() == 1) {
+      // One model: what each mode does to its forecast, and the labels by effect beside the scenarios'.
+      std::fprintf(stderr, "stats: effects of every edge (modescope effects)\n");
+      const Predictor model = Predictor::Load(models[0]);
+      EffectsOptions eo;
+      eo.relation = rel;
+      eo.bootstrap = so.bootstrap;
+      ModeEffectsBuilder effects(model.Options().modes, eo);
+      std::vector<Scene> in_order;
+      for (auto& [name, sc] : scenes) in_order.push_back(sc);
+      ForEachEffectRow(model, in_order, eo, [&](const EffectRow& r) { effects.Add(r); });
+      const ModeEffects e = effects.Finish();
+      if (e.edges > 0) {
+        WriteFileAtomically(folder.File("effects.json"), ToJson(e));
+        WriteFileAtomically(folder.File("effects.md"), ToMarkdown(e));
+        all_md += "\n## Labels by scenario and by effect\n\n| mode | by scenario | by effect |\n|---|---|---|\n";
+        for (int g = 0; g < e.modes; ++g)
+          all_md += "| " + std::to_string(g + 1) + " | " + stats.labels[g] + " | " + e.labels[g] + " |\n";
+        all_md += "\nBy effect: " + std::string(kEffectLabelRule) + " (effects.md).\n";
+      }
+    }
+    WriteFileAtomically(folder.File("stats.md"), all_md);
   }
   if (consensus) {
     const ModeStats on_agreed = agreed->Finish();

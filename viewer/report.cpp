@@ -9,6 +9,8 @@
 #include "analysis/audit.h"
 #include "analysis/html.h"
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_effects.h"
+#include "analysis/mode_outcomes.h"
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
 #include "analysis/neighborhood_compare.h"
@@ -19,8 +21,10 @@
 #include "base/user_error.h"
 #include "model/baselines.h"
 #include "model/evaluate.h"
+#include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
+#include "viewer/effects_figure.h"
 #include "viewer/gallery.h"
 #include "viewer/inspector.h"
 #include "viewer/scene_view.h"
@@ -114,6 +118,7 @@ Metrics AccuracySection(Report& r) {
 ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
   std::cerr << "report: mode statistics\n";
   ModeStatsBuilder builder(r.model.Options().modes);
+  ModeOutcomesBuilder outcomes(r.model.Options().modes, BootstrapOptions{}, RelationOptions{}.standing_mps);
   for (size_t si = 0; si < r.scenes.size(); ++si) {
     int frame = -1;
     long edges = 0;
@@ -125,11 +130,14 @@ ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
       }
       ++edges;
       builder.Add(row);
+      outcomes.Add(r.scenes[si], row);
     });
     if (frame >= 0) busy->push_back({edges, si, frame});
   }
   const ModeStats stats = builder.Finish();
-  const std::string md = WriteModeStats(stats, r.dir);
+  const ModeOutcomes followed = outcomes.Finish();
+  const std::string md = WriteModeStats(stats, r.dir) + "\n" + ToMarkdown(followed);
+  WriteFileAtomically(r.dir + "/outcomes.json", ToJson(followed));
   WriteStatsCharts(stats, r.dir);
   r.html << "<h2>What the modes mean and when they shift</h2>\n"
          << "<p>Whiskers and ranges: 95 % intervals from a bootstrap over whole agent-neighbour tracks; labels only "
@@ -140,6 +148,25 @@ ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
          << "<img src=\"timeline.png\" alt=\"mode shares over time\">\n"
          << MarkdownToHtml(md);
   return stats;
+}
+
+// What each mode does to the forecast (`effects`): the figure, the tables, the labels by effect.
+ModeEffects EffectsSection(Report& r) {
+  std::cerr << "report: effects\n";
+  EffectsOptions eo;
+  eo.bootstrap.seed = r.o.seed;
+  ModeEffectsBuilder builder(r.model.Options().modes, eo);
+  ForEachEffectRow(r.model, r.scenes, eo, [&](const EffectRow& row) { builder.Add(row); });
+  const ModeEffects e = builder.Finish();
+  if (e.edges == 0) return e;
+  WriteFileAtomically(r.dir + "/effects.json", ToJson(e));
+  WriteFigure(r.dir + "/effects.png", 960, 600, 1.0f, [&](Canvas& c) { DrawEffectsFigure(c, e, "What each mode does"); });
+  r.html << "<h2>What each mode does to the forecast</h2>\n<p>Every edge at a window's last observed step held in each "
+            "mode, against the neighbour left out; the other agents keep the model's joint forecast "
+            "(<code>modescope effects</code>, <a href=\"effects.json\">effects.json</a>, docs/MODEL.md).</p>\n"
+         << "<img src=\"effects.png\" alt=\"each mode's mean effect in the agent's frame\">\n"
+         << MarkdownToHtml(ToMarkdown(e).substr(ToMarkdown(e).find("## Every edge")));
+  return e;
 }
 
 // Beside Fig. 5: does the social loss see this partition? (rate-check)
@@ -347,6 +374,7 @@ void WriteReport(const ReportOptions& o) {
   const Metrics own = AccuracySection(r);
   std::vector<BusyFrame> busy;
   const ModeStats stats = StatsSection(r, &busy);
+  const ModeEffects effects = EffectsSection(r);
   RateCheckSection(r);
   ConsensusSection(r, busy);
   GallerySection(r);
@@ -359,7 +387,8 @@ void WriteReport(const ReportOptions& o) {
   vo.size_from_image = !o.background.empty();
   vo.mode_names.clear();
   for (int g = 0; g < model.Options().modes; ++g)
-    vo.mode_names.push_back("mode " + std::to_string(g + 1) + " (" + stats.labels[g] + ")");
+    vo.mode_names.push_back("mode " + std::to_string(g + 1) + " (" + stats.labels[g] +
+                            (effects.edges > 0 ? "; by effect " + effects.labels[g] : "") + ")");
   size_t first_scene = 0;
   const std::vector<int> shown = ViewsSection(r, vo, busy, &first_scene);
   NeighborhoodSection(r, own, vo, shown, first_scene);

@@ -116,6 +116,15 @@ TEST_CASE("CLI: stats gives intervals, the association and the TrajNet++ types",
   CHECK(std::filesystem::exists(out + "/interaction_modes.csv"));
   CHECK(std::filesystem::exists(out + "/interaction_modes.png"));
   CHECK(Slurp(out + "/stats.md").find("Labels: a mode is") != std::string::npos);
+  // With the data: what follows each mode in it, and with one model what each mode does.
+  const auto outcomes = nlohmann::json::parse(Slurp(out + "/outcomes.json"));
+  CHECK(outcomes["edges"].get<long>() + outcomes["without_future"].get<long>() == 15300);
+  CHECK(outcomes["by_mode"].size() == 3);
+  CHECK(outcomes["by_mode"][0]["closest_m"]["mean"].get<double>() > 0);
+  const auto effects = nlohmann::json::parse(Slurp(out + "/effects.json"));
+  CHECK(effects["by_mode"].size() == 3);
+  CHECK(Slurp(out + "/stats.md").find("| mode | by scenario | by effect |") != std::string::npos);
+  CHECK(Slurp(out + "/stats.md").find("What follows each mode in the data") != std::string::npos);
   // The same seed gives the same tables.
   r = Modescope("stats --data " + ZaraTest() + " --model " + ZaraModel() + " --resamples 200 --permutations 50 --out " +
                     dir.Path("again"),
