@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/baselines.h"
+#include "model/predictions/predictions.h"
 
 namespace modescope {
 namespace {
@@ -40,6 +41,17 @@ AccuracyRow ScoreBaseline(const AccuracyRequest& r, const AccuracyTarget& t) {
   return {t, ScoreFutures(ptrs, futures, w.obs_steps), {}};
 }
 
+AccuracyRow ScorePredictions(const AccuracyRequest& r, const AccuracyTarget& t) {
+  const WindowOptions w;
+  const auto windows = BuildFolderWindows(t.folder, w);
+  const Predictions p = ReadPredictionsCsv(r.predictions);
+  const MatchedPredictions m = MatchPredictions(p, windows, w.obs_steps, w.pred_steps, r.partial,
+                                                r.single == SingleForecast::kSampleMean);
+  AccuracyRow row{t, ScoreFutures(m.windows, m.futures, w.obs_steps), {}};
+  row.left_out = m.left_out;
+  return row;
+}
+
 // The six columns of a row, in the text table's order.
 std::vector<double> Columns(const Metrics& m) {
   return {m.ade_ped, m.fde_ped, m.ade_joint, m.fde_joint, m.ade_k1, m.fde_k1};
@@ -60,7 +72,9 @@ std::vector<double> AverageColumns(const AccuracyTable& t) {
 AccuracyTable EvaluateAccuracy(const AccuracyRequest& request, const std::function<void(const AccuracyRow&)>& on_row) {
   AccuracyTable table{request, {}};
   for (const AccuracyTarget& t : request.targets) {
-    table.rows.push_back(request.baseline.empty() ? ScoreModel(request, t) : ScoreBaseline(request, t));
+    table.rows.push_back(!request.predictions.empty() ? ScorePredictions(request, t)
+                         : request.baseline.empty()    ? ScoreModel(request, t)
+                                                       : ScoreBaseline(request, t));
     if (on_row) on_row(table.rows.back());
   }
   return table;
@@ -112,6 +126,7 @@ std::string ToJson(const AccuracyTable& t) {
     rows.push_back({{"set", row.target.set}, {"split", row.target.split}, {"windows", m.windows}, {"agents", m.agents},
                     {"k", m.k}, {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
                     {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}, {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1}});
+    if (!r.predictions.empty()) rows.back()["left_out_windows"] = row.left_out;
     if (!r.all_singles) continue;
     nlohmann::json singles;
     for (size_t s = 0; s < row.singles.size(); ++s) {
@@ -122,7 +137,12 @@ std::string ToJson(const AccuracyTable& t) {
     rows.back()["single_forecasts"] = singles;
   }
   nlohmann::json j = {{"model", r.label}, {"seed", r.seed}, {"sets", rows}};
-  if (r.baseline.empty()) j["single"] = r.all_singles ? "all" : Name(r.single);
+  if (!r.predictions.empty()) {
+    j["predictions"] = r.predictions;
+    j["single"] = r.single == SingleForecast::kSampleMean ? "mean" : "sample 0";
+  } else if (r.baseline.empty()) {
+    j["single"] = r.all_singles ? "all" : Name(r.single);
+  }
   if (r.baseline == "cv-sampled") j["heading_sigma_deg"] = r.heading_sigma_deg;
   if (r.average && !t.rows.empty()) {
     const double n = static_cast<double>(t.rows.size());

@@ -22,6 +22,11 @@ struct AccuracyRequest {
   std::string label;  // what is scored, as the JSON names it (the --model pattern or the baseline)
   std::vector<AccuracyTarget> targets;
   std::string baseline;                     // cv, kalman, cv-sampled; empty: the targets' models
+  // Instead of a model or baseline: another predictor's forecasts (model/predictions/predictions.h),
+  // K = 1 from sample 0 (or the samples' mean with single kSampleMean); with `partial`, windows
+  // without predictions are left out and counted.
+  std::string predictions;
+  bool partial = false;
   double heading_sigma_deg = 25;            // cv-sampled
   int k = 20;
   uint64_t seed = 1;
@@ -35,6 +40,7 @@ struct AccuracyRow {
   AccuracyTarget target;
   Metrics metrics;
   std::vector<PointMetrics> singles;  // per kSingleForecasts entry, with all_singles
+  long left_out = 0;                  // predictions: the data's windows without any (partial)
 };
 
 struct AccuracyTable {

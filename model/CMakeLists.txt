@@ -19,6 +19,8 @@ modescope_add_library(modescope_model
   predictor.cpp
   evaluate.cpp
   edge_effects.cpp
+  predictions/predictions.cpp
+  predictions/predictions_csv.cpp
   sigma_calibration.cpp
   baselines.cpp
   trainer.cpp

@@ -154,6 +154,16 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
   return out;
 }
 
+std::vector<Futures> SampleWindows(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed,
+                                   int batch, SingleForecast single) {
+  std::vector<Futures> futures;
+  ForEachChunk(windows, k, batch, [&](const std::vector<const Window*>& chunk, size_t i) {
+    auto f = model.Sample(chunk, k, seed + i, {}, single);  // Evaluate's seed of the chunk
+    futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+  });
+  return futures;
+}
+
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch,
                  const EdgeRule& edge_rule, SingleForecast single) {
   return MeansOf(EvaluatePart(model, windows, k, seed, 0, 1, batch, edge_rule, single));

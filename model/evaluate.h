@@ -49,6 +49,10 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch = 64,
                  const EdgeRule& edge_rule = {}, SingleForecast single = kDefaultSingleForecast);
 
+// Evaluate's draws of every window, in order: the futures it scores with the same k and seed.
+std::vector<Futures> SampleWindows(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed,
+                                   int batch = 64, SingleForecast single = kDefaultSingleForecast);
+
 // Evaluate's pass shared by `parts` processes (the ranks of a training's validation): this one
 // samples every parts-th of Evaluate's chunks from `part` on, with the same seeds, and returns
 // their sums (SumsOfFutures). The parts' sums add up to the whole pass's; MeansOf gives Evaluate's

@@ -25,6 +25,7 @@ Window MakeWindow(const Scene& scene, int start_step, int steps, const std::vect
   w.scene = scene.name;
   w.start_step = start_step;
   w.start_frame = scene.FrameOfStep(start_step);
+  w.frame_step = scene.options.frame_step;
   w.num_steps = steps;
   const size_t n = members.size();
   w.ped_ids.reserve(n);

@@ -22,6 +22,7 @@ struct Window {
   std::string scene;       // scene name
   int start_step = 0;
   int start_frame = 0;
+  int frame_step = 0;      // frame ids per step: step t is frame start_frame + t * frame_step
   int num_steps = 0;
   std::vector<int> ped_ids;
   std::vector<float> pos_m;     // agents * num_steps * 2
@@ -30,6 +31,7 @@ struct Window {
   int NumAgents() const { return static_cast<int>(ped_ids.size()); }
   float Pos(int agent, int step, int xy) const { return pos_m[(agent * num_steps + step) * 2 + xy]; }
   float Offset(int agent, int step, int xy) const { return offset_m[(agent * num_steps + step) * 2 + xy]; }
+  int FrameOfStep(int step) const { return start_frame + step * frame_step; }
 };
 
 // The data README's reference counts: A (agent-windows), B (agent-windows of

@@ -45,7 +45,7 @@ modescope_add_test(test_viewer
 modescope_add_test(test_cli
   TAGS cli reliability distributed assets numerics
   SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp cli/modes_cli_test.cpp cli/reliability_test.cpp cli/scene_cli_test.cpp
-          cli/distributed_cli_test.cpp cli/numerics_cli_test.cpp cli/effects_cli_test.cpp
+          cli/distributed_cli_test.cpp cli/numerics_cli_test.cpp cli/effects_cli_test.cpp cli/predictions_cli_test.cpp
   LIBS modescope_model modescope_renderer torch)
 add_dependencies(test_cli modescope)
 

@@ -26,7 +26,7 @@ std::string Replace(std::string text, const std::string& key, const std::string&
 int RunEval(int argc, char** argv) {
   cxxopts::Options opts("modescope eval", "ADE/FDE of a model (or a baseline) on a set's split, best-of-K in both "
                                           "conventions: per pedestrian and joint per window.");
-  std::string model_path, set, split, baseline, data_root = AssetsDir() + "/data/eth_ucy", out, test_dir;
+  std::string model_path, set, split, baseline, predictions, data_root = AssetsDir() + "/data/eth_ucy", out, test_dir;
   int k = 20;
   uint64_t seed = 1;
   double heading_sigma = kHeadingSigmaDeg;
@@ -34,6 +34,10 @@ int RunEval(int argc, char** argv) {
       ("model", "checkpoint; with --all, {set} in the name is replaced by each set", cxxopts::value(model_path))
       ("baseline", "cv, kalman or cv-sampled (K headings around constant velocity) instead of a model",
        cxxopts::value(baseline))
+      ("predictions", "instead of a model: another predictor's forecasts, a predictions CSV "
+                      "(scene,obs_frame,agent,sample,frame,x,y; README), scored on the same windows; K = 1 is sample 0 "
+                      "(--single mean: the samples' mean)", cxxopts::value(predictions))
+      ("partial", "--predictions: leave out (and count) the data's windows without predictions instead of failing")
       ("heading-sigma", "cv-sampled: the standard deviation of each sample's heading change, degrees",
        cxxopts::value(heading_sigma)->default_value(std::to_string(static_cast<int>(kHeadingSigmaDeg))))
       ("set", "eth, hotel, univ, zara1 or zara2", cxxopts::value(set)->default_value("zara1"))
@@ -55,25 +59,31 @@ int RunEval(int argc, char** argv) {
                      "modescope eval --baseline cv-sampled --heading-sigma 25 --k 20 --all",
                      "modescope eval --model assets/models/zara1-v1.pt --set zara1 --single mean",
                      "modescope eval --model 'runs/{set}-v1/best.pt' --all --json",
-                     "modescope eval --model runs/mine/best.pt --test my-data/test"}))
+                     "modescope eval --model runs/mine/best.pt --test my-data/test",
+                     "modescope eval --predictions my-model.csv --set zara1   (another predictor's samples)"}))
     return 0;
-  CheckUser(model_path.empty() != baseline.empty(),
-            "eval: give exactly one of --model FILE or --baseline cv|kalman|cv-sampled");
+  CheckUser((model_path.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) + (predictions.empty() ? 0 : 1) == 1,
+            "eval: give exactly one of --model FILE, --baseline cv|kalman|cv-sampled or --predictions FILE");
+  CheckUser(!args.count("partial") || !predictions.empty(), "--partial: needs --predictions FILE");
   CheckUser(baseline.empty() || baseline == "cv" || baseline == "kalman" || baseline == "cv-sampled",
             "--baseline: expected cv, kalman or cv-sampled, got \"" + baseline + "\"");
   CheckUser(heading_sigma >= 0, "--heading-sigma: expected a non-negative angle in degrees");
   CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
   CheckUser(split == "test" || split == "val" || split == "train", "--split: expected test, val or train, got \"" + split + "\"");
   AccuracyRequest r;
-  r.label = baseline.empty() ? model_path : baseline;
+  r.label = !predictions.empty() ? predictions : baseline.empty() ? model_path : baseline;
   r.baseline = baseline;
+  r.predictions = predictions;
+  r.partial = args.count("partial") > 0;
   r.heading_sigma_deg = heading_sigma;
   r.k = k;
   r.seed = seed;
   // "all": every option's K = 1 from the same draws (the K = 1 column is then the default's).
   r.all_singles = args["single"].as<std::string>() == "all";
-  CheckUser(!r.all_singles || baseline.empty(), "--single all: needs --model");
+  CheckUser(!r.all_singles || !model_path.empty(), "--single all: needs --model");
   r.single = r.all_singles ? kDefaultSingleForecast : SingleForecastOf(args);
+  CheckUser(predictions.empty() || args.count("single") == 0 || r.single == SingleForecast::kSampleMean,
+            "--single: with --predictions, K = 1 is sample 0 or mean (of the samples)");
   if (args.count("sample-sigma-scale")) r.sample_sigma_scale = args["sample-sigma-scale"].as<double>();
   r.average = args.count("all") > 0;
   CheckUser(test_dir.empty() || (!r.average && args.count("set") == 0 && args.count("split") == 0),

@@ -4,6 +4,8 @@
 
 #include "base/atomic_file.h"
 #include "base/user_error.h"
+#include "model/evaluate.h"
+#include "model/predictions/predictions.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 #include "viewer/command_help.h"
@@ -14,14 +16,18 @@ namespace modescope {
 
 int RunSample(int argc, char** argv) {
   cxxopts::Options opts("modescope sample", "Sampled futures of every agent of the window whose observation ends at "
-                                            "frame F, as JSON (metres, world frame).");
-  std::string model_path, data, out;
+                                            "frame F, as JSON (metres, world frame); or, as a predictions CSV, of that "
+                                            "window or of every window of --data (eval's draws: eval --predictions "
+                                            "scores them as eval --model does).");
+  std::string model_path, data, out, format = "json";
   int frame = 0, k = 20;
   uint64_t seed = 1;
   opts.add_options()
       ("model", "checkpoint", cxxopts::value(model_path))
-      ("data", "trajectory file", cxxopts::value(data))
-      ("frame", "frame id of the last observed step", cxxopts::value(frame))
+      ("data", "trajectory file (a file or folder with --format csv)", cxxopts::value(data))
+      ("frame", "frame id of the last observed step (--format csv without it: every window)", cxxopts::value(frame))
+      ("format", "json (one window, with its past and true future) or csv (predictions: "
+                 "scene,obs_frame,agent,sample,frame,x,y)", cxxopts::value(format)->default_value("json"))
       ("k", "samples", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
@@ -30,15 +36,36 @@ int RunSample(int argc, char** argv) {
   AddSingleForecastFlag(opts);
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
-                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --frame 800 --k 20"}))
+                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --frame 800 --k 20",
+                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --format csv --out zara1-test.csv"}))
     return 0;
   CheckUser(!model_path.empty(), "sample: --model FILE is required");
   CheckUser(!data.empty(), "sample: --data FILE is required");
-  CheckUser(args.count("frame") > 0, "sample: --frame F is required");
+  CheckUser(format == "json" || format == "csv", "--format: expected json or csv, got \"" + format + "\"");
+  CheckUser(args.count("frame") > 0 || format == "csv", "sample: --frame F is required (or --format csv: every window)");
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
   ApplySampleSpreadFlag(args, model);
   const SingleForecast single = SingleForecastOf(args);
+  if (format == "csv") {
+    // Every window (eval's windows and draws), or the one ending at --frame.
+    std::vector<Window> windows;
+    if (args.count("frame")) {
+      WindowOptions one = model.Options().window;
+      one.min_agents = 1;
+      windows.push_back(WindowEndingObservationAt(LoadScene(data), frame, one));
+    } else {
+      windows = BuildFolderWindows(data, model.Options().window);
+    }
+    CheckUser(!windows.empty(), data + ": no windows");
+    const std::vector<Futures> futures = SampleWindows(model, windows, k, seed, 64, single);
+    std::vector<const Window*> ptrs;
+    for (const Window& w : windows) ptrs.push_back(&w);
+    const std::string csv = FormatPredictionsCsv(ptrs, futures, model.Options().window.obs_steps);
+    if (out.empty()) std::cout << csv;
+    else WriteFileAtomically(out, csv);
+    return 0;
+  }
   const Scene scene = LoadScene(data);
   WindowOptions w = model.Options().window;
   w.min_agents = 1;

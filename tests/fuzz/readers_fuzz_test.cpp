@@ -10,7 +10,9 @@
 #include "analysis/mode_table.h"
 #include "base/user_error.h"
 #include "model/formats/trajectory_file.h"
+#include "model/baselines.h"
 #include "model/formats/vsp_format.h"
+#include "model/predictions/predictions.h"
 #include "model/scene.h"
 #include "renderer/camera/homography.h"
 #include "renderer/image_sink.h"
@@ -160,4 +162,28 @@ TEST_CASE("Fuzz: the image reader survives 300 mutations of a PNG", "[fuzz]") {
   });
   CHECK(t.ok > 0);
   CHECK(t.refused > 0);
+}
+
+TEST_CASE("Fuzz: the predictions reader and its matching survive 2000 mutations of a real file", "[fuzz]") {
+  // Sampled constant velocity's futures of the first zara1 test windows, written as a predictions CSV.
+  const std::string data = test::EthUcyDir() + "/zara1/test/crowds_zara01.txt";
+  std::vector<Window> windows = BuildFolderWindows(data);
+  windows.resize(3);
+  const WindowOptions w;
+  const auto futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, 2, 25, 1);
+  std::vector<const Window*> ptrs;
+  for (const Window& win : windows) ptrs.push_back(&win);
+  const std::string text = FormatPredictionsCsv(ptrs, futures, w.obs_steps);
+  const MatchedPredictions clean = MatchPredictions(ParsePredictionsCsv(text, "pred.csv"), windows, w.obs_steps,
+                                                    w.pred_steps, false);
+  REQUIRE(clean.futures.size() == 3);
+  CHECK(clean.futures[1].pos_m == futures[1].pos_m);  // the text keeps every float's bits
+  const Tally t = Fuzz(text, "pred.csv", 2000, 7, [&](const std::string& s) {
+    const MatchedPredictions m = MatchPredictions(ParsePredictionsCsv(s, "pred.csv"), windows, w.obs_steps,
+                                                  w.pred_steps, true);
+    for (const Futures& f : m.futures) REQUIRE(f.pos_m.size() == static_cast<size_t>(f.k) * f.agents * f.pred_steps * 2);
+  });
+  CHECK(t.ok > 0);
+  CHECK(t.refused > 0);
+  CHECK(t.slowest_s < 2.0);
 }

@@ -1,0 +1,72 @@
+// Matching read predictions to the data's windows (predictions.h).
+#include "model/predictions/predictions.h"
+
+#include <set>
+
+#include "base/user_error.h"
+#include "model/formats/fields.h"
+
+namespace modescope {
+
+MatchedPredictions MatchPredictions(const Predictions& p, const std::vector<Window>& windows, int obs_steps,
+                                    int pred_steps, bool partial, bool sample_mean) {
+  MatchedPredictions m;
+  std::set<std::pair<std::string, int>> used;
+  for (const Window& w : windows) {
+    const int obs_frame = w.FrameOfStep(obs_steps - 1);
+    const auto it = p.windows.find({w.scene, obs_frame});
+    if (it == p.windows.end()) {
+      CheckUser(partial, p.path + ": no predictions for the window of " + w.scene + " ending its observation at frame " +
+                             std::to_string(obs_frame) + " (--partial leaves such windows out)");
+      ++m.left_out;
+      continue;
+    }
+    used.insert(it->first);
+    const WindowPredictions& wp = it->second;
+    Futures f;
+    f.k = p.k;
+    f.agents = w.NumAgents();
+    f.pred_steps = pred_steps;
+    f.pos_m.assign(static_cast<size_t>(f.k) * f.agents * pred_steps * 2, 0.f);
+    for (int a = 0; a < f.agents; ++a) {
+      const auto ai = wp.agents.find(w.ped_ids[a]);
+      CheckUser(ai != wp.agents.end(), p.path + ": the window of " + w.scene + " ending at frame " +
+                                           std::to_string(obs_frame) + " has no predictions for pedestrian " +
+                                           std::to_string(w.ped_ids[a]));
+      const WindowPredictions::Agent& ag = ai->second;
+      const std::string where = formats::Where(p.path, ag.line) + "pedestrian " + std::to_string(w.ped_ids[a]) + ": ";
+      CheckUser(static_cast<int>(ag.at.size()) == f.k * pred_steps,
+                where + std::to_string(ag.at.size()) + " rows, expected " + std::to_string(f.k) + " samples x " +
+                    std::to_string(pred_steps) + " frames (the data's horizon)");
+      for (int s = 0; s < f.k; ++s)
+        for (int t = 0; t < pred_steps; ++t) {
+          const int frame = w.FrameOfStep(obs_steps + t);
+          const auto at = ag.at.find({s, frame});
+          CheckUser(at != ag.at.end(), where + "sample " + std::to_string(s) + " has no frame " + std::to_string(frame) +
+                                           " (the predicted frames are " + std::to_string(w.FrameOfStep(obs_steps)) +
+                                           ".." + std::to_string(w.FrameOfStep(obs_steps + pred_steps - 1)) + ")");
+          const size_t i = ((static_cast<size_t>(s) * f.agents + a) * pred_steps + t) * 2;
+          f.pos_m[i] = at->second.first;
+          f.pos_m[i + 1] = at->second.second;
+        }
+    }
+    // The agents predicted for this window must be its agents.
+    for (const auto& [ped, ag] : wp.agents) {
+      bool known = false;
+      for (int id : w.ped_ids) known = known || id == ped;
+      CheckUser(known, formats::Where(p.path, ag.line) + "pedestrian " + std::to_string(ped) +
+                           " is not in the data's window of " + w.scene + " ending at frame " + std::to_string(obs_frame));
+    }
+    f.most_likely_m = sample_mean ? SingleForecastFromSamples(f, SingleForecast::kSampleMean)
+                                  : std::vector<float>(f.pos_m.begin(), f.pos_m.begin() + f.agents * pred_steps * 2);
+    m.windows.push_back(&w);
+    m.futures.push_back(std::move(f));
+  }
+  for (const auto& [key, wp] : p.windows)
+    CheckUser(used.count(key) > 0, formats::Where(p.path, wp.agents.begin()->second.line) + "no window of the data is " +
+                                       formats::Shorten(key.first) + " ending its observation at frame " + std::to_string(key.second));
+  CheckUser(!m.windows.empty(), p.path + ": no window of the data has predictions");
+  return m;
+}
+
+}  // namespace modescope

@@ -1,0 +1,58 @@
+#pragma once
+// Any predictor's forecasts (README, "Any predictor's forecasts"): K sampled futures of each agent
+// of each window, read from a file another model wrote and matched to the data's windows, so that
+// eval scores them exactly as it scores a model. One file per format in this folder.
+//
+// CSV (predictions_csv.cpp): a header `scene,obs_frame,agent,sample,frame,x,y`, then one row per
+// predicted position: `scene` the data file's name (crowds_zara01.txt), `obs_frame` the window's
+// last observed frame (it names the window: sliding windows predict the same frame many times),
+// `agent` the pedestrian id, `sample` 0..K-1, `frame` the predicted frame, x and y in metres.
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/predictor.h"
+#include "model/window.h"
+
+namespace modescope {
+
+// One window's predictions: per pedestrian id, its samples' positions by (sample, frame).
+struct WindowPredictions {
+  struct Agent {
+    std::map<std::pair<int, int>, std::pair<float, float>> at;  // (sample, frame) -> (x, y)
+    int line = 0;                                               // its first row, for messages
+  };
+  std::map<int, Agent> agents;
+};
+
+struct Predictions {
+  std::string path;
+  int k = 0;  // samples per agent, the same for every agent
+  std::map<std::pair<std::string, int>, WindowPredictions> windows;  // (scene, obs_frame) -> its predictions
+};
+
+// Reads a predictions CSV. Throws UserError naming the file and line for a bad header, a
+// non-numeric or NaN value, a duplicate (scene, obs_frame, agent, sample, frame), a sample index
+// outside 0..K-1 or missing for an agent, or an agent with another K than the rest.
+Predictions ReadPredictionsCsv(const std::string& path);
+// The same for text in memory; `path` names it in messages.
+Predictions ParsePredictionsCsv(const std::string& text, const std::string& path);
+
+// futures[w] of windows[w] as a predictions CSV, every float's bits kept (%.9g).
+std::string FormatPredictionsCsv(const std::vector<const Window*>& windows, const std::vector<Futures>& futures,
+                                 int obs_steps);
+
+// The predictions of each window, as Futures (single forecast: sample 0, or the mean of the samples
+// with `sample_mean`). A window without predictions is an error naming it unless `partial` (then it
+// is left out and counted). An agent or window the data do not have, or predicted frames other than
+// the window's pred_steps frames, is an error naming the file and line.
+struct MatchedPredictions {
+  std::vector<const Window*> windows;
+  std::vector<Futures> futures;
+  long left_out = 0;  // windows of the data without predictions (partial)
+};
+MatchedPredictions MatchPredictions(const Predictions& p, const std::vector<Window>& windows, int obs_steps,
+                                    int pred_steps, bool partial, bool sample_mean = false);
+
+}  // namespace modescope
