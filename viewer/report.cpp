@@ -21,6 +21,7 @@
 #include "base/user_error.h"
 #include "model/baselines.h"
 #include "model/evaluate.h"
+#include "model/provenance.h"
 #include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
@@ -75,6 +76,14 @@ void Header(Report& r) {
          << "</code>, trained on " << EscapeHtml(r.model.Info().train_set) << ", checkpoint of epoch " << r.model.Info().epoch
          << " (variant " << EscapeHtml(mo.variant) << ", neighbourhood " << mo.neighborhood.ToString()
          << ", sampled offsets' sigma scaled by " << mo.sample_sigma_scale << ").</p>\n";
+  // What made the checkpoint (model/provenance.h), and what made this report.
+  const std::string& made = r.model.Info().provenance;
+  r.html << "<details><summary>What made the model, and this report</summary>\n<p>The checkpoint: "
+         << (made.empty() ? std::string("not recorded (trained before provenance existed)")
+                          : "<pre>" + EscapeHtml(DescribeProvenance(ProvenanceFromJson(made, r.o.model_path), false)) +
+                                "</pre>")
+         << "</p>\n<p>This report:</p><pre>"
+         << EscapeHtml(DescribeProvenance(CurrentProvenance("modescope report", {}), false)) << "</pre></details>\n";
 }
 
 void AuditSection(Report& r) {

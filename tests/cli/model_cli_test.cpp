@@ -93,6 +93,11 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
   CHECK(html.find("<h2>What the seeds agree on</h2>") != std::string::npos);
   CHECK(html.find(" test edges (100.0 %)") != std::string::npos);
+  // What the modes do and what made the model (the tiny run records its provenance).
+  CHECK(html.find("<h2>What each mode does to the forecast</h2>") != std::string::npos);
+  CHECK(html.find("What follows each mode in the data") != std::string::npos);
+  CHECK(html.find("What made the model") != std::string::npos);
+  CHECK(html.find("numerics: portable") != std::string::npos);
   CHECK(Modescope("report --model " + model + " --consensus-model " + model + " --out " + dir.Path("r1"), dir).code == 1);
   // Every image the page names exists beside it.
   int images = 0;

@@ -121,7 +121,8 @@ TEST_CASE("a checkpoint and its log record what made them; info reads old and ne
   CHECK(text.out.find("payload SHA-256: " + j["payload_sha256"].get<std::string>() + " (verified)") != std::string::npos);
 
   // A checkpoint from before provenance loads as before and says so.
-  const std::string old = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
+  // (Issue 23's study checkpoints are; the shipped models have been retrained since.)
+  const std::string old = std::string(MODESCOPE_ASSETS_DIR) + "/models/study/zara1-anchor-s1.pt";
   const auto o = nlohmann::json::parse(Modescope("info " + old + " --json", dir).out);
   CHECK(o["provenance"] == "not recorded");
   CHECK(o["training"]["epochs"] == "not recorded");

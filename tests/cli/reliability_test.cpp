@@ -42,7 +42,7 @@ std::vector<std::string> LogWithoutTimes(const std::string& path) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    REQUIRE(f.size() == 8);
+    REQUIRE(f.size() == 10);  // the eight first columns and the single forecast's two
     f[6] = "";
     std::string joined;
     for (const auto& x : f) joined += x + ",";

@@ -84,8 +84,13 @@ TEST_CASE("Effects: a mode whose pattern row is zero adds nothing: its forecast 
   const auto effects = EdgeEffects(model, {&w});
   REQUIRE(!effects[0].empty());
   for (const EdgeEffect& e : effects[0]) {
-    CHECK(e.forecast_m[silent] == e.forecast_m[LeftOutIndex(o.modes)]);  // bit for bit
-    CHECK(e.forecast_m[0] != e.forecast_m[LeftOutIndex(o.modes)]);
+    // To float precision: the counterfactuals are rows of one product, and a row's last bit may
+    // depend on its place among them (OpenBLAS's kernels for the remainder rows).
+    CheckClose(e.forecast_m[silent], e.forecast_m[LeftOutIndex(o.modes)], 1e-5);
+    double moved = 0;
+    for (size_t i = 0; i < e.forecast_m[0].size(); ++i)
+      moved = std::max(moved, std::abs(double(e.forecast_m[0][i]) - e.forecast_m[LeftOutIndex(o.modes)][i]));
+    CHECK(moved > 1e-4);
   }
 }
 
@@ -103,9 +108,10 @@ TEST_CASE("Effects: relabelling the modes permutes the counterfactuals and nothi
     CHECK(a[k].agent == b[k].agent);
     CHECK(a[k].neighbor == b[k].neighbor);
     CHECK(order[b[k].mode] == a[k].mode);  // reported mode m is network mode order[m]
-    for (int m = 0; m < o.modes; ++m) CHECK(b[k].forecast_m[m] == a[k].forecast_m[order[m]]);
-    CHECK(b[k].forecast_m[LeftOutIndex(o.modes)] == a[k].forecast_m[LeftOutIndex(o.modes)]);
-    CHECK(b[k].forecast_m[AsModelledIndex(o.modes)] == a[k].forecast_m[AsModelledIndex(o.modes)]);
+    // To float precision (see above): reported mode m sits in another row than network mode order[m].
+    for (int m = 0; m < o.modes; ++m) CheckClose(b[k].forecast_m[m], a[k].forecast_m[order[m]], 1e-5);
+    CheckClose(b[k].forecast_m[LeftOutIndex(o.modes)], a[k].forecast_m[LeftOutIndex(o.modes)], 1e-5);
+    CheckClose(b[k].forecast_m[AsModelledIndex(o.modes)], a[k].forecast_m[AsModelledIndex(o.modes)], 1e-5);
   }
 }
 
