@@ -36,11 +36,13 @@ ModelOptions SmallCvModel(const std::string& variant = "v1") {
   return o;
 }
 
-torch::Tensor& Parameter(ModeNetwork& net, const std::string& name) {
-  for (auto& p : net->named_parameters())
+// A handle on the network's own parameter (its storage, its gradient): named_parameters() is a copy
+// of the handles, so the handle is returned by value.
+torch::Tensor Parameter(ModeNetwork& net, const std::string& name) {
+  for (const auto& p : net->named_parameters())
     if (p.key() == name) return p.value();
   FAIL("no parameter " << name);
-  throw;
+  return {};
 }
 
 }  // namespace
@@ -168,7 +170,7 @@ TEST_CASE("Rollout term: its gradient through the fed-back rollout matches finit
     net->zero_grad();
     loss().backward();
     for (const char* name : names) {
-      torch::Tensor& p = Parameter(net, name);
+      torch::Tensor p = Parameter(net, name);
       REQUIRE(p.grad().defined());
       const torch::Tensor grad = p.grad().clone().reshape(-1);
       // The entries with the largest gradients: their finite differences stand well above float noise.
