@@ -76,6 +76,13 @@ for setting in $settings; do
       cp "$dir/train.log" "assets/models/study/$name.train.log"
     fi
     [ -f "$ckpt" ] || continue
+    # A committed checkpoint counts for this study only if this study's run made it (its recorded
+    # command wrote runs/STUDY/NAME): the same file name holds an earlier study's run until then.
+    made_by=$($ms info "$ckpt" --json | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["training"]["command"])')
+    case "$made_by" in
+      *"--out $runs/$name"*) ;;
+      *) echo "social study: $ckpt is not this study's run yet ($made_by); skipped" >&2; continue ;;
+    esac
     measure "$name" "$ckpt"
     models+=(--model "$ckpt")
   done
