@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cxxopts.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "analysis/accuracy_table.h"
@@ -65,6 +66,8 @@ int RunEval(int argc, char** argv) {
   CheckUser((model_path.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) + (predictions.empty() ? 0 : 1) == 1,
             "eval: give exactly one of --model FILE, --baseline cv|kalman|cv-sampled or --predictions FILE");
   CheckUser(!args.count("partial") || !predictions.empty(), "--partial: needs --predictions FILE");
+  CheckUser(predictions.empty() || std::filesystem::is_regular_file(predictions),
+            "--predictions: no such file " + predictions);
   CheckUser(baseline.empty() || baseline == "cv" || baseline == "kalman" || baseline == "cv-sampled",
             "--baseline: expected cv, kalman or cv-sampled, got \"" + baseline + "\"");
   CheckUser(heading_sigma >= 0, "--heading-sigma: expected a non-negative angle in degrees");
