@@ -2,6 +2,9 @@
 // Percentile intervals of means when rows come in dependent groups: the unit resampled is
 // the whole group (an agent-neighbour track of one scene, as in track_bootstrap.h), so that
 // the many windows of one pair count as what they are, one pair.
+#include <map>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "analysis/track_bootstrap.h"
@@ -30,6 +33,19 @@ class ClusterMeans {
   };
   int stats_;
   std::vector<std::vector<Entry>> units_;  // per unit, its statistics with rows
+};
+
+// The bootstrap units of edge tables: one per agent-neighbour track of one scene, numbered in the
+// order first seen.
+class TrackUnits {
+ public:
+  int Of(const std::string& scene, int agent, int neighbor) {
+    return unit_.emplace(std::make_tuple(scene, agent, neighbor), static_cast<int>(unit_.size())).first->second;
+  }
+  long Count() const { return static_cast<long>(unit_.size()); }
+
+ private:
+  std::map<std::tuple<std::string, int, int>, int> unit_;
 };
 
 }  // namespace modescope

@@ -134,10 +134,7 @@ ModeEffectsBuilder::ModeEffectsBuilder(int modes, const EffectsOptions& o)
     : modes_(modes), o_(o), own_(modes, 0), means_(kGroups * modes * kParts) {}
 
 void ModeEffectsBuilder::Add(const EffectRow& r) {
-  const auto key = std::make_tuple(r.scene, r.agent, r.neighbor);
-  auto it = unit_.find(key);
-  if (it == unit_.end()) it = unit_.emplace(key, static_cast<int>(unit_.size())).first;
-  const int unit = it->second;
+  const int unit = units_.Of(r.scene, r.agent, r.neighbor);
   ++edges_;
   ++own_[r.mode];
   for (int g = 0; g < modes_; ++g) {
@@ -152,7 +149,7 @@ ModeEffects ModeEffectsBuilder::Finish() const {
   ModeEffects e;
   e.modes = modes_;
   e.edges = edges_;
-  e.tracks = static_cast<long>(unit_.size());
+  e.tracks = units_.Count();
   e.own = own_;
   e.options = o_;
   const std::vector<double> mean = means_.Means();
@@ -251,6 +248,21 @@ void SummaryTable(std::ostringstream& o, const std::vector<EffectSummary>& rows,
   }
 }
 
+// Each mode's mean away-from-neighbour effect held in it, per category (a row per mode).
+void AwayByCategory(std::ostringstream& o, const std::string& what, const std::vector<const char*>& names,
+                    const std::vector<std::vector<EffectSummary>>& by, int modes) {
+  o << "\n## Held in each mode, per " << what << " (mean final effect away from the neighbour, cm)\n\n| mode |";
+  for (const char* n : names) o << " " << n << " |";
+  o << "\n|---|";
+  for (size_t c = 0; c < names.size(); ++c) o << "---|";
+  o << "\n";
+  for (int g = 0; g < modes; ++g) {
+    o << "| " << g + 1 << " |";
+    for (size_t c = 0; c < by.size(); ++c) o << " " << FormatEffectStat(by[c][g].away_m, 100, "%.1f") << " |";
+    o << "\n";
+  }
+}
+
 }  // namespace
 
 nlohmann::json ToJsonValue(const EffectStat& s) {
@@ -310,27 +322,11 @@ std::string ToMarkdown(const ModeEffects& e) {
   std::vector<std::string> own_names;
   for (int g = 0; g < e.modes; ++g) own_names.push_back(std::to_string(g + 1) + " (" + std::to_string(e.own[g]) + " edges)");
   SummaryTable(o, e.as_modelled, own_names);
-  o << "\n## Held in each mode, per scenario (mean final effect away from the neighbour, cm)\n\n| mode |";
-  for (const char* s : kScenarioNames) o << " " << s << " |";
-  o << "\n|---|";
-  for (size_t s = 0; s < kScenarioNames.size(); ++s) o << "---|";
-  o << "\n";
-  for (int g = 0; g < e.modes; ++g) {
-    o << "| " << g + 1 << " |";
-    for (size_t s = 0; s < e.held_by_scenario.size(); ++s) o << " " << FormatEffectStat(e.held_by_scenario[s][g].away_m, 100, "%.1f") << " |";
-    o << "\n";
-  }
-  o << "\n## Held in each mode, per TrajNet++ interaction type (mean final effect away from the neighbour, cm)\n\n| mode |";
-  for (const char* t : kInteractionTypeNames) o << " " << t << " |";
-  o << "\n|---|";
-  for (size_t t = 0; t < kInteractionTypeNames.size(); ++t) o << "---|";
-  o << "\n";
-  for (int g = 0; g < e.modes; ++g) {
-    o << "| " << g + 1 << " |";
-    for (size_t t = 0; t < e.held_by_interaction.size(); ++t)
-      o << " " << FormatEffectStat(e.held_by_interaction[t][g].away_m, 100, "%.1f") << " |";
-    o << "\n";
-  }
+  AwayByCategory(o, "scenario", std::vector<const char*>(kScenarioNames.begin(), kScenarioNames.end()),
+                 e.held_by_scenario, e.modes);
+  AwayByCategory(o, "TrajNet++ interaction type",
+                 std::vector<const char*>(kInteractionTypeNames.begin(), kInteractionTypeNames.end()),
+                 e.held_by_interaction, e.modes);
   return o.str();
 }
 

@@ -96,7 +96,7 @@ class ModeEffectsBuilder {
   EffectsOptions o_;
   long edges_ = 0;
   std::vector<long> own_;
-  std::map<std::tuple<std::string, int, int>, int> unit_;  // (scene, agent, neighbour) -> bootstrap unit
+  TrackUnits units_;
   ClusterMeans means_;
 };
 

@@ -66,13 +66,11 @@ void ModeOutcomesBuilder::Add(const Scene& scene, const ModeRow& r) {
     ++without_;
     return;
   }
-  const auto key = std::make_tuple(r.scene, r.agent, r.neighbor);
-  auto it = unit_.find(key);
-  if (it == unit_.end()) it = unit_.emplace(key, static_cast<int>(unit_.size())).first;
+  const int unit = units_.Of(r.scene, r.agent, r.neighbor);
   ++edges_;
   const double values[kOutcomeParts] = {o.deviation.final_m, o.deviation.path_m, o.deviation.away_m,
                                      o.deviation.along_m, o.deviation.side_m, o.closest_m};
-  for (int k = 0; k < kOutcomeParts; ++k) means_.Add(it->second, r.mode * kOutcomeParts + k, values[k]);
+  for (int k = 0; k < kOutcomeParts; ++k) means_.Add(unit, r.mode * kOutcomeParts + k, values[k]);
 }
 
 ModeOutcomes ModeOutcomesBuilder::Finish() const {
@@ -81,7 +79,7 @@ ModeOutcomes ModeOutcomesBuilder::Finish() const {
   out.steps = steps_;
   out.edges = edges_;
   out.without_future = without_;
-  out.tracks = static_cast<long>(unit_.size());
+  out.tracks = units_.Count();
   out.bootstrap = bootstrap_;
   const auto mean = means_.Means();
   const auto n = means_.Counts();

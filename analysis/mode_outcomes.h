@@ -51,7 +51,7 @@ class ModeOutcomesBuilder {
   BootstrapOptions bootstrap_;
   double standing_mps_;
   long edges_ = 0, without_ = 0;
-  std::map<std::tuple<std::string, int, int>, int> unit_;
+  TrackUnits units_;
   ClusterMeans means_;
 };
 

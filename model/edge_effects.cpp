@@ -2,6 +2,7 @@
 
 #include "base/user_error.h"
 #include "model/internal/mdn.h"
+#include "model/internal/offset_path.h"
 #include "model/internal/predictor_impl.h"
 
 namespace modescope {
@@ -90,25 +91,14 @@ std::vector<std::vector<EdgeEffect>> EffectsOfChunk(const Predictor& model, inte
   for (int64_t t = 0; t < obs; ++t)
     raw = step(pos.select(1, t).index_select(0, row_agent), offset.select(1, t).index_select(0, row_agent), t);
   // The rollout as ModeNetworkImpl::Rollout makes the single forecast (mixture mean fed back).
-  auto row_pos = pos.select(1, obs - 1).index_select(0, row_agent);
-  torch::Tensor base, last_pos, velocity, deviations;
-  if (o.OffsetsFromCv()) {
-    base = offset.select(1, obs - 1).index_select(0, row_agent);
-    last_pos = row_pos.to(torch::kDouble);
-    velocity = last_pos - pos.select(1, obs - 2).index_select(0, row_agent).to(torch::kDouble);
-  }
+  internal::OffsetPath path(o.OffsetsFromCv(), pos.select(1, obs - 1).index_select(0, row_agent),
+                            pos.select(1, obs - 2).index_select(0, row_agent),
+                            offset.select(1, obs - 1).index_select(0, row_agent));
   std::vector<torch::Tensor> steps;
   for (int64_t t = 0; t < pred; ++t) {
-    auto row_offset = internal::MixtureMean(internal::SplitMixture(raw, o.components, o.log_sigma_min));
-    if (base.defined()) {
-      deviations = t == 0 ? row_offset : deviations + row_offset;
-      row_offset = row_offset + base;
-      row_pos = (last_pos + velocity * static_cast<double>(t + 1)).to(torch::kFloat) + deviations;
-    } else {
-      row_pos = row_pos + row_offset;
-    }
-    steps.push_back(row_pos);
-    if (t + 1 < pred) raw = step(row_pos, row_offset, obs + t);
+    auto row_offset = path.Advance(internal::MixtureMean(internal::SplitMixture(raw, o.components, o.log_sigma_min)));
+    steps.push_back(path.pos());
+    if (t + 1 < pred) raw = step(path.pos(), row_offset, obs + t);
   }
   auto paths = torch::stack(steps, 1).contiguous();  // [R, pred, 2]
   const float* pp = paths.data_ptr<float>();

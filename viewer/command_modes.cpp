@@ -187,9 +187,10 @@ int RunStats(int argc, char** argv) {
   std::unique_ptr<ModeStatsBuilder> all, agreed;
   // With the data at hand, what follows each mode in it (analysis/mode_outcomes.h).
   std::unique_ptr<ModeOutcomesBuilder> outcomes;
-  std::map<std::string, Scene> scenes;
-  if (!data.empty())
-    for (Scene& sc : LoadScenes(data, SceneOptionsOf(scene))) scenes.emplace(sc.name, std::move(sc));
+  std::vector<Scene> scenes;
+  std::map<std::string, const Scene*> scene_named;
+  if (!data.empty()) scenes = LoadScenes(data, SceneOptionsOf(scene));
+  for (const Scene& sc : scenes) scene_named[sc.name] = &sc;
   bool consensus = false;
   long edges = 0;
   auto start = [&](int modes) {
@@ -206,7 +207,7 @@ int RunStats(int argc, char** argv) {
       if (r.agreement >= min_agreement - 1e-9) agreed->Add(c);
     }
     all->Add(c);
-    if (outcomes) outcomes->Add(scenes.at(c.scene), c);
+    if (outcomes) outcomes->Add(*scene_named.at(c.scene), c);
   };
   if (!modes_csv.empty()) {
     CheckUser(models.empty(), "stats: give --modes FILE, or --data with --model");
@@ -241,9 +242,7 @@ int RunStats(int argc, char** argv) {
       eo.relation = rel;
       eo.bootstrap = so.bootstrap;
       ModeEffectsBuilder effects(model.Options().modes, eo);
-      std::vector<Scene> in_order;
-      for (auto& [name, sc] : scenes) in_order.push_back(sc);
-      ForEachEffectRow(model, in_order, eo, [&](const EffectRow& r) { effects.Add(r); });
+      ForEachEffectRow(model, scenes, eo, [&](const EffectRow& r) { effects.Add(r); });
       const ModeEffects e = effects.Finish();
       if (e.edges > 0) {
         WriteFileAtomically(folder.File("effects.json"), ToJson(e));

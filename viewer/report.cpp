@@ -174,7 +174,10 @@ ModeEffects EffectsSection(Report& r) {
             "mode, against the neighbour left out; the other agents keep the model's joint forecast "
             "(<code>modescope effects</code>, <a href=\"effects.json\">effects.json</a>, docs/MODEL.md).</p>\n"
          << "<img src=\"effects.png\" alt=\"each mode's mean effect in the agent's frame\">\n"
-         << MarkdownToHtml(ToMarkdown(e).substr(ToMarkdown(e).find("## Every edge")));
+         << [&] {
+              const std::string md = ToMarkdown(e);
+              return MarkdownToHtml(md.substr(md.find("## Every edge")));
+            }();
   return e;
 }
 

@@ -10,17 +10,12 @@
 namespace modescope::formats {
 namespace {
 
+// SplitCommas, each field without surrounding spaces and quotes.
 std::vector<std::string_view> Split(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  for (size_t i = 0; i <= s.size(); ++i) {
-    if (i == s.size() || s[i] == ',') {
-      std::string_view f = s.substr(start, i - start);
-      while (!f.empty() && (f.front() == ' ' || f.front() == '"')) f.remove_prefix(1);
-      while (!f.empty() && (f.back() == ' ' || f.back() == '"')) f.remove_suffix(1);
-      out.push_back(f);
-      start = i + 1;
-    }
+  std::vector<std::string_view> out = SplitCommas(s);
+  for (std::string_view& f : out) {
+    while (!f.empty() && (f.front() == ' ' || f.front() == '"')) f.remove_prefix(1);
+    while (!f.empty() && (f.back() == ' ' || f.back() == '"')) f.remove_suffix(1);
   }
   return out;
 }

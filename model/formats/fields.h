@@ -40,6 +40,8 @@ void ForEachLine(const std::string& text, F f) {
 
 // The fields of a line separated by spaces or tabs.
 std::vector<std::string_view> SplitFields(std::string_view s);
+// The fields of a line separated by commas, as they stand (an empty line is one empty field).
+std::vector<std::string_view> SplitCommas(std::string_view s);
 
 // The shortest text that reads back as the same double.
 std::string Number(double v);

@@ -5,6 +5,7 @@
 #include "model/internal/edge_head.h"
 #include "model/internal/lstm_sequence.h"
 #include "model/internal/mode_choice.h"
+#include "model/internal/offset_path.h"
 #include "model/internal/social_term.h"
 
 namespace modescope::internal {
@@ -372,16 +373,7 @@ std::pair<torch::Tensor, torch::Tensor> ModeNetworkImpl::Encode(const Batch& b, 
 torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::Tensor c, bool sampled, ModePick pick,
                                        at::Generator& gen, bool mixture_mean, torch::Tensor* log_density) {
   const int64_t obs = o_.window.obs_steps, pred = o_.window.pred_steps;
-  auto pos = b.pos.select(1, obs - 1);
-  // With offset_base "cv" each drawn deviation is added to the last observed offset, and the positions
-  // are constant velocity, made as the cv baseline makes it (model/baselines.cpp, in double), plus the
-  // deviations so far: a model whose deviations are zero forecasts the baseline's positions exactly.
-  torch::Tensor base, last, velocity, deviations;
-  if (o_.OffsetsFromCv()) {
-    base = b.offset.select(1, obs - 1);
-    last = pos.to(torch::kDouble);
-    velocity = last - b.pos.select(1, obs - 2).to(torch::kDouble);
-  }
+  OffsetPath path(o_.OffsetsFromCv(), b.pos.select(1, obs - 1), b.pos.select(1, obs - 2), b.offset.select(1, obs - 1));
   // The state after the last observed step already predicts the first future offset.
   auto raw = head_(h);
   std::vector<torch::Tensor> out;
@@ -394,15 +386,9 @@ torch::Tensor ModeNetworkImpl::Rollout(const Batch& b, torch::Tensor h, torch::T
       auto ll = -MixtureNll(mixture, offset);
       *log_density = t == 0 ? ll : *log_density + ll;
     }
-    if (base.defined()) {
-      deviations = t == 0 ? offset : deviations + offset;
-      offset = offset + base;
-      pos = (last + velocity * static_cast<double>(t + 1)).to(torch::kFloat) + deviations;
-    } else {
-      pos = pos + offset;
-    }
-    out.push_back(pos);
-    if (t + 1 < pred) raw = Step(pos, offset, b, h, c, pick, gen);
+    offset = path.Advance(offset);
+    out.push_back(path.pos());
+    if (t + 1 < pred) raw = Step(path.pos(), offset, b, h, c, pick, gen);
   }
   return torch::stack(out, 1);
 }

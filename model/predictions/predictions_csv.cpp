@@ -15,17 +15,6 @@ namespace {
 
 const char* const kHeader = "scene,obs_frame,agent,sample,frame,x,y";
 
-std::vector<std::string_view> SplitCommas(std::string_view line) {
-  std::vector<std::string_view> f;
-  size_t start = 0;
-  for (size_t i = 0; i <= line.size(); ++i)
-    if (i == line.size() || line[i] == ',') {
-      f.push_back(line.substr(start, i - start));
-      start = i + 1;
-    }
-  return f;
-}
-
 }  // namespace
 
 Predictions ReadPredictionsCsv(const std::string& path) {
@@ -45,7 +34,7 @@ Predictions ParsePredictionsCsv(const std::string& text, const std::string& path
       header = true;
       return;
     }
-    const auto f = SplitCommas(s);
+    const auto f = formats::SplitCommas(s);
     CheckUser(f.size() == 7, where + "expected 7 columns (" + kHeader + "), got " + std::to_string(f.size()));
     CheckUser(!f[0].empty(), where + "empty scene");
     const int obs_frame = static_cast<int>(formats::ParseId(f[1], "obs_frame", "a frame id", where));
