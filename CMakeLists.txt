@@ -28,6 +28,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+# Position-independent code everywhere: the Python module (python/) links the same static libraries
+# as the command, into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 include(cmake/modescope_helpers.cmake)
 
 add_subdirectory(base)
@@ -35,6 +39,7 @@ add_subdirectory(model)
 add_subdirectory(analysis)
 add_subdirectory(renderer)
 add_subdirectory(viewer)
+add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)

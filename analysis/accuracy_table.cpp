@@ -44,7 +44,9 @@ AccuracyRow ScoreBaseline(const AccuracyRequest& r, const AccuracyTarget& t) {
 AccuracyRow ScorePredictions(const AccuracyRequest& r, const AccuracyTarget& t) {
   const WindowOptions w;
   const auto windows = BuildFolderWindows(t.folder, w);
-  const Predictions p = ReadPredictionsCsv(r.predictions);
+  Predictions read;
+  if (!r.given_predictions) read = ReadPredictions(r.predictions);
+  const Predictions& p = r.given_predictions ? *r.given_predictions : read;
   const MatchedPredictions m = MatchPredictions(p, windows, w.obs_steps, w.pred_steps, r.partial,
                                                 r.single == SingleForecast::kSampleMean);
   AccuracyRow row{t, ScoreFutures(m.windows, m.futures, w.obs_steps), {}};

@@ -3,6 +3,7 @@
 // split with best-of-K in both conventions and K = 1, every single-forecast option on
 // request, the average over the rows, as text or JSON.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "model/predictor.h"
 
 namespace modescope {
+
+struct Predictions;  // model/predictions/predictions.h
 
 struct AccuracyTarget {
   std::string set, split;  // a shipped set's split, or "-" and the folder given
@@ -26,6 +29,9 @@ struct AccuracyRequest {
   // K = 1 from sample 0 (or the samples' mean with single kSampleMean); with `partial`, windows
   // without predictions are left out and counted.
   std::string predictions;
+  // The same already in memory (the Python module's arrays): scored instead of reading the file;
+  // `predictions` then only names them.
+  std::shared_ptr<const Predictions> given_predictions;
   bool partial = false;
   double heading_sigma_deg = 25;            // cv-sampled
   int k = 20;

@@ -4,6 +4,7 @@
 
 #include "analysis/mode_consensus.h"
 #include "base/user_error.h"
+#include "model/predictions/predictions.h"
 
 namespace modescope {
 
@@ -43,7 +44,16 @@ FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame,
       if (r.strict) throw;
       have_window = false;
     }
-    if (have_window) {
+    if (have_window && r.predictions) {
+      std::optional<Futures> f = PredictionsOfWindow(*r.predictions, fan.window, w.obs_steps, w.pred_steps,
+                                                      r.single == SingleForecast::kSampleMean);
+      CheckUser(f || !r.strict, r.predictions->path + ": no predictions for the window of " + scene.name +
+                                    " ending its observation at frame " + std::to_string(frame));
+      if (f) {
+        fan.futures = std::move(*f);
+        c.fan = std::move(fan);
+      }
+    } else if (have_window) {
       fan.futures = model.Sample({&fan.window}, r.k, r.seed, {}, r.single)[0];
       c.fan = std::move(fan);
     }

@@ -14,7 +14,8 @@
 
 namespace modescope {
 
-struct SceneRuns;  // analysis/mode_consensus.h
+struct SceneRuns;    // analysis/mode_consensus.h
+struct Predictions;  // model/predictions/predictions.h
 
 struct FrameRequest {
   int agent = -1;           // pedestrian id; -1: every agent
@@ -28,6 +29,10 @@ struct FrameRequest {
   // Other runs of the model's recipe (analysis/mode_consensus.h): the edges take their consensus
   // mode and FrameContent::agreement its share. Null: the one model's modes.
   const SceneRuns* runs = nullptr;
+  // Another predictor's forecasts (a predictions file): the fan's futures are the window's from them
+  // instead of the model's samples (k and seed then unused; the bold line is sample 0, or with
+  // single kSampleMean the samples' mean).
+  const Predictions* predictions = nullptr;
   // strict: a frame off the grid or with nobody, an absent agent, or (for fans) no window
   // ending here is a UserError; otherwise those parts are left empty (videos run through them).
   bool strict = true;

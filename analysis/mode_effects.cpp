@@ -130,6 +130,13 @@ void ForEachEffectRow(const Predictor& model, const std::vector<Scene>& scenes, 
   }
 }
 
+ModeEffects MeasureModeEffects(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
+                               const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  ModeEffectsBuilder builder(model.Options().modes, o);
+  ForEachEffectRow(model, scenes, o, [&](const EffectRow& row) { builder.Add(row); }, on_scene);
+  return builder.Finish();
+}
+
 ModeEffectsBuilder::ModeEffectsBuilder(int modes, const EffectsOptions& o)
     : modes_(modes), o_(o), own_(modes, 0), means_(kGroups * modes * kParts) {}
 

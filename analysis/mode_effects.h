@@ -100,6 +100,10 @@ class ModeEffectsBuilder {
   ClusterMeans means_;
 };
 
+// Every edge's effects of the scenes (ForEachEffectRow) summarised per mode, with the labels.
+ModeEffects MeasureModeEffects(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
+                               const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+
 // The rule of the labels, as printed with them.
 extern const char* const kEffectLabelRule;
 

@@ -21,6 +21,7 @@ modescope_add_library(modescope_model
   edge_effects.cpp
   predictions/predictions.cpp
   predictions/predictions_csv.cpp
+  predictions/predictions_ndjson.cpp
   sigma_calibration.cpp
   baselines.cpp
   trainer.cpp

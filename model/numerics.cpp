@@ -134,4 +134,9 @@ void PinNumericPath(NumericPath path, char** argv) {
                   std::strerror(errno) + "); set it yourself (docs/RELIABILITY.md) or use --numerics fastest");
 }
 
+bool PinNumericPathInProcess(NumericPath path) {
+  for (const auto& [var, value] : MissingEnvironment(path)) setenv(var.c_str(), value.c_str(), 1);
+  return LoadedBlasFollows(path);
+}
+
 }  // namespace modescope

@@ -45,6 +45,11 @@ bool LoadedBlasFollows(NumericPath path);
 // test call it first thing. Throws UserError when the re-execution fails.
 void PinNumericPath(NumericPath path, char** argv);
 
+// The same for a library caller that cannot start again (the Python module): sets the variables
+// `path` lacks and says whether the OpenBLAS already loaded follows them (false: its kernels are
+// its own choice for this CPU, so sums may differ from the command's in the last bits).
+bool PinNumericPathInProcess(NumericPath path);
+
 // What computes this process's sums, read from the process itself (for checkpoints, logs,
 // `modescope --version` and `info`).
 struct NumericsReport {

@@ -12,22 +12,37 @@ namespace modescope {
 
 namespace fs = std::filesystem;
 
-void WriteImage(const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0) throw UserError(path + ": cannot write an empty image");
+namespace {
+
+// `image` in the format of `extension` (".png"); false for one OpenCV cannot write.
+bool Encode(const Image& image, const std::string& extension, std::vector<uchar>& bytes) {
   cv::Mat rgba(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
   cv::Mat bgra;
   cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
+  try {
+    return cv::imencode(extension, bgra, bytes);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+void WriteImage(const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0) throw UserError(path + ": cannot write an empty image");
   // Encoded in memory and written by us, so that a full disk is reported as such
   // (libpng would print its own line and OpenCV say only "false").
   std::vector<uchar> bytes;
-  bool encoded = false;
-  try {
-    encoded = cv::imencode(fs::path(path).extension().string(), bgra, bytes);
-  } catch (const cv::Exception&) {
-    encoded = false;
-  }
-  if (!encoded) throw UserError(path + ": cannot write image (unknown image extension)");
+  if (!Encode(image, fs::path(path).extension().string(), bytes))
+    throw UserError(path + ": cannot write image (unknown image extension)");
   WriteFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+std::string EncodePng(const Image& image) {
+  CheckUser(image.width > 0 && image.height > 0, "cannot encode an empty image");
+  std::vector<uchar> bytes;
+  CheckUser(Encode(image, ".png", bytes), "cannot encode the image as PNG");
+  return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 Image ReadImage(const std::string& path) {

@@ -10,6 +10,9 @@ namespace modescope {
 // Throws UserError naming the path when it cannot be written.
 void WriteImage(const std::string& path, const Image& image);
 
+// The same PNG bytes in memory (the Python module's Jupyter display).
+std::string EncodePng(const Image& image);
+
 // Reads an image back as RGBA (used by tests and contact sheets).
 Image ReadImage(const std::string& path);
 

@@ -40,7 +40,7 @@ echo "main: per-edge modes and their statistics on zara1/test"
 $ms modes --data assets/data/eth_ucy/zara1/test --model "$model" --out "$out/modes-zara1.csv"
 $ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
 $ms stats --modes "$out/modes-zara1.csv" --format pdf --resamples 200 --permutations 0 --out "$out/stats-pdf"
-$ms gallery --model "$model" --data assets/data/eth_ucy/zara1/test --out "$out/gallery"
+$ms gallery --model "$model" --data assets/data/eth_ucy/zara1/test --effects --out "$out/gallery"
 
 echo "main: what the three default seeds of zara1 agree on (consensus modes; disagreed edges grey)"
 seeds=(--model assets/models/study/zara1-default-s1.pt --model assets/models/study/zara1-default-s2.pt --model assets/models/study/zara1-default-s3.pt)
@@ -49,7 +49,7 @@ $ms modes --data assets/data/eth_ucy/zara1/test "${seeds[@]}" --out "$out/consen
 $ms stats --modes "$out/consensus-zara1.csv" --resamples 200 --permutations 0 --out "$out/stats-consensus"
 
 echo "main: the interactive inspector of zara1 (open inspect/index.html in any browser)"
-$ms inspect --data "$zara1" --model "$model" --background scene --out "$out/inspect"
+$ms inspect --data "$zara1" --model "$model" --background scene --effects --out "$out/inspect"
 
 echo "main: the HTML report"
 $ms report --model "$model" --set zara1 --consensus-model assets/models/study/zara1-default-s1.pt \

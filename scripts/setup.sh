@@ -12,6 +12,7 @@ packages=(
   libcxxopts-dev catch2 nlohmann-json3-dev libssl-dev libcairo2-dev
   poppler-utils libxml2-utils
   ffmpeg
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 # The inspector's browser test (tests/browser/inspect_test.py): a real headless browser. Where these

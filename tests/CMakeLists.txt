@@ -15,6 +15,10 @@ modescope_add_test(test_model
           model/evaluate_test.cpp model/edge_effects_test.cpp model/forecast_training_test.cpp model/mode_order_test.cpp model/checkpoint_test.cpp model/formats_test.cpp
   LIBS modescope_model torch)
 target_precompile_headers(test_model REUSE_FROM modescope_model)
+# The library's precompiled header is built as position-independent code (-fPIC, for the Python
+# module); an executable that reuses it must be compiled the same way, or gcc ignores it.
+set_target_properties(test_model PROPERTIES POSITION_INDEPENDENT_CODE OFF)  # no -fPIE before it
+target_compile_options(test_model PRIVATE -fPIC)
 
 modescope_add_test(test_analysis
   TAGS audit analysis
@@ -43,7 +47,7 @@ modescope_add_test(test_viewer
   LIBS modescope_viewer)
 
 modescope_add_test(test_cli
-  TAGS cli reliability distributed assets numerics
+  TAGS cli modes predictions reliability distributed assets numerics
   SOURCES cli/cli_test.cpp cli/model_cli_test.cpp cli/assets_test.cpp cli/modes_cli_test.cpp cli/reliability_test.cpp cli/scene_cli_test.cpp
           cli/distributed_cli_test.cpp cli/numerics_cli_test.cpp cli/effects_cli_test.cpp cli/predictions_cli_test.cpp
   LIBS modescope_model modescope_renderer torch)
@@ -66,4 +70,16 @@ target_link_libraries(test_golden PRIVATE Catch2::Catch2 modescope_analysis mode
 target_compile_definitions(test_golden PRIVATE MODESCOPE_ASSETS_DIR="${MODESCOPE_ASSETS_DIR}"
   MODESCOPE_GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.json")
 target_precompile_headers(test_golden REUSE_FROM modescope_model)
+set_target_properties(test_golden PROPERTIES POSITION_INDEPENDENT_CODE OFF)  # as test_model: the header's settings
+target_compile_options(test_golden PRIVATE -fPIC)
 add_test(NAME golden COMMAND test_golden "[golden]")
+
+# The Python module (python/) against the command on the same input, with Debian's pytest.
+if(TARGET modescope_python)
+  add_test(NAME python COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MODESCOPE_BIN=$<TARGET_FILE:modescope>;MODESCOPE_ASSETS=${MODESCOPE_ASSETS_DIR}")
+else()
+  add_test(NAME python COMMAND sh -c "echo 'python: the module was not built (pybind11-dev missing)'; exit 77")
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
+endif()

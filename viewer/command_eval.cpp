@@ -35,7 +35,7 @@ int RunEval(int argc, char** argv) {
       ("model", "checkpoint; with --all, {set} in the name is replaced by each set", cxxopts::value(model_path))
       ("baseline", "cv, kalman or cv-sampled (K headings around constant velocity) instead of a model",
        cxxopts::value(baseline))
-      ("predictions", "instead of a model: another predictor's forecasts, a predictions CSV "
+      ("predictions", "instead of a model: another predictor's forecasts, a predictions CSV or TrajNet++ ndjson (.ndjson) "
                       "(scene,obs_frame,agent,sample,frame,x,y; README), scored on the same windows; K = 1 is sample 0 "
                       "(--single mean: the samples' mean)", cxxopts::value(predictions))
       ("partial", "--predictions: leave out (and count) the data's windows without predictions instead of failing")

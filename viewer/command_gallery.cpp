@@ -1,7 +1,9 @@
 // `gallery`: per mode, a contact sheet of the edges the model is most sure of.
+#include <cstdio>
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "analysis/mode_effects.h"
 #include "base/output_folder.h"
 #include "base/user_error.h"
 #include "viewer/command_help.h"
@@ -38,10 +40,13 @@ int RunGallery(int argc, char** argv) {
        "(with --homography)", cxxopts::value(so.background))
       ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(so.homography))
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(so.dim)->default_value("0.3"))
+      ("effects", "title each sheet with what its mode does to the forecast, the label by effect (modescope "
+                  "effects: every edge's counterfactuals, about 8 s on zara1's test split)")
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
-                     "modescope gallery --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --out gallery/"}))
+                     "modescope gallery --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --out gallery/",
+                     "modescope gallery --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --effects --out gallery/   (sheets titled by what each mode does)"}))
     return 0;
   CheckUser(!models.empty() && !data.empty() && !out.empty(), "gallery: --model, --data and --out are required");
   CheckUser(min_agreement > 0 && min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
@@ -64,6 +69,12 @@ int RunGallery(int argc, char** argv) {
   std::vector<const Predictor*> others;
   for (const Predictor& p : loaded) others.push_back(&p);
   const std::vector<Scene> scenes = LoadScenes(data);
+  if (args.count("effects")) {
+    std::fprintf(stderr, "gallery: effects of every edge (modescope effects)\n");
+    const ModeEffects e = MeasureModeEffects(model, scenes, EffectsOptions{});
+    CheckUser(e.edges > 0, "--effects: no edge of the data is in a full window");
+    so.effect_labels = e.labels;
+  }
   OutputFolder folder(out);  // the sheets and their index land together or not at all
   WriteGallery(model, scenes, folder.path(), go, so, others, min_agreement);
   folder.Commit();

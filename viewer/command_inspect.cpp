@@ -35,13 +35,18 @@ int RunInspect(int argc, char** argv) {
        cxxopts::value(size)->default_value("1280x720"))
       ("k", "sampled futures of each window", cxxopts::value(o.k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(o.seed)->default_value("1"))
+      ("effects", "what each edge does to its agent's forecast in its tooltip (at each window's last observed "
+                  "step), and each mode's label by effect in the legend (modescope effects; about 8 s on zara1)")
+      ("predictions", "another predictor's forecasts, a predictions CSV or TrajNet++ ndjson (README): its fan beside "
+                      "the model's, toggled by name (give several for several fans)", cxxopts::value(o.predictions))
       ("out", "output folder (index.html and its data)", cxxopts::value(o.out))
       ("h,help", "show this help");
   AddSingleForecastFlag(opts);
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {"modescope inspect --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
                              "--model assets/models/zara1-v1.pt --out inspect/   (then open inspect/index.html)",
-                             "modescope inspect --data ... --model ... --background scene --out inspect/"}))
+                             "modescope inspect --data ... --model ... --background scene --out inspect/",
+                             "modescope inspect --data ... --model ... --predictions my-model.csv --out inspect/   (its fan beside the model's)"}))
     return 0;
   if (!models.empty()) o.model_path = models[0];
   o.other_models.assign(models.begin() + (models.empty() ? 0 : 1), models.end());
@@ -56,6 +61,7 @@ int RunInspect(int argc, char** argv) {
   o.width = sized.width;
   o.height = sized.height;
   o.single = SingleForecastOf(args);
+  o.effects = args.count("effects") > 0;
   o.page_dir = AssetsDir() + "/inspector";
   SetComputeThreads(1);
   const InspectorSummary s = WriteInspector(o, [](int done, int total) {

@@ -241,9 +241,7 @@ int RunStats(int argc, char** argv) {
       EffectsOptions eo;
       eo.relation = rel;
       eo.bootstrap = so.bootstrap;
-      ModeEffectsBuilder effects(model.Options().modes, eo);
-      ForEachEffectRow(model, scenes, eo, [&](const EffectRow& r) { effects.Add(r); });
-      const ModeEffects e = effects.Finish();
+      const ModeEffects e = MeasureModeEffects(model, scenes, eo);
       if (e.edges > 0) {
         WriteFileAtomically(folder.File("effects.json"), ToJson(e));
         WriteFileAtomically(folder.File("effects.md"), ToMarkdown(e));

@@ -11,6 +11,7 @@
 
 #include "analysis/mode_consensus.h"
 #include "base/user_error.h"
+#include "model/predictions/predictions.h"
 #include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
@@ -25,7 +26,7 @@ namespace modescope {
 namespace {
 
 struct ViewArgs {
-  std::string data, out, agent = "all", size = "1280x720";
+  std::string data, out, agent = "all", size = "1280x720", predictions;
   std::vector<std::string> models;
   double min_agreement = 1;
   float dpi = 0;
@@ -40,6 +41,9 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
                 "modes relabelled to the first run's (docs/MODES.md)", cxxopts::value(a.models))
       ("min-agreement", "with several models: edges agreed by fewer than this share of the runs are drawn thin and grey",
        cxxopts::value(a.min_agreement)->default_value("1"))
+      ("predictions", "the fan from another predictor's forecasts, a predictions CSV (scene,obs_frame,agent,sample,"
+                      "frame,x,y; README) instead of the model's samples; the model still gives the edges",
+       cxxopts::value(a.predictions))
       ("agent", "pedestrian id, or all", cxxopts::value(a.agent)->default_value("all"))
       ("view", "modes, edges, fan or both", cxxopts::value(a.view.view)->default_value(default_view))
       ("k", "sampled futures in fans", cxxopts::value(a.view.k)->default_value("20"))
@@ -69,7 +73,14 @@ struct Prepared {
   Predictor model;
   std::vector<Predictor> others;
   std::unique_ptr<SceneRuns> runs;
+  std::unique_ptr<Predictions> predictions;  // --predictions: the fan's futures
 };
+
+// The viewer of a prepared view, with its runs and predictions.
+void Attach(SceneViewer& viewer, const Prepared& p) {
+  viewer.SetRuns(p.runs.get());
+  viewer.SetPredictions(p.predictions.get());
+}
 
 // Checks and completes the view arguments; loads the scene and the models, and matches the runs.
 Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
@@ -97,8 +108,15 @@ Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
     }
   }
   a.view.Check();
+  CheckUser(a.predictions.empty() || a.view.view == "fan" || a.view.view == "both",
+            "--predictions: they are drawn as a fan; give --view fan or both");
+  CheckUser(a.predictions.empty() || (args.count("k") == 0 && args.count("seed") == 0),
+            "--predictions: the fan is the file's samples; --k and --seed are the model's");
+  CheckUser(a.predictions.empty() || args.count("single") == 0 || a.view.single == SingleForecast::kSampleMean,
+            "--single: with --predictions, the bold line is sample 0 or mean (of the samples)");
   SetComputeThreads(1);
-  Prepared p{LoadScene(a.data, SceneOptionsOf(a.scene)), Predictor::Load(a.models[0]), {}, nullptr};
+  Prepared p{LoadScene(a.data, SceneOptionsOf(a.scene)), Predictor::Load(a.models[0]), {}, nullptr, nullptr};
+  if (!a.predictions.empty()) p.predictions = std::make_unique<Predictions>(ReadPredictions(a.predictions));
   if (a.models.size() >= 2) {
     std::vector<const Predictor*> others;
     for (size_t m = 1; m < a.models.size(); ++m) p.others.push_back(Predictor::Load(a.models[m]));
@@ -136,12 +154,13 @@ int RunRender(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope render --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --model assets/models/zara1-v1.pt --frame 800 --agent 17 --view both --out fig.png",
-                     "modescope render ... --background scene --out fig.pdf   (on the camera image, vector)"}))
+                     "modescope render ... --background scene --out fig.pdf   (on the camera image, vector)",
+                     "modescope render ... --view fan --predictions my-model.csv --out fan.png   (another predictor's samples)"}))
     return 0;
   CheckUser(args.count("frame") > 0, "--frame F is required");
   const Prepared p = Prepare(a, args);
   SceneViewer viewer(p.scene, p.model, a.view);
-  viewer.SetRuns(p.runs.get());
+  Attach(viewer, p);
   viewer.Write(frame, a.out);
   std::cerr << "render: " << a.out << "\n";
   return 0;
@@ -167,7 +186,7 @@ int RunVideo(int argc, char** argv) {
   const Prepared p = Prepare(a, args);
   const Scene& scene = p.scene;
   SceneViewer viewer(p.scene, p.model, a.view);
-  viewer.SetRuns(p.runs.get());
+  Attach(viewer, p);
   const ViewOptions& vo = viewer.options();
   const int width = static_cast<int>(std::lround(vo.width * vo.scale)), height = static_cast<int>(std::lround(vo.height * vo.scale));
   std::vector<int> frames;
@@ -207,7 +226,7 @@ int RunSheet(int argc, char** argv) {
             "--out: a contact sheet is an image (.png); for SVG or PDF write single views with `modescope render`");
   const Prepared p = Prepare(a, args);
   SceneViewer viewer(p.scene, p.model, a.view);
-  viewer.SetRuns(p.runs.get());
+  Attach(viewer, p);
   std::vector<int> frames;
   if (!frames_text.empty()) {
     std::stringstream ss(frames_text);

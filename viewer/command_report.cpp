@@ -25,10 +25,14 @@ int RunReport(int argc, char** argv) {
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(o.dim)->default_value("0.3"))
       ("consensus-model", "a run of one recipe for the section \"What the seeds agree on\" (give two or more, "
                           "e.g. assets/models/study/zara1-default-s{1,2,3}.pt)", cxxopts::value(o.consensus_models))
+      ("predictions", "another predictor's forecasts on the set's test split, a predictions CSV or TrajNet++ ndjson "
+                      "(README): a row of the accuracy table (give several for several rows)",
+       cxxopts::value(o.predictions))
       ("h,help", "show this help");
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {"modescope report --model assets/models/zara1-v1.pt --set zara1 --out report/",
-                             "modescope report --model assets/models/zara1-v1.pt --set zara1 --background scene --out report/"}))
+                             "modescope report --model assets/models/zara1-v1.pt --set zara1 --background scene --out report/",
+                             "modescope report --model assets/models/zara1-v1.pt --set zara1 --predictions my-model.csv --out report/"}))
     return 0;
   CheckUser(o.consensus_models.size() != 1, "--consensus-model: give two or more runs (or none)");
   o.set_name = set;

@@ -16,7 +16,7 @@ namespace modescope {
 
 int RunSample(int argc, char** argv) {
   cxxopts::Options opts("modescope sample", "Sampled futures of every agent of the window whose observation ends at "
-                                            "frame F, as JSON (metres, world frame); or, as a predictions CSV, of that "
+                                            "frame F, as JSON (metres, world frame); or, as predictions (CSV or TrajNet++ ndjson), of that "
                                             "window or of every window of --data (eval's draws: eval --predictions "
                                             "scores them as eval --model does).");
   std::string model_path, data, out, format = "json";
@@ -26,8 +26,9 @@ int RunSample(int argc, char** argv) {
       ("model", "checkpoint", cxxopts::value(model_path))
       ("data", "trajectory file (a file or folder with --format csv)", cxxopts::value(data))
       ("frame", "frame id of the last observed step (--format csv without it: every window)", cxxopts::value(frame))
-      ("format", "json (one window, with its past and true future) or csv (predictions: "
-                 "scene,obs_frame,agent,sample,frame,x,y)", cxxopts::value(format)->default_value("json"))
+      ("format", "json (one window, with its past and true future), csv (predictions: "
+                 "scene,obs_frame,agent,sample,frame,x,y) or ndjson (TrajNet++'s predictions, one data file: name "
+                 "--out after it, e.g. crowds_zara01.ndjson)", cxxopts::value(format)->default_value("json"))
       ("k", "samples", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
@@ -37,17 +38,22 @@ int RunSample(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --frame 800 --k 20",
-                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --format csv --out zara1-test.csv"}))
+                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test --format csv --out zara1-test.csv",
+                     "modescope sample --model assets/models/zara1-v1.pt --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --format ndjson --out crowds_zara01.ndjson"}))
     return 0;
   CheckUser(!model_path.empty(), "sample: --model FILE is required");
   CheckUser(!data.empty(), "sample: --data FILE is required");
-  CheckUser(format == "json" || format == "csv", "--format: expected json or csv, got \"" + format + "\"");
-  CheckUser(args.count("frame") > 0 || format == "csv", "sample: --frame F is required (or --format csv: every window)");
+  CheckUser(format == "json" || format == "csv" || format == "ndjson",
+            "--format: expected json, csv or ndjson, got \"" + format + "\"");
+  CheckUser(args.count("frame") > 0 || format != "json",
+            "sample: --frame F is required (or --format csv or ndjson: every window)");
+  CheckUser(format != "ndjson" || ListSceneFiles(data).size() == 1,
+            "--format ndjson: TrajNet++ keeps one predictions file per data file, named after it; give --data FILE");
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
   ApplySampleSpreadFlag(args, model);
   const SingleForecast single = SingleForecastOf(args);
-  if (format == "csv") {
+  if (format != "json") {
     // Every window (eval's windows and draws), or the one ending at --frame.
     std::vector<Window> windows;
     if (args.count("frame")) {
@@ -61,7 +67,9 @@ int RunSample(int argc, char** argv) {
     const std::vector<Futures> futures = SampleWindows(model, windows, k, seed, 64, single);
     std::vector<const Window*> ptrs;
     for (const Window& w : windows) ptrs.push_back(&w);
-    const std::string csv = FormatPredictionsCsv(ptrs, futures, model.Options().window.obs_steps);
+    const int obs = model.Options().window.obs_steps;
+    const std::string csv = format == "csv" ? FormatPredictionsCsv(ptrs, futures, obs)
+                                            : FormatPredictionsNdjson(ptrs, futures, obs, LoadScene(data).options.step_s);
     if (out.empty()) std::cout << csv;
     else WriteFileAtomically(out, csv);
     return 0;

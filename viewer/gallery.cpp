@@ -70,8 +70,18 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
       continue;
     }
     const int cols = std::min(so.cols, n), rows = (n + cols - 1) / cols;
-    Image sheet(tw * cols, (th + caption_h) * rows);
+    const bool titled = m < static_cast<int>(so.effect_labels.size());
+    const int title_h = titled ? caption_h : 0;
+    Image sheet(tw * cols, (th + caption_h) * rows + title_h);
     std::fill(sheet.rgba.begin(), sheet.rgba.end(), 255);
+    if (titled) {
+      RasterCanvas title(tw * cols, title_h);
+      title.Clear({1, 1, 1, 1});
+      title.DrawText("mode " + std::to_string(m + 1) + " by effect: " + so.effect_labels[m] + "   (modescope effects)",
+                     {caption_h * 0.3f, caption_h * 0.7f}, caption_h * 0.55f, Color::Rgb(30, 30, 30));
+      const Image t = title.Finish();
+      std::copy(t.rgba.begin(), t.rgba.end(), sheet.rgba.begin());
+    }
     for (int i = 0; i < n; ++i) {
       const GalleryEdge& e = chosen[m][i];
       ViewOptions vo;
@@ -92,13 +102,14 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
       const float size = caption_h * 0.5f;
       caption->DrawText(GalleryCaption(e), {caption_h * 0.3f, caption_h * 0.68f}, size, Color::Rgb(30, 30, 30));
       const Image text = caption->Finish();
-      const int x0 = (i % cols) * tw, y0 = (i / cols) * (th + caption_h);
+      const int x0 = (i % cols) * tw, y0 = title_h + (i / cols) * (th + caption_h);
       for (int y = 0; y < th; ++y) std::copy_n(tile.Pixel(0, y), tw * 4, sheet.Pixel(x0, y0 + y));
       for (int y = 0; y < caption_h; ++y) std::copy_n(text.Pixel(0, y), tw * 4, sheet.Pixel(x0, y0 + th + y));
       index.push_back({{"mode", m + 1}, {"rank", i + 1}, {"scene", e.row.scene}, {"frame", e.row.frame},
                        {"agent", e.row.agent}, {"neighbor", e.row.neighbor}, {"probability", e.confidence},
                        {"scenario", Name(e.row.rel.scenario)}, {"distance_m", e.row.rel.distance_m},
                        {"rel_speed_mps", e.row.rel.rel_speed_mps}});
+      if (titled) index.back()["mode_by_effect"] = so.effect_labels[m];
     }
     WriteImage(path, sheet);
     written.push_back(path);

@@ -15,6 +15,9 @@ struct GallerySheetOptions {
   double span_m = 10;  // metres across the tile's smaller side, centred on the agent
   std::string background, homography;  // as ViewOptions: tiles on the camera image
   float dim = 0.3f;
+  // Per mode, what it does to the forecast (the labels by effect, analysis/mode_effects.h): a title
+  // strip on each sheet and a field of each edge in gallery.json. Empty: no title.
+  std::vector<std::string> effect_labels;
 };
 
 // What is written under a tile: scenario, distance, relative speed, probability.

@@ -11,12 +11,14 @@
 #include "analysis/interaction_types.h"
 #include "analysis/frame_modes.h"
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_effects.h"
 #include "analysis/mode_table.h"
 #include "base/atomic_file.h"
 #include "base/base64.h"
 #include "base/output_folder.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
+#include "model/predictions/predictions.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {
@@ -41,8 +43,10 @@ std::string Fixed4(double v) {
 
 // Every window that ends its observation at a frame: its agents, and for each agent its K samples,
 // the single forecast and the ground truth, each from the last observed point, as centimetres in
-// int16 (base64): [agent][K + 2][1 + pred_steps][x, y].
-nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, const InspectorOptions& o) {
+// int16 (base64): [agent][K + 2][1 + pred_steps][x, y]. With `predictions`, their samples (K theirs,
+// the single forecast their sample 0) instead of the model's; null where they have none.
+nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, const InspectorOptions& o,
+                     const Predictions* predictions = nullptr) {
   // The views' own fan (analysis/frame_content.h): the same window and the same draws.
   FrameRequest r;
   r.edges = false;
@@ -51,6 +55,7 @@ nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, cons
   r.seed = o.seed;
   r.single = o.single;
   r.strict = false;  // no window ends here: no fan
+  r.predictions = predictions;
   const FrameContent c = ComputeFrame(scene, model, frame, r);
   if (!c.fan) return nullptr;
   const Window& win = c.fan->window;
@@ -73,7 +78,9 @@ nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, cons
       }
     }
   }
-  return {{"agents", win.ped_ids}, {"cm", Base64(cm.data(), cm.size() * sizeof(int16_t))}};
+  nlohmann::json fan = {{"agents", win.ped_ids}, {"cm", Base64(cm.data(), cm.size() * sizeof(int16_t))}};
+  if (predictions) fan["k"] = f.k;
+  return fan;
 }
 
 nlohmann::json ViewOf(const SceneViewer& viewer, bool background) {
@@ -97,6 +104,8 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   const Predictor model = Predictor::Load(o.model_path);
   CheckUser(model.Options().UsesModes(), "inspect: variant " + model.Options().variant + " has no modes");
   const Scene scene = LoadScene(o.data);
+  std::vector<Predictions> predictions;
+  for (const std::string& path : o.predictions) predictions.push_back(ReadPredictions(path));
   ViewOptions vo;
   vo.width = o.width;
   vo.height = o.height;
@@ -114,6 +123,12 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   j["view"] = ViewOf(viewer, !o.background.empty());
   j["dim"] = o.dim;
   j["k"] = o.k;
+  if (!predictions.empty()) {
+    nlohmann::json sources = nlohmann::json::array();
+    for (const Predictions& p : predictions)
+      sources.push_back({{"name", std::filesystem::path(p.path).filename().string()}, {"k", p.k}});
+    j["predictions"] = sources;
+  }
   j["obs_steps"] = model.Options().window.obs_steps;
   j["pred_steps"] = model.Options().window.pred_steps;
   j["trail_steps"] = vo.trail_steps;
@@ -121,6 +136,26 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   for (int g = 0; g < model.Options().modes; ++g) {
     colors.push_back(Hex(ModeColor(g)));
     names.push_back("mode " + std::to_string(g + 1));
+  }
+  // Each edge's effect as the model has it (its own mode against the neighbour left out), by step:
+  // [agent, neighbour, final, away, along, side] in metres (null for along and side: the agent stands).
+  std::map<int, nlohmann::json> effects_at;
+  if (o.effects) {
+    EffectsOptions eo;
+    ModeEffectsBuilder builder(model.Options().modes, eo);
+    const std::vector<Scene> one = {scene};
+    ForEachEffectRow(model, one, eo, [&](const EffectRow& r) {
+      builder.Add(r);
+      const EffectParts& e = r.effect.back();
+      auto m = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(Fixed4(v)); };
+      effects_at[(r.frame - scene.first_frame) / scene.options.frame_step].push_back(
+          {r.agent, r.neighbor, m(e.final_m), m(e.away_m), m(e.along_m), m(e.side_m)});
+    });
+    const ModeEffects summary = builder.Finish();
+    if (summary.edges > 0) {
+      for (int g = 0; g < model.Options().modes; ++g) names[g] += " (by effect: " + summary.labels[g] + ")";
+      j["effect_label_rule"] = kEffectLabelRule;
+    }
   }
   j["mode_colors"] = colors;
   j["mode_names"] = names;
@@ -171,7 +206,12 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     }
     nlohmann::json f = {{"frame", frame}, {"step", step}, {"peds", peds}};
     f["edges"] = edges_at.count(step) ? edges_at[step] : nlohmann::json::array();
+    if (effects_at.count(step)) f["effects"] = effects_at[step];
     f["fan"] = FanOf(model, scene, frame, o);
+    if (!predictions.empty()) {
+      f["fans"] = nlohmann::json::array();
+      for (const Predictions& p : predictions) f["fans"].push_back(FanOf(model, scene, frame, o, &p));
+    }
     summary.windows += !f["fan"].is_null();
     frames.push_back(std::move(f));
   }

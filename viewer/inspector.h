@@ -24,6 +24,12 @@ struct InspectorOptions {
   int k = 20;                          // sampled futures of each window
   uint64_t seed = 1;
   SingleForecast single = kDefaultSingleForecast;
+  // What each edge does to its agent's forecast (analysis/mode_effects.h), at every window's last
+  // observed step: a line of the edge's tooltip, and each mode's label by effect in the legend.
+  bool effects = false;
+  // Other predictors' forecasts (predictions files, model/predictions/): a fan each beside the
+  // model's, toggled by name on the page.
+  std::vector<std::string> predictions;
   std::string out;                     // the folder, written whole
   std::string page_dir;                // the page's sources (assets/inspector)
 };

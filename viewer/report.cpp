@@ -21,6 +21,7 @@
 #include "base/user_error.h"
 #include "model/baselines.h"
 #include "model/evaluate.h"
+#include "model/predictions/predictions.h"
 #include "model/provenance.h"
 #include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
@@ -119,7 +120,16 @@ Metrics AccuracySection(Report& r) {
          << "&deg;, Sch&ouml;ller et al. 2020)</td><td>" << Pair(mcvs.ade_ped, mcvs.fde_ped) << "</td><td>"
          << Pair(mcvs.ade_joint, mcvs.fde_joint) << "</td><td>" << Pair(mcvs.ade_k1, mcvs.fde_k1) << "</td></tr>\n"
          << "<tr><td>constant velocity</td><td colspan=3>" << Pair(mcv.ade_ped, mcv.fde_ped) << "</td></tr>\n"
-         << "<tr><td>Kalman filter</td><td colspan=3>" << Pair(mkf.ade_ped, mkf.fde_ped) << "</td></tr></table>\n";
+         << "<tr><td>Kalman filter</td><td colspan=3>" << Pair(mkf.ade_ped, mkf.fde_ped) << "</td></tr>\n";
+  // Other predictors' samples on the same windows, K = 1 their sample 0.
+  for (const std::string& path : r.o.predictions) {
+    const MatchedPredictions mp = MatchPredictions(ReadPredictions(path), r.windows, wo.obs_steps, wo.pred_steps, false);
+    const Metrics pm = ScoreFutures(mp.windows, mp.futures, wo.obs_steps);
+    r.html << "<tr><td>" << EscapeHtml(std::filesystem::path(path).filename().string()) << " (predictions, K = " << pm.k
+           << ")</td><td>" << Pair(pm.ade_ped, pm.fde_ped) << "</td><td>" << Pair(pm.ade_joint, pm.fde_joint) << "</td><td>"
+           << Pair(pm.ade_k1, pm.fde_k1) << "</td></tr>\n";
+  }
+  r.html << "</table>\n";
   return m;
 }
 
@@ -164,9 +174,7 @@ ModeEffects EffectsSection(Report& r) {
   std::cerr << "report: effects\n";
   EffectsOptions eo;
   eo.bootstrap.seed = r.o.seed;
-  ModeEffectsBuilder builder(r.model.Options().modes, eo);
-  ForEachEffectRow(r.model, r.scenes, eo, [&](const EffectRow& row) { builder.Add(row); });
-  const ModeEffects e = builder.Finish();
+  const ModeEffects e = MeasureModeEffects(r.model, r.scenes, eo);
   if (e.edges == 0) return e;
   WriteFileAtomically(r.dir + "/effects.json", ToJson(e));
   WriteFigure(r.dir + "/effects.png", 960, 600, 1.0f, [&](Canvas& c) { DrawEffectsFigure(c, e, "What each mode does"); });

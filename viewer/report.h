@@ -23,6 +23,9 @@ struct ReportOptions {
   // Runs of one recipe for the section "What the seeds agree on" (analysis/mode_consensus.h):
   // their consensus modes, statistics on the agreed edges and a view; empty: no such section.
   std::vector<std::string> consensus_models;
+  // Other predictors' forecasts (predictions files, model/predictions/): a row each in the accuracy
+  // table, scored on the same windows as the model.
+  std::vector<std::string> predictions;
   void Check() const;      // throws UserError naming the option at fault
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "analysis/frame_content.h"
 #include "analysis/frame_modes.h"
@@ -242,8 +243,15 @@ void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
     }
   }
   if (fan) {
-    items.push_back({std::to_string(o_.k) + " sampled futures", kFan.WithAlpha(0.6f), Mark::kThinLine});
-    items.push_back({"most likely (K = 1)", kFan, Mark::kLine});
+    if (predictions_) {
+      const std::string name = std::filesystem::path(predictions_->path).filename().string();
+      items.push_back({std::to_string(predictions_->k) + " futures of " + name, kFan.WithAlpha(0.6f), Mark::kThinLine});
+      items.push_back({o_.single == SingleForecast::kSampleMean ? "their mean (K = 1)" : "its sample 0 (K = 1)", kFan,
+                       Mark::kLine});
+    } else {
+      items.push_back({std::to_string(o_.k) + " sampled futures", kFan.WithAlpha(0.6f), Mark::kThinLine});
+      items.push_back({"most likely (K = 1)", kFan, Mark::kLine});
+    }
     items.push_back({"ground truth", kText, Mark::kDashed});
   }
   float w = 0;
@@ -279,6 +287,7 @@ FrameContent SceneViewer::Compute(int frame, bool strict) const {
   r.rule = rule_.get();
   r.strict = strict;
   r.runs = runs_;
+  r.predictions = predictions_;
   return ComputeFrame(scene_, model_, frame, r);
 }
 

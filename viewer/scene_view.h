@@ -7,6 +7,7 @@
 
 #include "analysis/frame_content.h"
 #include "analysis/neighborhood.h"
+#include "model/predictions/predictions.h"
 #include "model/predictor.h"
 #include "model/scene.h"
 #include "renderer/camera/camera.h"
@@ -69,6 +70,8 @@ class SceneViewer {
   // Other runs of the model's recipe (analysis/mode_consensus.h; outlives the viewer): edges in their
   // consensus mode, those agreed by fewer than runs->min_agreement of the runs thin and grey.
   void SetRuns(const SceneRuns* runs) { runs_ = runs; }
+  // Another predictor's forecasts (outlives the viewer): the fan draws them instead of the model's samples.
+  void SetPredictions(const Predictions* predictions) { predictions_ = predictions; }
 
   // Frames (ids) of the scene at which someone is present.
   std::vector<int> BusyFrames() const;
@@ -90,6 +93,7 @@ class SceneViewer {
   Camera camera_;                       // this frame's (following the agent)
   std::unique_ptr<RasterCanvas> canvas_;
   const SceneRuns* runs_ = nullptr;
+  const Predictions* predictions_ = nullptr;
 };
 
 }  // namespace modescope

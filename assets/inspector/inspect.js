@@ -29,21 +29,27 @@
       track.get(id).set(f.step, { x, y, px: worldToView(x, y) });
     }
   }
+  // The fans' sources: the model's samples, then each predictions file's (inspect --predictions).
+  const kPredictionColors = [[0, 140, 130], [150, 80, 20], [120, 60, 170], [90, 120, 30]];
+  const sources = [{ name: 'model', k: D.k, color: kFan }].concat((D.predictions || []).map((p, i) =>
+    ({ name: p.name, k: p.k, color: kPredictionColors[i % kPredictionColors.length] })));
+  const cssOf = c => 'rgb(' + c.join(',') + ')';
   const fanCache = new Map();
-  function fanOf(fi) {  // [agent][K + 2][1 + pred][2] in metres, decoded on first use
-    const fan = frames[fi].fan;
+  function fanOf(fi, src = 0) {  // [agent][K + 2][1 + pred][2] in metres, decoded on first use
+    const fan = src === 0 ? frames[fi].fan : (frames[fi].fans || [])[src - 1];
     if (!fan) return null;
-    if (!fanCache.has(fi)) {
+    const key = fi + ':' + src;
+    if (!fanCache.has(key)) {
       const bin = atob(fan.cm), bytes = new Uint8Array(bin.length);
       for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
-      fanCache.set(fi, { agents: fan.agents, cm: new Int16Array(bytes.buffer) });
+      fanCache.set(key, { agents: fan.agents, cm: new Int16Array(bytes.buffer), k: sources[src].k });
     }
-    return fanCache.get(fi);
+    return fanCache.get(key);
   }
 
   // ---- state, and the URL that holds it ----
   const state = { fi: 0, selected: -1, modes: Array(G).fill(true), scenarios: Array(D.scenarios.length).fill(true),
-                  zoom: 1, tx: 0, ty: 0, playing: false };
+                  fans: Array(sources.length).fill(true), zoom: 1, tx: 0, ty: 0, playing: false };
   function readHash() {
     const h = new URLSearchParams(location.hash.slice(1));
     if (h.has('f') && frameIndexOf.has(Number(h.get('f')))) state.fi = frameIndexOf.get(Number(h.get('f')));
@@ -51,6 +57,7 @@
     const mask = (key, arr) => { if (h.has(key)) h.get(key).split('').forEach((c, i) => { if (i < arr.length) arr[i] = c === '1'; }); };
     mask('m', state.modes);
     mask('s', state.scenarios);
+    mask('p', state.fans);
     if (h.has('z')) state.zoom = Math.min(40, Math.max(0.2, Number(h.get('z')) || 1));
     if (h.has('x')) state.tx = Number(h.get('x')) || 0;
     if (h.has('y')) state.ty = Number(h.get('y')) || 0;
@@ -61,6 +68,7 @@
     if (state.selected >= 0) h.set('a', state.selected);
     if (state.modes.includes(false)) h.set('m', bits(state.modes));
     if (state.scenarios.includes(false)) h.set('s', bits(state.scenarios));
+    if (state.fans.includes(false)) h.set('p', bits(state.fans));
     if (state.zoom !== 1 || state.tx || state.ty) {
       h.set('z', state.zoom.toFixed(3));
       h.set('x', state.tx.toFixed(1));
@@ -109,6 +117,15 @@
                                                           D.mode_colors[g], state.modes, g));
   const scenarioBoxes = D.scenarios.map((n, s) => addFilter(document.getElementById('scenario-filters'), 'scenario-' + n,
                                                             n, null, state.scenarios, s));
+  // With predictions files: a box per fan, by name (fan-0 the model's).
+  const fanBoxes = [];
+  if (sources.length > 1) {
+    const section = document.createElement('section'), list = document.createElement('div');
+    section.append(Object.assign(document.createElement('h2'), { textContent: 'Forecasts' }), list);
+    document.getElementById('legend').before(section);
+    sources.forEach((s, i) => fanBoxes.push(addFilter(list, 'fan-' + i, s.name + ' (K = ' + s.k + ')',
+                                                      cssOf(s.color), state.fans, i)));
+  }
   const legend = document.getElementById('legend');
   legend.append(Object.assign(document.createElement('h2'), { textContent: 'Legend' }));
   D.mode_names.forEach((n, g) => {
@@ -123,7 +140,8 @@
     legend.append(row);
   }
   [['rgb(220,30,30)', 'selected pedestrian'], ['rgba(40,90,200,0.6)', D.k + ' sampled futures'],
-   ['rgb(40,90,200)', 'single forecast'], [kText, 'ground truth (dashed)']].forEach(([c, n]) => {
+   ['rgb(40,90,200)', 'single forecast'], [kText, 'ground truth (dashed)']].concat(sources.slice(1).map(s =>
+    [cssOf(s.color), s.name + ': its ' + s.k + ' futures, bold its sample 0'])).forEach(([c, n]) => {
     const row = document.createElement('div');
     row.append(swatch(c), document.createTextNode(n));
     legend.append(row);
@@ -192,6 +210,7 @@
             -(a * f - c * d) / det, C / det, -(a * h - b * g) / det, (a * e - b * d) / det];
   }
   let drawCount = 0;
+  let fansDrawn = [];  // the sources whose fan the last draw showed (the tests read it)
   function draw() {
     const f = frames[state.fi];
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -224,11 +243,14 @@
       line([d.a, d.b], unit * (sel >= 0 ? 0.18 : 0.14), hexAlpha(D.mode_colors[e[2] - 1], D.runs ? 1 : 0.25 + 0.75 * p));
       if (sel >= 0) neighbourMode.set(e[1], e[2] - 1);
     }
-    // The selected agent's window: its K sampled futures, the single forecast and the ground truth.
-    const fan = sel >= 0 ? fanOf(state.fi) : null;
-    const a = fan ? fan.agents.indexOf(sel) : -1;
-    if (a >= 0) {
-      const K = D.k, T = D.pred_steps + 1, cm = fan.cm;
+    // The selected agent's window: each shown source's K futures and single forecast, the ground truth once.
+    fansDrawn = [];
+    let truth = null;
+    for (let src = 0; src < sources.length && sel >= 0; ++src) {
+      const fan = fanOf(state.fi, src);
+      const a = fan ? fan.agents.indexOf(sel) : -1;
+      if (a < 0) continue;
+      const K = fan.k, T = D.pred_steps + 1, cm = fan.cm;
       const pathOf = s => {
         const w = [];
         for (let t = 0; t < T; ++t) {
@@ -237,10 +259,14 @@
         }
         return path(w);
       };
-      for (let s = 0; s < K; ++s) line(pathOf(s), unit * 0.07, rgba(kFan, 0.25));
-      line(pathOf(K), unit * 0.22, rgba(kFan, 1));
-      line(pathOf(K + 1), unit * 0.14, kText, [unit * 0.5, unit * 0.35]);
+      if (!truth) truth = pathOf(K + 1);
+      if (!state.fans[src]) continue;
+      const c = sources[src].color;
+      for (let s = 0; s < K; ++s) line(pathOf(s), unit * 0.07, rgba(c, 0.25));
+      line(pathOf(K), unit * 0.22, rgba(c, 1));
+      fansDrawn.push(src);
     }
+    if (truth) line(truth, unit * 0.14, kText, [unit * 0.5, unit * 0.35]);
     // Pedestrians on top: the selected one red, its neighbours in their mode's colour, others grey.
     for (const [id] of f.peds) {
       const p = track.get(id).get(f.step).px;
@@ -283,7 +309,17 @@
            'distance ' + e[4] + ' m\n' +
            'relative speed ' + e[5] + ' m/s\n' +
            'scenario ' + D.scenarios[e[6]] + '\n' +
-           'interaction ' + (e[7] >= 0 ? D.interaction_types[e[7]] : '- (no full window)');
+           'interaction ' + (e[7] >= 0 ? D.interaction_types[e[7]] : '- (no full window)') + effectText(e);
+  }
+
+  // The edge's effect on its agent's forecast (inspect --effects), at a window's last observed step.
+  function effectText(e) {
+    const f = frames[state.fi];
+    if (!f.effects) return '';
+    const x = f.effects.find(r => r[0] === e[0] && r[1] === e[1]);
+    if (!x) return '';
+    const part = (name, v) => name + ' ' + (v === null ? '-' : v);
+    return '\neffect on its forecast ' + x[2] + ' m (' + [part('away', x[3]), part('along', x[4]), part('side', x[5])].join(', ') + ')';
   }
 
   // ---- input ----
@@ -413,6 +449,7 @@
     frameIndex: () => state.fi,
     drawCount: () => drawCount,
     drawnEdges: () => drawnEdges().map(d => d.e),
+    drawnFans: () => fansDrawn.map(s => sources[s].name),
     viewToScreen: p => viewToScreen(p),
     worldToView,
     // Scrubbing: the next n frames, one per animation frame as a user dragging the timeline sees

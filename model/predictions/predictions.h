@@ -8,6 +8,7 @@
 // last observed frame (it names the window: sliding windows predict the same frame many times),
 // `agent` the pedestrian id, `sample` 0..K-1, `frame` the predicted frame, x and y in metres.
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,8 +30,41 @@ struct WindowPredictions {
 struct Predictions {
   std::string path;
   int k = 0;  // samples per agent, the same for every agent
+  // Scenes named by the data file's stem (ndjson: TrajNet++ names a predictions file after its data
+  // file), not its whole name.
+  bool by_stem = false;
   std::map<std::pair<std::string, int>, WindowPredictions> windows;  // (scene, obs_frame) -> its predictions
 };
+
+// Reads a predictions file by its extension: .ndjson as TrajNet++'s (predictions_ndjson.cpp), else CSV.
+Predictions ReadPredictions(const std::string& path);
+
+// TrajNet++'s predictions ndjson: {"track": {"f", "p", "x", "y", "prediction_number", "scene_id"}}
+// records, one per predicted position; the scene is the file's stem, each scene_id's window ends its
+// observation one predicted step before its first predicted frame. Errors as the CSV's.
+Predictions ParsePredictionsNdjson(const std::string& text, const std::string& path);
+// futures[w] of windows[w] in that format: a "scene" record per window (id w, its first agent as
+// TrajNet++'s primary pedestrian), then every agent's samples; floats as JSON's shortest exact form.
+std::string FormatPredictionsNdjson(const std::vector<const Window*>& windows, const std::vector<Futures>& futures,
+                                    int obs_steps, double step_s);
+
+// One predicted position, as every format's reader (and the Python module's arrays) give it.
+struct PredictionRow {
+  std::string scene;  // the data file's name
+  int obs_frame = 0;  // the window's last observed frame
+  int agent = 0;      // pedestrian id
+  int sample = 0;     // 0..K-1
+  int frame = 0;      // the predicted frame
+  double x = 0, y = 0;
+};
+
+// Adds one row to `p`; `where` names it in messages ("file:line: ") and `line` is kept for later
+// ones. Throws UserError for a NaN or infinite position, a frame not after obs_frame, a negative
+// id or index, or a duplicate (scene, obs_frame, agent, sample, frame).
+void AddPrediction(Predictions& p, const PredictionRow& row, int line, const std::string& where);
+// Once every row is in: throws UserError when there is none, or an agent's sample indices are not
+// 0..K-1 or its K is not the rest's; sets p.k.
+void FinishPredictions(Predictions& p);
 
 // Reads a predictions CSV. Throws UserError naming the file and line for a bad header, a
 // non-numeric or NaN value, a duplicate (scene, obs_frame, agent, sample, frame), a sample index
@@ -42,6 +76,12 @@ Predictions ParsePredictionsCsv(const std::string& text, const std::string& path
 // futures[w] of windows[w] as a predictions CSV, every float's bits kept (%.9g).
 std::string FormatPredictionsCsv(const std::vector<const Window*>& windows, const std::vector<Futures>& futures,
                                  int obs_steps);
+
+// The predictions of one window as Futures (single forecast: sample 0, or the samples' mean with
+// `sample_mean`); nothing when the file has none for it. An agent the window does not have, one it
+// lacks, or predicted frames other than its pred_steps frames is an error naming the file and line.
+std::optional<Futures> PredictionsOfWindow(const Predictions& p, const Window& w, int obs_steps, int pred_steps,
+                                           bool sample_mean = false);
 
 // The predictions of each window, as Futures (single forecast: sample 0, or the mean of the samples
 // with `sample_mean`). A window without predictions is an error naming it unless `partial` (then it

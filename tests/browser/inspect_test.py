@@ -97,7 +97,14 @@ def main():
     tmp = tempfile.mkdtemp(prefix="modescope-inspect-test-")
     try:
         page = os.path.join(tmp, "page")
-        run(binary, "inspect", "--data", scene, "--model", model, "--k", "5", "--out", page)
+        # Another predictor's forecasts beside the model's: here the model's own K = 3 draws, as a file.
+        preds = os.path.join(tmp, "other.csv")
+        run(binary, "sample", "--data", scene, "--model", model, "--format", "csv", "--k", "3", "--seed", "5", "--out", preds)
+        run(binary, "inspect", "--data", scene, "--model", model, "--k", "5", "--effects", "--predictions", preds,
+            "--out", page)
+        run(binary, "effects", "--data", scene, "--model", model, "--out", os.path.join(tmp, "effects"))
+        effects = {(int(r["frame"]), int(r["agent"]), int(r["neighbor"])): r
+                   for r in csv.DictReader(open(os.path.join(tmp, "effects", "effects.csv")))}
         run(binary, "modes", "--data", scene, "--model", model, "--out", os.path.join(tmp, "modes.csv"))
         frame = 800
         run(binary, "render", "--data", scene, "--model", model, "--frame", str(frame), "--view", "modes",
@@ -134,13 +141,15 @@ def main():
             by_agent = {}
             for r in here:
                 by_agent.setdefault(int(r["agent"]), []).append(r)
-            agent = max(by_agent, key=lambda a: len(by_agent[a]))
+            # The agent with most edges of those in a full window here (whose edges have effects).
+            agent = max(by_agent, key=lambda a: (any((frame, a, int(r["neighbor"])) in effects for r in by_agent[a]),
+                                                 len(by_agent[a])))
             pos = dict((pid, p) for pid, p in peds)
             click_at(d, canvas, *pos[agent])
             check(d.find_element(By.ID, "selected").text == "pedestrian %d" % agent, "a click selects pedestrian %d" % agent)
 
             # Hover one of its edges, 60 % along its longest: the tooltip is the modes table's row.
-            row = max(by_agent[agent], key=lambda r: float(r["distance_m"]))
+            row = max(by_agent[agent], key=lambda r: ((frame, agent, int(r["neighbor"])) in effects, float(r["distance_m"])))
             a, b = pos[agent], pos[int(row["neighbor"])]
             hover_at(d, canvas, a[0] + 0.6 * (b[0] - a[0]), a[1] + 0.6 * (b[1] - a[1]))
             tip = d.find_element(By.ID, "tooltip")
@@ -150,6 +159,22 @@ def main():
             check(("mode %s\n" % row["mode"]) in text, "the tooltip's mode is the table's (%s)" % row["mode"])
             check(("distance %s m" % row["distance_m"]) in text, "the tooltip's distance is the table's (%s m)" % row["distance_m"])
             check(("scenario %s" % row["scenario"]) in text, "the tooltip's scenario is the table's (%s)" % row["scenario"])
+            # --effects: its effect on the agent's forecast is the effects table's (own mode), to the printed digits.
+            own = effects.get((frame, agent, int(row["neighbor"])))
+            shown = re.search(r"effect on its forecast ([\d.]+) m \(away (-?[\d.]+)", text)
+            check(own is not None and shown is not None and abs(float(shown.group(1)) - float(own["own_final_m"])) < 6e-5
+                  and abs(float(shown.group(2)) - float(own["own_away_m"])) < 6e-5,
+                  "the tooltip's effect is the effects table's (%s m)" % (own and own["own_final_m"]))
+            legend = d.find_element(By.ID, "legend").text
+            check("by effect:" in legend, "the legend names each mode by its effect")
+
+            # --predictions: the file's fan beside the model's, each toggled by name.
+            fans = d.execute_script("return inspector.drawnFans();")
+            check(fans == ["model", "other.csv"], "both fans are drawn for the selected agent (%s)" % fans)
+            d.find_element(By.ID, "fan-1").click()
+            fans = d.execute_script("return inspector.drawnFans();")
+            check(fans == ["model"], "unticking other.csv hides its fan (%s)" % fans)
+            d.find_element(By.ID, "fan-1").click()
 
             # Filters: the edge's mode unticked, no edge of that mode is drawn and the hover finds nothing there.
             mode = int(row["mode"])

@@ -13,7 +13,7 @@
 
 using namespace modescope;
 
-TEST_CASE("CLI: effects writes its tables and figures; the summary's means are the per-edge table's", "[cli]") {
+TEST_CASE("CLI: effects writes its tables and figures; the summary's means are the per-edge table's", "[modes]") {
   test::TempDir dir;
   const std::string out = dir.Path("effects"), model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
   Run r = Modescope("effects --model " + model + " --data " + test::ZaraTest() + " --resamples 50 --json --out " + out, dir);

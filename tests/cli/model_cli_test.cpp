@@ -85,12 +85,31 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   REQUIRE(r.code == 0);
   CHECK(r.out.find("| voronoi |") != std::string::npos);
   // Two copies of one run for the consensus section: they agree on every edge.
+  // And the model's own draws as another predictor's file: its row is the model's best-of-K.
+  const std::string own = dir.Path("own-draws.csv");
+  REQUIRE(Modescope("sample --model " + model + " --data " + ZaraTest() + " --format csv --k 2 --out " + own, dir).code == 0);
   r = Modescope("report --model " + model + " --set zara1 --k 2 --views 2 --consensus-model " + model +
-                    " --consensus-model " + model + " --out " + dir.Path("report"),
+                    " --consensus-model " + model + " --predictions " + own + " --out " + dir.Path("report"),
                 dir);
   REQUIRE(r.code == 0);
   std::ifstream html_in(dir.Path("report/index.html"));
   const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  {
+    const size_t model_row = html.find("<tr><td>model</td><td>"), file_row = html.find("<tr><td>own-draws.csv (predictions, K = 2)</td><td>");
+    REQUIRE(model_row != std::string::npos);
+    REQUIRE(file_row != std::string::npos);
+    const auto cells = [&](size_t at, int n) {  // the first n cells after the row's name
+      size_t p = html.find("</td>", at);
+      std::string out;
+      for (int c = 0; c < n; ++c) {
+        const size_t open = html.find("<td>", p) + 4, close = html.find("</td>", open);
+        out += html.substr(open, close - open) + "|";
+        p = close;
+      }
+      return out;
+    };
+    CHECK(cells(model_row, 2) == cells(file_row, 2));  // best-of-2, both conventions
+  }
   CHECK(html.find("<h2>What the seeds agree on</h2>") != std::string::npos);
   CHECK(html.find(" test edges (100.0 %)") != std::string::npos);
   // What the modes do and what made the model (the tiny run records its provenance).

@@ -40,7 +40,7 @@ std::string RelabelledCopy(const test::TempDir& dir) {
 
 }  // namespace
 
-TEST_CASE("CLI: order-modes relabels only, agree sees the relabelling", "[cli]") {
+TEST_CASE("CLI: order-modes relabels only, agree sees the relabelling", "[modes]") {
   test::TempDir dir;
   const std::string ordered = dir.Path("ordered.pt"), twice = dir.Path("twice.pt");
   Run r = Modescope("order-modes --model " + ZaraModel() + " --json --out " + ordered, dir);
@@ -87,7 +87,7 @@ TEST_CASE("CLI: order-modes relabels only, agree sees the relabelling", "[cli]")
   CHECK(r.err.find("--out") != std::string::npos);
 }
 
-TEST_CASE("CLI: stats gives intervals, the association and the TrajNet++ types", "[cli]") {
+TEST_CASE("CLI: stats gives intervals, the association and the TrajNet++ types", "[modes]") {
   test::TempDir dir;
   const std::string out = dir.Path("stats");
   Run r = Modescope("stats --data " + ZaraTest() + " --model " + ZaraModel() + " --resamples 200 --permutations 50 --out " + out, dir);
@@ -136,7 +136,7 @@ TEST_CASE("CLI: stats gives intervals, the association and the TrajNet++ types",
   CHECK(r.err.find("--resamples") != std::string::npos);
 }
 
-TEST_CASE("CLI: gallery writes one sheet per mode of the most confident edges", "[cli]") {
+TEST_CASE("CLI: gallery writes one sheet per mode of the most confident edges", "[modes]") {
   test::TempDir dir;
   const std::string out = dir.Path("gallery");
   Run r = Modescope("gallery --model " + ZaraModel() + " --data " + ZaraTest() + " --per-mode 3 --cols 3 --size 240x160 --out " + out, dir);
@@ -154,9 +154,32 @@ TEST_CASE("CLI: gallery writes one sheet per mode of the most confident edges", 
   r = Modescope("gallery --model " + ZaraModel() + " --data " + ZaraTest() + " --per-mode 0 --out " + out, dir);
   CHECK(r.code != 0);
   CHECK(r.err.find("--per-mode") != std::string::npos);
+
+  // --effects: each sheet titled with its mode's label by effect, the same labels `effects` gives.
+  const std::string titled = dir.Path("titled"), effects = dir.Path("effects");
+  r = Modescope("gallery --model " + ZaraModel() + " --data " + ZaraTest() +
+                    " --per-mode 3 --cols 3 --size 240x160 --effects --out " + titled,
+                dir);
+  REQUIRE(r.code == 0);
+  REQUIRE(Modescope("effects --model " + ZaraModel() + " --data " + ZaraTest() + " --out " + effects, dir).code == 0);
+  const auto by_mode = nlohmann::json::parse(Slurp(effects + "/effects.json"))["by_mode"];
+  const auto titled_index = nlohmann::json::parse(Slurp(titled + "/gallery.json"));
+  REQUIRE(titled_index.size() == 9);
+  for (const auto& e : titled_index) CHECK(e["mode_by_effect"] == by_mode[e["mode"].get<int>() - 1]["label"]);
+  for (int m = 1; m <= 3; ++m) {
+    const Image plain = ReadImage(out + "/mode" + std::to_string(m) + ".png");
+    const Image sheet = ReadImage(titled + "/mode" + std::to_string(m) + ".png");
+    CHECK(sheet.height == plain.height + 24);  // the title strip
+    // Below the title, the same tiles and captions.
+    CHECK(std::equal(plain.rgba.begin(), plain.rgba.end(), sheet.rgba.begin() + static_cast<long>(sheet.width) * 24 * 4));
+    long ink = 0;  // the title's text
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < sheet.width; ++x) ink += sheet.Pixel(x, y)[0] < 128;
+    CHECK(ink > 50);
+  }
 }
 
-TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the audit's span follow it", "[cli]") {
+TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the audit's span follow it", "[modes]") {
   test::TempDir dir;
   const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
   // Sum of the rel_speed_mps column (11th) of a modes table.
@@ -191,7 +214,7 @@ TEST_CASE("CLI: --fps is the data's steps per second: relative speeds and the au
   CHECK(r.err.find("--step-s and --fps: give one") != std::string::npos);
 }
 
-TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the agreed edges", "[cli]") {
+TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the agreed edges", "[modes]") {
   test::TempDir dir;
   const std::string relabelled = RelabelledCopy(dir);
   const std::string one = dir.Path("one.csv"), three = dir.Path("three.csv");
@@ -238,7 +261,7 @@ TEST_CASE("CLI: modes and stats of several runs: consensus, agreement and the ag
   CHECK(!std::filesystem::exists(dir.Path("x.csv")));
 }
 
-TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy changes nothing", "[cli]") {
+TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy changes nothing", "[modes]") {
   test::TempDir dir;
   const std::string relabelled = RelabelledCopy(dir), fresh = dir.Path("fresh.pt");
   {
@@ -264,7 +287,7 @@ TEST_CASE("CLI: a view of several runs draws their consensus; a relabelled copy 
   CHECK(bad.err.find("--min-agreement: needs several --model runs") != std::string::npos);
 }
 
-TEST_CASE("CLI: gallery of several runs keeps the agreed edges in their consensus mode", "[cli]") {
+TEST_CASE("CLI: gallery of several runs keeps the agreed edges in their consensus mode", "[modes]") {
   test::TempDir dir;
   const std::string relabelled = RelabelledCopy(dir);
   const std::string flags = " --data " + ZaraTest() + " --per-mode 3 --size 240x160 --out ";

@@ -1,9 +1,11 @@
 // Any predictor's forecasts: sample --format csv, eval --predictions, and clear refusals.
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "renderer/image_sink.h"
 #include "tests/cli/run_modescope.h"
 #include "tests/test_util.h"
 
@@ -26,7 +28,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 }  // namespace
 
-TEST_CASE("CLI: a model's samples written as predictions score as the model does; bad files are refused", "[cli]") {
+TEST_CASE("CLI: a model's samples written as predictions score as the model does; bad files are refused", "[predictions]") {
   test::TempDir dir;
   const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
   const std::string csv = dir.Path("pred.csv");
@@ -79,4 +81,95 @@ TEST_CASE("CLI: a model's samples written as predictions score as the model does
   refused("scene,obs_frame,agent,frame,x,y\n" + rest, "expected the header");
   refused(header + rest.substr(0, rest.rfind('\n', rest.size() - 2) + 1), "rows, expected");  // one position short
   refused(header + Replace(rest, "crowds_zara01.txt,800,", "crowds_zara01.txt,805,"), "no window of the data");
+}
+
+TEST_CASE("CLI: TrajNet++ ndjson predictions score exactly as the CSV's; bad records are refused", "[predictions]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  // Named after the data file, as TrajNet++ names a predictions file.
+  const std::string nd = dir.Path("crowds_zara01.ndjson"), csv = dir.Path("pred.csv");
+  REQUIRE(Modescope("sample --model " + model + " --data " + data + " --format ndjson --k 3 --out " + nd, dir).code == 0);
+  REQUIRE(Modescope("sample --model " + model + " --data " + data + " --format csv --k 3 --out " + csv, dir).code == 0);
+  const std::string text = ReadAll(nd);
+  CHECK(text.rfind("{\"scene\":{", 0) == 0);
+  CHECK(text.find("\"prediction_number\":2") != std::string::npos);
+  Run r = Modescope("eval --predictions " + nd + " --test " + data + " --json", dir);
+  REQUIRE(r.code == 0);
+  const auto n = nlohmann::json::parse(r.out)["sets"][0];
+  r = Modescope("eval --predictions " + csv + " --test " + data + " --json", dir);
+  REQUIRE(r.code == 0);
+  const auto c = nlohmann::json::parse(r.out)["sets"][0];
+  for (const char* key : {"windows", "agents", "k", "ade_per_pedestrian", "fde_per_pedestrian", "ade_joint", "fde_joint",
+                          "ade_k1", "fde_k1"})
+    CHECK(n[key] == c[key]);
+  // Observation records (no prediction_number) are skipped, as TrajNet++'s tools write them too.
+  const std::string with_obs = dir.Path("obs/crowds_zara01.ndjson");
+  test::WriteText(with_obs, "{\"track\":{\"f\":0,\"p\":1,\"x\":13.4,\"y\":3.9}}\n" + text);
+  r = Modescope("eval --predictions " + with_obs + " --test " + data + " --json", dir);
+  REQUIRE(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out)["sets"][0]["ade_per_pedestrian"] == c["ade_per_pedestrian"]);
+  // A file named after another data file predicts none of these windows.
+  const std::string other = dir.Path("crowds_zara02.ndjson");
+  test::WriteText(other, text);
+  r = Modescope("eval --predictions " + other + " --test " + data, dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find(other + ": no predictions for the window of crowds_zara01.txt") != std::string::npos);
+  // One line naming file and line.
+  auto refused = [&](const std::string& content, const std::string& expect) {
+    const std::string bad = dir.Path("bad/crowds_zara01.ndjson");
+    test::WriteText(bad, content);
+    const Run b = Modescope("eval --predictions " + bad + " --test " + data + " --partial", dir);
+    INFO(expect << " <- " << b.err);
+    CHECK(b.code != 0);
+    CHECK(b.err.find(bad) != std::string::npos);
+    CHECK(b.err.find(expect) != std::string::npos);
+    CHECK(Lines(b.err) == 1);
+  };
+  const size_t first_track = text.find("{\"track\"");
+  const std::string track = text.substr(first_track, text.find('\n', first_track) + 1 - first_track);
+  refused(text + track, "duplicate row");
+  refused(text + "not json\n", "expected one JSON object per line");
+  refused(Replace(text, "\"prediction_number\":1,", "\"prediction_number\":7,"), "samples 0..");
+  refused(Replace(text, "\"x\":", "\"x\":null,\"z\":"), "track \"x\": expected a number");
+  // --format ndjson writes one data file's predictions.
+  r = Modescope("sample --model " + model + " --data " + std::string(MODESCOPE_ASSETS_DIR) +
+                    "/data/eth_ucy/univ/test --format ndjson --k 2 --out " + dir.Path("u.ndjson"),
+                dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--format ndjson: TrajNet++ keeps one predictions file per data file") != std::string::npos);
+}
+
+TEST_CASE("CLI: render --predictions draws the file's fan; the model's own fan is its samples", "[predictions]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  const std::string csv = dir.Path("pred.csv");
+  // The model's own K = 6 draws of the window ending at frame 800, written as predictions: the file's fan
+  // is then the model's fan pixel for pixel (but for the legend, which names the file: the right half).
+  REQUIRE(Modescope("sample --model " + model + " --data " + data + " --frame 800 --format csv --k 6 --seed 4 --out " + csv,
+                    dir).code == 0);
+  const std::string view = "render --data " + data + " --model " + model + " --frame 800 --view fan --size 480x300 ";
+  // K = 1: the samples' mean both ways (a file's K = 1 is otherwise its sample 0).
+  REQUIRE(Modescope(view + "--predictions " + csv + " --single mean --out " + dir.Path("file.png"), dir).code == 0);
+  REQUIRE(Modescope(view + "--k 6 --seed 4 --single mean --out " + dir.Path("own.png"), dir).code == 0);
+  const Image file = ReadImage(dir.Path("file.png")), own = ReadImage(dir.Path("own.png"));
+  REQUIRE(file.width == own.width);
+  long differ_left = 0, differ = 0;
+  for (int y = 0; y < file.height; ++y)
+    for (int x = 0; x < file.width; ++x) {
+      const bool d = std::memcmp(file.Pixel(x, y), own.Pixel(x, y), 4) != 0;
+      differ += d;
+      if (x < file.width / 2) differ_left += d;
+    }
+  CHECK(differ > 0);  // the legends differ
+  INFO("pixels that differ in the left half: " << differ_left);
+  CHECK(differ_left == 0);
+  Run r = Modescope(view + "--predictions " + csv + " --k 3 --out " + dir.Path("x.png"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--predictions: the fan is the file's samples; --k and --seed are the model's") != std::string::npos);
+  r = Modescope("render --data " + data + " --model " + model + " --frame 810 --view fan --predictions " + csv + " --out " +
+                    dir.Path("y.png"),
+                dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find(csv + ": no predictions for the window of crowds_zara01.txt ending its observation at frame 810") !=
+        std::string::npos);
 }

@@ -187,3 +187,26 @@ TEST_CASE("Fuzz: the predictions reader and its matching survive 2000 mutations 
   CHECK(t.refused > 0);
   CHECK(t.slowest_s < 2.0);
 }
+
+TEST_CASE("Fuzz: the TrajNet++ predictions reader survives 2000 mutations of a real file", "[fuzz]") {
+  // The same futures in TrajNet++'s ndjson, named after the data file as TrajNet++ names it.
+  const std::string data = test::EthUcyDir() + "/zara1/test/crowds_zara01.txt";
+  std::vector<Window> windows = BuildFolderWindows(data);
+  windows.resize(3);
+  const WindowOptions w;
+  const auto futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, 2, 25, 1);
+  std::vector<const Window*> ptrs;
+  for (const Window& win : windows) ptrs.push_back(&win);
+  const std::string text = FormatPredictionsNdjson(ptrs, futures, w.obs_steps, 0.4);
+  const MatchedPredictions clean = MatchPredictions(ParsePredictionsNdjson(text, "crowds_zara01.ndjson"), windows,
+                                                    w.obs_steps, w.pred_steps, false);
+  REQUIRE(clean.futures.size() == 3);
+  CHECK(clean.futures[2].pos_m == futures[2].pos_m);  // JSON's shortest form keeps every float's bits
+  const Tally t = Fuzz(text, "crowds_zara01.ndjson", 2000, 11, [&](const std::string& s) {
+    const MatchedPredictions m = MatchPredictions(ParsePredictionsNdjson(s, "crowds_zara01.ndjson"), windows,
+                                                  w.obs_steps, w.pred_steps, true);
+    for (const Futures& f : m.futures) REQUIRE(f.pos_m.size() == static_cast<size_t>(f.k) * f.agents * f.pred_steps * 2);
+  });
+  CHECK(t.ok > 0);
+  CHECK(t.refused > 0);
+}

@@ -1,0 +1,47 @@
+#pragma once
+// The module's rooms (module.cpp registers them) and the array helpers they share.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/predictions/predictions.h"
+#include "model/window.h"
+
+namespace modescope::python {
+
+namespace py = pybind11;
+
+void BindData(py::module_& m);      // read_trajectories, windows, Window
+void BindModel(py::module_& m);     // Model: sample, single, modes, info
+void BindAnalysis(py::module_& m);  // evaluate, audit
+void BindViews(py::module_& m);     // render, Image, read_image
+
+// The windows of `path`, or of a shipped set's split (bind_data.cpp).
+std::vector<Window> WindowsOf(const std::string& path, const std::string& set, const std::string& split);
+
+// Predictions from Python (bind_analysis.cpp): a predictions file's path (CSV or .ndjson), columns
+// scene, obs_frame, agent, sample, frame, x, y (a dict or DataFrame), or one (agents, K, 12, 2) array
+// per window of `windows`, in order. `label` is set to what names them.
+std::shared_ptr<Predictions> PredictionsOf(const py::object& predictions, const std::vector<Window>& windows,
+                                           std::string& label);
+
+// A copy of `values` as a float32 array of `shape` (row-major).
+inline py::array_t<float> FloatArray(const std::vector<float>& values, const std::vector<py::ssize_t>& shape) {
+  py::array_t<float> a(shape);
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
+// A copy of `values` as a one-dimensional array.
+template <typename T>
+py::array_t<T> Column(const std::vector<T>& values) {
+  return py::array_t<T>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
+// JSON text (the CLI's own) as Python objects.
+inline py::object FromJson(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+
+}  // namespace modescope::python
