@@ -74,4 +74,14 @@ inline std::string EthUcyDir() { return std::string(MODESCOPE_ASSETS_DIR) + "/da
 // The zara1 test scene, the file most end-to-end tests run on.
 inline std::string ZaraTest() { return EthUcyDir() + "/zara1/test/crowds_zara01.txt"; }
 
+// The rows of zara1's test file before `frames` (a few dozen windows: quick to score or draw twice),
+// written as DIR/crowds_zara01.txt under its own name; returns the path.
+inline std::string ZaraTestSlice(const std::string& dir, double frames = 1500) {
+  std::ifstream in(ZaraTest());
+  std::string text, line;
+  while (std::getline(in, line))
+    if (std::stod(line) < frames) text += line + "\n";
+  return WriteText(dir + "/crowds_zara01.txt", text);
+}
+
 }  // namespace modescope::test

@@ -155,19 +155,21 @@ TEST_CASE("CLI: gallery writes one sheet per mode of the most confident edges", 
   CHECK(r.code != 0);
   CHECK(r.err.find("--per-mode") != std::string::npos);
 
-  // --effects: each sheet titled with its mode's label by effect, the same labels `effects` gives.
+  // --effects: each sheet titled with its mode's label by effect, the same labels `effects` gives
+  // (on the first 1500 frames, so that the edges' counterfactuals take a second).
+  const std::string slice = test::ZaraTestSlice(dir.Path("slice")), plain_out = dir.Path("plain");
   const std::string titled = dir.Path("titled"), effects = dir.Path("effects");
-  r = Modescope("gallery --model " + ZaraModel() + " --data " + ZaraTest() +
-                    " --per-mode 3 --cols 3 --size 240x160 --effects --out " + titled,
-                dir);
+  const std::string sheet_flags = " --per-mode 3 --cols 3 --size 240x160 --min-gap 5";
+  REQUIRE(Modescope("gallery --model " + ZaraModel() + " --data " + slice + sheet_flags + " --out " + plain_out, dir).code == 0);
+  r = Modescope("gallery --model " + ZaraModel() + " --data " + slice + sheet_flags + " --effects --out " + titled, dir);
   REQUIRE(r.code == 0);
-  REQUIRE(Modescope("effects --model " + ZaraModel() + " --data " + ZaraTest() + " --out " + effects, dir).code == 0);
+  REQUIRE(Modescope("effects --model " + ZaraModel() + " --data " + slice + " --out " + effects, dir).code == 0);  // the gallery's bootstrap
   const auto by_mode = nlohmann::json::parse(Slurp(effects + "/effects.json"))["by_mode"];
   const auto titled_index = nlohmann::json::parse(Slurp(titled + "/gallery.json"));
   REQUIRE(titled_index.size() == 9);
   for (const auto& e : titled_index) CHECK(e["mode_by_effect"] == by_mode[e["mode"].get<int>() - 1]["label"]);
   for (int m = 1; m <= 3; ++m) {
-    const Image plain = ReadImage(out + "/mode" + std::to_string(m) + ".png");
+    const Image plain = ReadImage(plain_out + "/mode" + std::to_string(m) + ".png");
     const Image sheet = ReadImage(titled + "/mode" + std::to_string(m) + ".png");
     CHECK(sheet.height == plain.height + 24);  // the title strip
     // Below the title, the same tiles and captions.

@@ -85,7 +85,9 @@ TEST_CASE("CLI: a model's samples written as predictions score as the model does
 
 TEST_CASE("CLI: TrajNet++ ndjson predictions score exactly as the CSV's; bad records are refused", "[predictions]") {
   test::TempDir dir;
-  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  // The first 1500 frames of zara1 test: a few dozen windows, so that each eval below takes a moment.
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
+  const std::string data = test::ZaraTestSlice(dir.Path("slice"));
   // Named after the data file, as TrajNet++ names a predictions file.
   const std::string nd = dir.Path("crowds_zara01.ndjson"), csv = dir.Path("pred.csv");
   REQUIRE(Modescope("sample --model " + model + " --data " + data + " --format ndjson --k 3 --out " + nd, dir).code == 0);
