@@ -1,6 +1,7 @@
 #pragma once
 // Internal to model/formats/: the field parsers, line splitting and number
 // printing every format shares, and each format's reader and writer.
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +22,10 @@ void CheckCoordinates(const TrajectoryRow& r, double max_abs, const std::string&
                       const std::string& where);
 // Refuses control bytes (and, outside a '#' comment, non-ASCII): not a text file.
 void CheckText(std::string_view line, const std::string& where, const char* expected);
+
+// One line of TrajNet++'s ndjson as JSON (ndjson_format.cpp; the trajectory and the predictions
+// readers); throws UserError naming `where` when it is not JSON.
+nlohmann::json ParseNdjsonLine(std::string_view line, const std::string& where);
 
 // Calls `f(line_number, line)` for every line, without its "\n" or "\r\n".
 template <typename F>

@@ -8,17 +8,20 @@
 
 namespace modescope::formats {
 
+nlohmann::json ParseNdjsonLine(std::string_view line, const std::string& where) {
+  try {
+    return nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception&) {
+    throw UserError(where + "expected one JSON object per line (TrajNet++ ndjson)");
+  }
+}
+
 TrajectoryFile ReadNdjson(const std::string& text, const std::string& path, double max_abs) {
   TrajectoryFile file;
   ForEachLine(text, [&](int line, std::string_view s) {
     const std::string where = Where(path, line);
     if (s.find_first_not_of(" \t") == std::string_view::npos) return;
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(s);
-    } catch (const nlohmann::json::exception&) {
-      throw UserError(where + "expected one JSON object per line (TrajNet++ ndjson)");
-    }
+    const nlohmann::json j = ParseNdjsonLine(s, where);
     if (!j.is_object()) throw UserError(where + "expected a JSON object with a \"scene\" or \"track\" record");
     if (j.contains("scene")) {
       file.scenes.push_back({file.rows.size(), std::string(s)});

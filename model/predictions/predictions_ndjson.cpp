@@ -37,12 +37,7 @@ Predictions ParsePredictionsNdjson(const std::string& text, const std::string& p
     const std::string where = formats::Where(path, line);
     formats::CheckText(s, where, "a predictions ndjson");
     if (s.find_first_not_of(" \t") == std::string_view::npos) return;
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(s);
-    } catch (const nlohmann::json::exception&) {
-      throw UserError(where + "expected one JSON object per line (TrajNet++ ndjson)");
-    }
+    const nlohmann::json j = formats::ParseNdjsonLine(s, where);
     CheckUser(j.is_object() && (j.contains("scene") || j.contains("track")),
               where + "expected a JSON object with a \"scene\" or \"track\" record");
     if (j.contains("scene")) return;

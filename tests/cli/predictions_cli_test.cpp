@@ -26,6 +26,18 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
+// `content` written to `bad` and scored on `data`: refused in one line naming the file and `expect`.
+void CheckRefused(const test::TempDir& dir, const std::string& data, const std::string& bad, const std::string& content,
+                  const std::string& expect) {
+  test::WriteText(bad, content);
+  const Run b = Modescope("eval --predictions " + bad + " --test " + data + " --partial", dir);
+  INFO(expect << " <- " << b.err);
+  CHECK(b.code != 0);
+  CHECK(b.err.find(bad) != std::string::npos);
+  CHECK(b.err.find(expect) != std::string::npos);
+  CHECK(Lines(b.err) == 1);
+}
+
 }  // namespace
 
 TEST_CASE("CLI: a model's samples written as predictions score as the model does; bad files are refused", "[predictions]") {
@@ -61,14 +73,7 @@ TEST_CASE("CLI: a model's samples written as predictions score as the model does
   const size_t second = text.find('\n') + 1, third = text.find('\n', second) + 1;
   const std::string header = text.substr(0, second), row = text.substr(second, third - second), rest = text.substr(second);
   auto refused = [&](const std::string& content, const std::string& expect) {
-    const std::string bad = dir.Path("bad.csv");
-    test::WriteText(bad, content);
-    const Run b = Modescope("eval --predictions " + bad + " --test " + data + " --partial", dir);
-    INFO(expect << " <- " << b.err);
-    CHECK(b.code != 0);
-    CHECK(b.err.find(bad) != std::string::npos);
-    CHECK(b.err.find(expect) != std::string::npos);
-    CHECK(Lines(b.err) == 1);
+    CheckRefused(dir, data, dir.Path("bad.csv"), content, expect);
   };
   refused(header + row + rest, "duplicate row");
   const size_t x_at = [&] {
@@ -118,14 +123,7 @@ TEST_CASE("CLI: TrajNet++ ndjson predictions score exactly as the CSV's; bad rec
   CHECK(r.err.find(other + ": no predictions for the window of crowds_zara01.txt") != std::string::npos);
   // One line naming file and line.
   auto refused = [&](const std::string& content, const std::string& expect) {
-    const std::string bad = dir.Path("bad/crowds_zara01.ndjson");
-    test::WriteText(bad, content);
-    const Run b = Modescope("eval --predictions " + bad + " --test " + data + " --partial", dir);
-    INFO(expect << " <- " << b.err);
-    CHECK(b.code != 0);
-    CHECK(b.err.find(bad) != std::string::npos);
-    CHECK(b.err.find(expect) != std::string::npos);
-    CHECK(Lines(b.err) == 1);
+    CheckRefused(dir, data, dir.Path("bad/crowds_zara01.ndjson"), content, expect);
   };
   const size_t first_track = text.find("{\"track\"");
   const std::string track = text.substr(first_track, text.find('\n', first_track) + 1 - first_track);

@@ -164,15 +164,30 @@ TEST_CASE("Fuzz: the image reader survives 300 mutations of a PNG", "[fuzz]") {
   CHECK(t.refused > 0);
 }
 
-TEST_CASE("Fuzz: the predictions reader and its matching survive 2000 mutations of a real file", "[fuzz]") {
-  // Sampled constant velocity's futures of the first zara1 test windows, written as a predictions CSV.
-  const std::string data = test::EthUcyDir() + "/zara1/test/crowds_zara01.txt";
-  std::vector<Window> windows = BuildFolderWindows(data);
-  windows.resize(3);
-  const WindowOptions w;
-  const auto futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, 2, 25, 1);
+namespace {
+
+// Sampled constant velocity's two futures of the first three zara1 test windows: the predictions the
+// readers' fuzz cases write in each format.
+struct FuzzPredictions {
+  std::vector<Window> windows;
+  std::vector<Futures> futures;
   std::vector<const Window*> ptrs;
-  for (const Window& win : windows) ptrs.push_back(&win);
+  FuzzPredictions() : windows(BuildFolderWindows(test::EthUcyDir() + "/zara1/test/crowds_zara01.txt")) {
+    windows.resize(3);
+    const WindowOptions w;
+    futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, 2, 25, 1);
+    for (const Window& win : windows) ptrs.push_back(&win);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Fuzz: the predictions reader and its matching survive 2000 mutations of a real file", "[fuzz]") {
+  const FuzzPredictions fp;
+  const std::vector<Window>& windows = fp.windows;
+  const auto& futures = fp.futures;
+  const auto& ptrs = fp.ptrs;
+  const WindowOptions w;
   const std::string text = FormatPredictionsCsv(ptrs, futures, w.obs_steps);
   const MatchedPredictions clean = MatchPredictions(ParsePredictionsCsv(text, "pred.csv"), windows, w.obs_steps,
                                                     w.pred_steps, false);
@@ -190,13 +205,11 @@ TEST_CASE("Fuzz: the predictions reader and its matching survive 2000 mutations 
 
 TEST_CASE("Fuzz: the TrajNet++ predictions reader survives 2000 mutations of a real file", "[fuzz]") {
   // The same futures in TrajNet++'s ndjson, named after the data file as TrajNet++ names it.
-  const std::string data = test::EthUcyDir() + "/zara1/test/crowds_zara01.txt";
-  std::vector<Window> windows = BuildFolderWindows(data);
-  windows.resize(3);
+  const FuzzPredictions fp;
+  const std::vector<Window>& windows = fp.windows;
+  const auto& futures = fp.futures;
+  const auto& ptrs = fp.ptrs;
   const WindowOptions w;
-  const auto futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, 2, 25, 1);
-  std::vector<const Window*> ptrs;
-  for (const Window& win : windows) ptrs.push_back(&win);
   const std::string text = FormatPredictionsNdjson(ptrs, futures, w.obs_steps, 0.4);
   const MatchedPredictions clean = MatchPredictions(ParsePredictionsNdjson(text, "crowds_zara01.ndjson"), windows,
                                                     w.obs_steps, w.pred_steps, false);
