@@ -32,7 +32,10 @@ flags_of() {
     # constant velocity; and with the rollout term, the epoch chosen by best-of-K and single ADE together.
     cv) echo "--offset-base cv" ;;
     cv-rollout) echo "--offset-base cv --rollout 1 --select-by mix" ;;
-    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, cv, cv-rollout)" >&2; exit 2 ;;
+    # The same training kept at its best single-forecast epoch on val (cv-rollout's mix picked epoch 1
+    # or 2 on seed 1, docs/RESULTS.md).
+    cv-rollout-single) echo "--offset-base cv --rollout 1 --select-by single" ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, cv, cv-rollout, cv-rollout-single)" >&2; exit 2 ;;
   esac
 }
 
@@ -86,7 +89,7 @@ for setting in $settings; do
     measure "$name" "$ckpt"
     models+=(--model "$ckpt")
   done
-  [ ${#models[@]} -ge 2 ] || continue
+  [ ${#models[@]} -ge 4 ] || continue  # two runs at least (two words each)
   # The seeds against each other and against the reference partition with seeds 1-3.
   for split in val test; do
     $ms agree "${models[@]}" --data "$data/$set/$split" --reference "$data/$set/train" \
