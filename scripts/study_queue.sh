@@ -7,6 +7,10 @@
 #   scripts/study_queue.sh worker [QUEUE]   start one per core (two here); QUEUE: scripts/study_queue.txt
 #   scripts/study_queue.sh reset            forget the claims of killed workers (a killed run resumes)
 #   scripts/study_queue.sh status [QUEUE]   each line: done, taken or waiting
+#   scripts/study_queue.sh park             copy each unfinished run's resume state (last.pt, its optimizer,
+#                                           train.log) to assets/models/study/parked/, to commit at a stop
+#   scripts/study_queue.sh unpark           put parked runs back under runs/ (a fresh machine); git rm the
+#                                           parked copies once those runs have moved on
 set -euo pipefail
 cd "$(dirname "$0")/.."
 queue=${2:-scripts/study_queue.txt}
@@ -23,8 +27,29 @@ case "${1:-}" in
       [ -n "$bin" ] && echo "$(state "$study" "$setting" "$set" "$seed") $study $set-$setting-s$seed"
     done
     exit 0 ;;
+  park)
+    # A machine may not keep runs/ between sessions: the state a killed run resumes from goes into git.
+    for dir in runs/*/*/; do
+      dir=${dir%/}
+      [ -f "$dir/last.pt" ] && [ ! -f "$dir/ordered.pt" ] || continue
+      to=assets/models/study/parked/${dir#runs/}
+      rm -rf "$to" && mkdir -p "$to"
+      last=$(ls -v "$dir"/optimizer-*.pt 2> /dev/null | tail -1)  # -v: optimizer-12 after optimizer-3
+      cp "$dir/last.pt" "$dir/best.pt" "$dir/train.log" ${last:+"$last"} "$to"/
+      echo "parked $dir -> $to"
+    done
+    exit 0 ;;
+  unpark)
+    for to in assets/models/study/parked/*/*/; do
+      [ -d "$to" ] || continue
+      to=${to%/}
+      dir=runs/${to#assets/models/study/parked/}
+      if [ -f "$dir/last.pt" ]; then echo "unpark: $dir exists; left as it is" >&2; continue; fi
+      mkdir -p "$dir" && cp "$to"/* "$dir"/ && echo "unparked $to -> $dir"
+    done
+    exit 0 ;;
   worker) ;;
-  *) echo "usage: study_queue.sh worker [QUEUE] | reset | status [QUEUE]" >&2; exit 2 ;;
+  *) echo "usage: study_queue.sh worker [QUEUE] | reset | status [QUEUE] | park | unpark" >&2; exit 2 ;;
 esac
 while true; do
   took=""
