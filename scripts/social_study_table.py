@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """Prints docs/MODES.md's tables of issue 23's screen from docs/results/study23/ (written by
 scripts/social_study.sh measure): per run accuracy, association, collapse and rate-check; per
-setting the seed agreement and the agreement with the reference partition."""
+setting the seed agreement and the agreement with the reference partition. STUDY=study34
+SETTINGS=anchor-agent (for example) reads another study's folder and settings."""
 import csv, json, os, sys
 
-out = "docs/results/study23"
+# STUDY and SETTINGS as scripts/social_study.sh takes them (default: issue 23's screen).
+out = "docs/results/" + os.environ.get("STUDY", "study23")
+settings = os.environ.get("SETTINGS", "default shared anchor").split()
 set_ = sys.argv[1] if len(sys.argv) > 1 else "zara1"
 
 def load(name):
@@ -33,7 +36,7 @@ def rate_ratio(rc, dash):
 def is_reference(name):  # agree names a reference partition "reference (k-means on ..., seed S)"
     return name.startswith("reference")
 
-runs = [f"{set_}-shipped"] + [f"{set_}-{s}-s{i}" for s in ("default", "shared", "anchor") for i in (1, 2, 3)]
+runs = [f"{set_}-shipped"] + [f"{set_}-{s}-s{i}" for s in settings for i in (1, 2, 3)]
 print("| run | val best-of-20 | val K = 1 | test best-of-20 | test K = 1 | V val (p) | V test (p) | labels val / test | rate-check ratio val |")
 print("|---|---|---|---|---|---|---|---|---|")
 for r in runs:
@@ -53,7 +56,7 @@ for split in ("val", "test"):
     ref = load(f"{set_}-reference-s1.{split}-association.json")
     if ref:
         print(f"\nreference partition (k-means seed 1) {split}: V {ref['scenario']['cramers_v']:.3f} (p {ref['scenario']['p_value']:.3f}), labels {ref['labels']}")
-for setting in ("default", "shared", "anchor", "shipped-reference"):
+for setting in settings + ["shipped-reference"]:
     for split in ("val", "test"):
         a = load(f"agree-{set_}-{setting}-{split}.json")
         if not a:
@@ -70,7 +73,7 @@ for setting in ("default", "shared", "anchor", "shipped-reference"):
 # and the range of V on val.
 print("\n| setting | seeds | mean val ADE | median seed ARI, val | V val range |")
 print("|---|---|---|---|---|")
-for setting in ("default", "shared", "anchor"):
+for setting in settings:
     names = [f"{set_}-{setting}-s{i}" for i in (1, 2, 3)]
     vals = [load(f"{n}.val.json") for n in names]
     assocs = [load(f"{n}.val-association.json") for n in names]
