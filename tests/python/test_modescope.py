@@ -134,6 +134,13 @@ def test_render_draws_a_predictions_file_as_the_cli_does(scene, tmp_path):
         "--predictions", str(preds), "--out", str(png))
     image = ms.render(scene, MODEL, 800, view="fan", size=(320, 200), predictions=str(preds))
     np.testing.assert_array_equal(np.asarray(image), ms.read_image(str(png)).rgb)
+    # The same samples as TrajNet++ ndjson (named after the data file) draw the same fan; the legend
+    # names the file (the right part of the view).
+    nd = tmp_path / "crowds_zara01.ndjson"
+    cli("sample", "--model", MODEL, "--data", scene, "--format", "ndjson", "--k", "4", "--seed", "9", "--out", str(nd))
+    from_nd = ms.render(scene, MODEL, 800, view="fan", size=(320, 200), predictions=str(nd))
+    np.testing.assert_array_equal(np.asarray(from_nd)[:, :160], np.asarray(image)[:, :160])
+    assert ms.evaluate(str(nd), test=scene)["sets"] == ms.evaluate(str(preds), test=scene)["sets"]
     # Not the model's own fan: another K, other draws.
     assert not np.array_equal(np.asarray(image), np.asarray(ms.render(scene, MODEL, 800, view="fan", size=(320, 200))))
 
