@@ -75,8 +75,9 @@ for setting in $settings; do
     name=$set-$setting-s$seed dir=$runs/$name ckpt=assets/models/study/$set-$setting-s$seed.pt
     # A finished run is copied in; a run finished on another machine is read from its committed checkpoint.
     if [ -f "$dir/ordered.pt" ]; then
-      cp "$dir/ordered.pt" "$ckpt"
-      cp "$dir/train.log" "assets/models/study/$name.train.log"
+      # -p: the copy keeps the run's time, so that a run measured before is not measured again.
+      cp -p "$dir/ordered.pt" "$ckpt"
+      cp -p "$dir/train.log" "assets/models/study/$name.train.log"
     fi
     [ -f "$ckpt" ] || continue
     # A committed checkpoint counts for this study only if this study's run made it (its recorded
