@@ -39,7 +39,8 @@ def main():
     print("| set | setting | seeds | val best-of-20 | val single | test best-of-20 | test single |")
     print("|---|---|---|---|---|---|---|")
     for set_ in sets:
-        for study, setting in (("study33", "default"), ("study35", "cv"), ("study35", "cv-rollout")):
+        for study, setting in (("study33", "default"), ("study35", "cv"), ("study35", "cv-rollout"),
+                               ("study35", "cv-rollout-single")):
             rows = {}
             for seed in (1, 2, 3):
                 name = f"{set_}-{setting}-s{seed}"
