@@ -59,6 +59,10 @@ TEST_CASE("Baselines: CV and Kalman on a straight constant-speed walk have zero 
   // CV's single forecast is the same line: its K = 1 errors too, the FDE at the last step (1.2 m, not 1.1).
   CHECK(m.fde_k1 == Approx((1.2 + 0.0) / 2).epsilon(1e-5));
   CHECK(m.ade_k1 == Approx((0.65 + 0.0) / 2).epsilon(1e-5));
+  // The same line scored as a point forecast (every --single option's path): FDE at the last step.
+  const PointMetrics p = ScorePoint({&turn}, {PredictConstantVelocity(turn, 8, 12).most_likely_m}, 8, 12);
+  CHECK(p.fde == Approx((1.2 + 0.0) / 2).epsilon(1e-5));
+  CHECK(p.ade == Approx((0.65 + 0.0) / 2).epsilon(1e-5));
 }
 
 TEST_CASE("ADE/FDE: both best-of-K conventions on hand-made predictions", "[model]") {
