@@ -9,6 +9,12 @@
 namespace modescope {
 
 FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame, const FrameRequest& r) {
+  return ComputeFrame(scene, &model, frame, r);
+}
+
+FrameContent ComputeFrame(const Scene& scene, const Predictor* model, int frame, const FrameRequest& r) {
+  CheckUser(model || !r.edges, "edges: their modes are a model's; give --model (without one, only a fan of --predictions)");
+  CheckUser(model || !r.fan || r.predictions, "fan: without --model the fan's futures come from --predictions FILE");
   CheckUser((frame - scene.first_frame) % scene.options.frame_step == 0 && frame >= scene.first_frame,
             "--frame: " + std::to_string(frame) + " is not on the frame grid of " + scene.name);
   FrameContent c;
@@ -17,9 +23,9 @@ FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame,
   CheckUser(!r.strict || (c.step < scene.num_steps && !scene.present[c.step].empty()),
             "--frame: nobody is present in " + scene.name + " at frame " + std::to_string(frame));
   if (r.edges && r.runs && c.step < scene.num_steps)
-    c.modes = ConsensusModesAtStep(model, *r.runs, scene, c.step, r.rule, &c.agreement);
+    c.modes = ConsensusModesAtStep(*model, *r.runs, scene, c.step, r.rule, &c.agreement);
   else
-    c.modes = r.edges ? ModesAtStep(model, scene, c.step, r.rule) : PedestriansAtStep(scene, c.step);
+    c.modes = r.edges ? ModesAtStep(*model, scene, c.step, r.rule) : PedestriansAtStep(scene, c.step);
   c.modes.frame = frame;
   c.agent = r.agent >= 0 ? c.modes.IndexOf(r.agent) : -1;
   CheckUser(!r.strict || r.agent < 0 || c.agent >= 0,
@@ -34,7 +40,7 @@ FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame,
     }
   }
   if (r.fan) {
-    WindowOptions w = model.Options().window;
+    WindowOptions w = model ? model->Options().window : WindowOptions{};
     w.min_agents = 1;
     FanContent fan;
     bool have_window = true;
@@ -54,7 +60,7 @@ FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame,
         c.fan = std::move(fan);
       }
     } else if (have_window) {
-      fan.futures = model.Sample({&fan.window}, r.k, r.seed, {}, r.single)[0];
+      fan.futures = model->Sample({&fan.window}, r.k, r.seed, {}, r.single)[0];
       c.fan = std::move(fan);
     }
   }

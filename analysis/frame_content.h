@@ -55,5 +55,8 @@ struct FrameContent {
 };
 
 FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame, const FrameRequest& request);
+// The same with no model (null): no edges (their modes are a model's; asking is a UserError), the
+// windows the data's default 8 + 12 steps, and the fan only from request.predictions.
+FrameContent ComputeFrame(const Scene& scene, const Predictor* model, int frame, const FrameRequest& request);
 
 }  // namespace modescope

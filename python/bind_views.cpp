@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 
 #include "base/user_error.h"
 #include "model/predictions/predictions.h"
@@ -23,7 +24,7 @@ py::array_t<std::uint8_t> Rgb(const Image& image) {
   return a;
 }
 
-Image Render(const std::string& data, const std::string& model, int frame, const std::string& view, int agent,
+Image Render(const std::string& data, const std::optional<std::string>& model, int frame, const std::string& view, int agent,
              int k, uint64_t seed, const std::string& single, const std::vector<int>& size, const std::string& background,
              const std::string& neighborhood, const py::object& predictions) {
   CheckUser(size.size() == 2, "size: expected (width, height)");
@@ -38,6 +39,7 @@ Image Render(const std::string& data, const std::string& model, int frame, const
   o.background = background;
   o.neighborhood = neighborhood;
   o.Check();
+  CheckUser(model || !predictions.is_none(), "model: None needs predictions (the fan is then theirs alone)");
   CheckUser(predictions.is_none() || view == "fan" || view == "both",
             "predictions: they are drawn as a fan; give view='fan' or 'both'");
   std::shared_ptr<Predictions> p;
@@ -48,8 +50,10 @@ Image Render(const std::string& data, const std::string& model, int frame, const
   }
   py::gil_scoped_release free;
   const Scene scene = LoadScene(data);
-  const Predictor m = Predictor::Load(model);
-  SceneViewer viewer(scene, m, o);
+  // model None: a fan of the predictions alone (SceneViewer without a model).
+  std::optional<Predictor> m;
+  if (model) m = Predictor::Load(*model);
+  SceneViewer viewer(scene, m ? &*m : nullptr, o);
   viewer.SetPredictions(p.get());
   return viewer.Render(frame);
 }
@@ -75,7 +79,7 @@ void BindViews(py::module_& m) {
         "One view of a scene at a frame, as `modescope render` draws it: view modes, edges, fan or both; agent a "
         "pedestrian id (-1 every agent); background 'scene' for the camera image; predictions (a predictions file, "
         "columns, or one (agents, K, 12, 2) array per window of windows(data), as evaluate takes them) whose samples "
-        "make the fan instead of the model's.");
+        "make the fan instead of the model's; model None draws their fan alone (view 'fan').");
   m.def("read_image", [](const std::string& path) { return ReadImage(path); }, py::arg("path"),
         "An image file (PNG) as an Image, e.g. to compare with render().");
 }

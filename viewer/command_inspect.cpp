@@ -24,7 +24,8 @@ int RunInspect(int argc, char** argv) {
   opts.add_options()
       ("data", "one trajectory file (a scene)", cxxopts::value(o.data))
       ("model", "checkpoint; several of one recipe: edges in their consensus mode, those the runs do not agree on "
-                "thin and grey, the tooltip says how many agree", cxxopts::value(models))
+                "thin and grey, the tooltip says how many agree. Without one, --predictions alone: their fans, no edges",
+       cxxopts::value(models))
       ("min-agreement", "with several models: the share of runs that must agree on an edge's mode",
        cxxopts::value(o.min_agreement)->default_value("1"))
       ("background", "scene (the data file's shipped camera image) or an IMAGE (with --homography)",
@@ -46,7 +47,8 @@ int RunInspect(int argc, char** argv) {
   if (HelpShown(opts, args, {"modescope inspect --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt "
                              "--model assets/models/zara1-v1.pt --out inspect/   (then open inspect/index.html)",
                              "modescope inspect --data ... --model ... --background scene --out inspect/",
-                             "modescope inspect --data ... --model ... --predictions my-model.csv --out inspect/   (its fan beside the model's)"}))
+                             "modescope inspect --data ... --model ... --predictions my-model.csv --out inspect/   (its fan beside the model's)",
+                             "modescope inspect --data ... --predictions a.ndjson --predictions b.csv --out inspect/   (no model: two predictors)"}))
     return 0;
   if (!models.empty()) o.model_path = models[0];
   o.other_models.assign(models.begin() + (models.empty() ? 0 : 1), models.end());

@@ -7,6 +7,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "analysis/mode_consensus.h"
@@ -42,7 +43,8 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("min-agreement", "with several models: edges agreed by fewer than this share of the runs are drawn thin and grey",
        cxxopts::value(a.min_agreement)->default_value("1"))
       ("predictions", "the fan from another predictor's forecasts, a predictions CSV (scene,obs_frame,agent,sample,"
-                      "frame,x,y; README) instead of the model's samples; the model still gives the edges",
+                      "frame,x,y; README) or TrajNet++ ndjson, instead of the model's samples; the model still "
+                      "gives the edges. Without --model: the fan of the predictions alone",
        cxxopts::value(a.predictions))
       ("agent", "pedestrian id, or all", cxxopts::value(a.agent)->default_value("all"))
       ("view", "modes, edges, fan or both", cxxopts::value(a.view.view)->default_value(default_view))
@@ -70,13 +72,15 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
 // modes map to the model's (empty with one --model).
 struct Prepared {
   Scene scene;
-  Predictor model;
+  std::optional<Predictor> model;  // none: a fan of --predictions alone
   std::vector<Predictor> others;
   std::unique_ptr<SceneRuns> runs;
   std::unique_ptr<Predictions> predictions;  // --predictions: the fan's futures
 };
 
 // The viewer of a prepared view, with its runs and predictions.
+const Predictor* ModelOf(const Prepared& p) { return p.model ? &*p.model : nullptr; }
+
 void Attach(SceneViewer& viewer, const Prepared& p) {
   viewer.SetRuns(p.runs.get());
   viewer.SetPredictions(p.predictions.get());
@@ -85,7 +89,11 @@ void Attach(SceneViewer& viewer, const Prepared& p) {
 // Checks and completes the view arguments; loads the scene and the models, and matches the runs.
 Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
   CheckUser(!a.data.empty(), "--data FILE is required");
-  CheckUser(!a.models.empty(), "--model CKPT is required");
+  CheckUser(!a.models.empty() || !a.predictions.empty(),
+            "--model CKPT is required (or, for a fan of another predictor's forecasts alone, --predictions FILE)");
+  CheckUser(!a.models.empty() || args.count("view") == 0 || a.view.view == "fan",
+            "--view " + a.view.view + ": the edges' modes are a model's; give --model (without one, only --view fan)");
+  if (a.models.empty()) a.view.view = "fan";
   CheckUser(a.min_agreement > 0 && a.min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
   CheckUser(a.models.size() >= 2 || args.count("min-agreement") == 0, "--min-agreement: needs several --model runs");
   CheckUser(!a.out.empty(), "--out FILE is required");
@@ -115,7 +123,8 @@ Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
   CheckUser(a.predictions.empty() || args.count("single") == 0 || a.view.single == SingleForecast::kSampleMean,
             "--single: with --predictions, the bold line is sample 0 or mean (of the samples)");
   SetComputeThreads(1);
-  Prepared p{LoadScene(a.data, SceneOptionsOf(a.scene)), Predictor::Load(a.models[0]), {}, nullptr, nullptr};
+  Prepared p{LoadScene(a.data, SceneOptionsOf(a.scene)), std::nullopt, {}, nullptr, nullptr};
+  if (!a.models.empty()) p.model = Predictor::Load(a.models[0]);
   if (!a.predictions.empty()) p.predictions = std::make_unique<Predictions>(ReadPredictions(a.predictions));
   if (a.models.size() >= 2) {
     std::vector<const Predictor*> others;
@@ -123,7 +132,7 @@ Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
     for (const Predictor& o : p.others) others.push_back(&o);
     const std::unique_ptr<Neighborhood> rule =
         a.view.neighborhood.empty() ? nullptr : std::make_unique<Neighborhood>(Neighborhood::Parse(a.view.neighborhood));
-    p.runs = std::make_unique<SceneRuns>(MatchRuns(p.scene, p.model, others, rule.get(), a.min_agreement));
+    p.runs = std::make_unique<SceneRuns>(MatchRuns(p.scene, *p.model, others, rule.get(), a.min_agreement));
     std::fprintf(stderr, "consensus of %zu runs on %s: mean agreement %.3f\n", a.models.size(), p.scene.name.c_str(),
                  p.runs->mean_agreement);
   }
@@ -155,11 +164,12 @@ int RunRender(int argc, char** argv) {
   if (HelpShown(opts, args, {
                      "modescope render --data assets/data/eth_ucy/zara1/test/crowds_zara01.txt --model assets/models/zara1-v1.pt --frame 800 --agent 17 --view both --out fig.png",
                      "modescope render ... --background scene --out fig.pdf   (on the camera image, vector)",
-                     "modescope render ... --view fan --predictions my-model.csv --out fan.png   (another predictor's samples)"}))
+                     "modescope render ... --view fan --predictions my-model.csv --out fan.png   (another predictor's samples)",
+                     "modescope render --data ... --predictions my-model.ndjson --frame 800 --out fan.png   (no model: the file's fan alone)"}))
     return 0;
   CheckUser(args.count("frame") > 0, "--frame F is required");
   const Prepared p = Prepare(a, args);
-  SceneViewer viewer(p.scene, p.model, a.view);
+  SceneViewer viewer(p.scene, ModelOf(p), a.view);
   Attach(viewer, p);
   viewer.Write(frame, a.out);
   std::cerr << "render: " << a.out << "\n";
@@ -185,7 +195,7 @@ int RunVideo(int argc, char** argv) {
   CatchInterrupts();
   const Prepared p = Prepare(a, args);
   const Scene& scene = p.scene;
-  SceneViewer viewer(p.scene, p.model, a.view);
+  SceneViewer viewer(p.scene, ModelOf(p), a.view);
   Attach(viewer, p);
   const ViewOptions& vo = viewer.options();
   const int width = static_cast<int>(std::lround(vo.width * vo.scale)), height = static_cast<int>(std::lround(vo.height * vo.scale));
@@ -225,7 +235,7 @@ int RunSheet(int argc, char** argv) {
   CheckUser(FigureFormatOf(a.out) == FigureFormat::kRaster,
             "--out: a contact sheet is an image (.png); for SVG or PDF write single views with `modescope render`");
   const Prepared p = Prepare(a, args);
-  SceneViewer viewer(p.scene, p.model, a.view);
+  SceneViewer viewer(p.scene, ModelOf(p), a.view);
   Attach(viewer, p);
   std::vector<int> frames;
   if (!frames_text.empty()) {

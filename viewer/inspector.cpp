@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -45,7 +46,7 @@ std::string Fixed4(double v) {
 // the single forecast and the ground truth, each from the last observed point, as centimetres in
 // int16 (base64): [agent][K + 2][1 + pred_steps][x, y]. With `predictions`, their samples (K theirs,
 // the single forecast their sample 0) instead of the model's; null where they have none.
-nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, const InspectorOptions& o,
+nlohmann::json FanOf(const Predictor* model, const Scene& scene, int frame, const InspectorOptions& o,
                      const Predictions* predictions = nullptr) {
   // The views' own fan (analysis/frame_content.h): the same window and the same draws.
   FrameRequest r;
@@ -60,7 +61,7 @@ nlohmann::json FanOf(const Predictor& model, const Scene& scene, int frame, cons
   if (!c.fan) return nullptr;
   const Window& win = c.fan->window;
   const Futures& f = c.fan->futures;
-  const int obs = model.Options().window.obs_steps;
+  const int obs = (model ? model->Options().window : WindowOptions{}).obs_steps;
   std::vector<int16_t> cm;
   cm.reserve(static_cast<size_t>(f.agents) * (f.k + 2) * (f.pred_steps + 1) * 2);
   auto put = [&](float x, float y) {
@@ -98,11 +99,19 @@ nlohmann::json ViewOf(const SceneViewer& viewer, bool background) {
 }  // namespace
 
 InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<void(int, int)>& progress) {
-  CheckUser(!o.data.empty() && !o.model_path.empty() && !o.out.empty(), "inspect: --data, --model and --out are required");
+  CheckUser(!o.data.empty() && !o.out.empty(), "inspect: --data and --out are required");
+  CheckUser(!o.model_path.empty() || !o.predictions.empty(),
+            "inspect: --model CKPT is required (or, for other predictors' forecasts alone, --predictions FILE)");
+  CheckUser(!o.model_path.empty() || !o.effects, "--effects: what a mode does is a model's; give --model");
   CheckUser(std::filesystem::is_regular_file(o.data), "--data: " + o.data + " is not a trajectory file (one scene)");
   CheckUser(o.k >= 1 && o.k <= 100, "--k: expected 1 to 100 samples");
-  const Predictor model = Predictor::Load(o.model_path);
-  CheckUser(model.Options().UsesModes(), "inspect: variant " + model.Options().variant + " has no modes");
+  // Without a model: the pedestrians and the predictions' fans, no edges (their modes are a model's).
+  std::optional<Predictor> loaded_model;
+  if (!o.model_path.empty()) loaded_model = Predictor::Load(o.model_path);
+  const Predictor* model = loaded_model ? &*loaded_model : nullptr;
+  CheckUser(!model || model->Options().UsesModes(), "inspect: variant " + (model ? model->Options().variant : "") + " has no modes");
+  const WindowOptions window = model ? model->Options().window : WindowOptions{};
+  const int modes = model ? model->Options().modes : 0;
   const Scene scene = LoadScene(o.data);
   std::vector<Predictions> predictions;
   for (const std::string& path : o.predictions) predictions.push_back(ReadPredictions(path));
@@ -113,12 +122,13 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   vo.homography = o.homography;
   vo.dim = o.dim;
   vo.size_from_image = !o.background.empty();
+  vo.view = model ? "modes" : "fan";
   const SceneViewer viewer(scene, model, vo);  // the renderer's own world-to-pixel mapping
 
   nlohmann::json j;
   j["version"] = 1;
   j["scene"] = scene.name;
-  j["model"] = o.model_path;
+  j["model"] = model ? nlohmann::json(o.model_path) : nlohmann::json(nullptr);
   j["step_s"] = scene.options.step_s;
   j["view"] = ViewOf(viewer, !o.background.empty());
   j["dim"] = o.dim;
@@ -128,12 +138,13 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     for (const Predictions& p : predictions)
       sources.push_back({{"name", std::filesystem::path(p.path).filename().string()}, {"k", p.k}});
     j["predictions"] = sources;
+    j["predictions_single"] = o.single == SingleForecast::kSampleMean ? "their mean" : "its sample 0";
   }
-  j["obs_steps"] = model.Options().window.obs_steps;
-  j["pred_steps"] = model.Options().window.pred_steps;
+  j["obs_steps"] = window.obs_steps;
+  j["pred_steps"] = window.pred_steps;
   j["trail_steps"] = vo.trail_steps;
   std::vector<std::string> colors, names;
-  for (int g = 0; g < model.Options().modes; ++g) {
+  for (int g = 0; g < modes; ++g) {
     colors.push_back(Hex(ModeColor(g)));
     names.push_back("mode " + std::to_string(g + 1));
   }
@@ -142,9 +153,9 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   std::map<int, nlohmann::json> effects_at;
   if (o.effects) {
     EffectsOptions eo;
-    ModeEffectsBuilder builder(model.Options().modes, eo);
+    ModeEffectsBuilder builder(modes, eo);
     const std::vector<Scene> one = {scene};
-    ForEachEffectRow(model, one, eo, [&](const EffectRow& r) {
+    ForEachEffectRow(*model, one, eo, [&](const EffectRow& r) {
       builder.Add(r);
       const EffectParts& e = r.effect.back();
       auto m = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(Fixed4(v)); };
@@ -153,7 +164,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     });
     const ModeEffects summary = builder.Finish();
     if (summary.edges > 0) {
-      for (int g = 0; g < model.Options().modes; ++g) names[g] += " (by effect: " + summary.labels[g] + ")";
+      for (int g = 0; g < modes; ++g) names[g] += " (by effect: " + summary.labels[g] + ")";
       j["effect_label_rule"] = kEffectLabelRule;
     }
   }
@@ -175,15 +186,15 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   size_t edge = 0;
   auto modes_at = [&](int step) {
     edge = 0;
-    return runs ? ConsensusModesAtStep(model, *runs, scene, step, nullptr, &agreement) : ModesAtStep(model, scene, step);
+    return runs ? ConsensusModesAtStep(*model, *runs, scene, step, nullptr, &agreement) : ModesAtStep(*model, scene, step);
   };
   if (!others.empty()) {
-    runs = std::make_unique<SceneRuns>(MatchRuns(scene, model, others, nullptr, o.min_agreement));
+    runs = std::make_unique<SceneRuns>(MatchRuns(scene, *model, others, nullptr, o.min_agreement));
     j["runs"] = others.size() + 1;
     j["min_agreement"] = o.min_agreement;
     j["mean_agreement"] = std::round(runs->mean_agreement * 1e4) / 1e4;
   }
-  ForEachModeRow(scene, modes_at, RelationOptions{}, [&](const ModeRow& r) {
+  if (model) ForEachModeRow(scene, modes_at, RelationOptions{}, [&](const ModeRow& r) {
     std::vector<double> p;
     for (float x : r.probs) p.push_back(std::round(x * 1e5) / 1e5);
     nlohmann::json e = {r.agent, r.neighbor, r.mode + 1, p, Fixed4(r.rel.distance_m), Fixed4(r.rel.rel_speed_mps),
@@ -207,12 +218,12 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     nlohmann::json f = {{"frame", frame}, {"step", step}, {"peds", peds}};
     f["edges"] = edges_at.count(step) ? edges_at[step] : nlohmann::json::array();
     if (effects_at.count(step)) f["effects"] = effects_at[step];
-    f["fan"] = FanOf(model, scene, frame, o);
+    f["fan"] = model ? FanOf(model, scene, frame, o) : nlohmann::json(nullptr);
     if (!predictions.empty()) {
       f["fans"] = nlohmann::json::array();
       for (const Predictions& p : predictions) f["fans"].push_back(FanOf(model, scene, frame, o, &p));
     }
-    summary.windows += !f["fan"].is_null();
+    summary.windows += !f["fan"].is_null() || (!model && !f["fans"].front().is_null());
     frames.push_back(std::move(f));
   }
   j["frames"] = frames;

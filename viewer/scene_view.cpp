@@ -60,8 +60,14 @@ void ViewOptions::Check() const {
 }
 
 SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options)
-    : scene_(scene), model_(model), o_(options) {
+    : SceneViewer(scene, &model, options) {}
+
+SceneViewer::SceneViewer(const Scene& scene, const Predictor* model, const ViewOptions& options)
+    : scene_(scene), model_(model), window_(model ? model->Options().window : WindowOptions{}), o_(options) {
   o_.Check();
+  CheckUser(model_ || o_.view == "fan", "--view " + o_.view +
+                                            ": the edges' modes are a model's; give --model (without one, only --view fan "
+                                            "of --predictions)");
   if (!o_.neighborhood.empty()) rule_ = std::make_unique<Neighborhood>(Neighborhood::Parse(o_.neighborhood));
   lo_m_ = Eigen::Vector2f(1e9f, 1e9f);
   hi_m_ = Eigen::Vector2f(-1e9f, -1e9f);
@@ -230,7 +236,7 @@ void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
   else items = {{"pedestrians", kText, Mark::kDisc}};
   if (o_.cells) items.push_back({"Voronoi cells", kCell, Mark::kDisc});
   if (modes) {
-    for (int m = 0; m < model_.Options().modes; ++m) {
+    for (int m = 0; m < model_->Options().modes; ++m) {
       const std::string name = m < static_cast<int>(o_.mode_names.size()) ? o_.mode_names[m] : "mode " + std::to_string(m + 1);
       items.push_back({name, ModeColor(m), Mark::kDisc});
     }
@@ -288,6 +294,7 @@ FrameContent SceneViewer::Compute(int frame, bool strict) const {
   r.strict = strict;
   r.runs = runs_;
   r.predictions = predictions_;
+  CheckUser(model_ || predictions_, "fan: without --model the fan's futures come from --predictions FILE");
   return ComputeFrame(scene_, model_, frame, r);
 }
 
@@ -353,7 +360,7 @@ void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
     c.BeginLayer("fan");
     const Window& win = content.fan->window;
     const Futures& f = content.fan->futures;
-    const int obs = model_.Options().window.obs_steps;
+    const int obs = window_.obs_steps;
     for (int a = 0; a < f.agents; ++a) {
       if (o_.agent >= 0 && win.ped_ids[a] != o_.agent) continue;
       const Eigen::Vector2f start(win.Pos(a, obs - 1, 0), win.Pos(a, obs - 1, 1));

@@ -47,6 +47,9 @@ Color ModeColor(int mode);
 class SceneViewer {
  public:
   SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options);
+  // With no model (null): the pedestrians, their trails and a fan of another predictor's forecasts
+  // (SetPredictions, before the first frame); views modes, edges and both are a UserError.
+  SceneViewer(const Scene& scene, const Predictor* model, const ViewOptions& options);
   ~SceneViewer();
 
   // What the view at `frame` shows (analysis/frame_content.h), computed once: strict, a
@@ -84,7 +87,8 @@ class SceneViewer {
   // Image points of a world path, cut at the first point behind the camera.
   std::vector<Vec2> Path(const std::vector<Eigen::Vector2f>& world_m) const;
   const Scene& scene_;
-  const Predictor& model_;
+  const Predictor* model_;  // null: no model (views of predictions alone)
+  WindowOptions window_;    // the model's windows, else the data's default 8 + 12 steps
   ViewOptions o_;
   std::unique_ptr<Neighborhood> rule_;  // null: the model's own rule
   std::unique_ptr<Backdrop> backdrop_;  // null: top view

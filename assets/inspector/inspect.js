@@ -31,12 +31,14 @@
   }
   // The fans' sources: the model's samples, then each predictions file's (inspect --predictions).
   const kPredictionColors = [[0, 140, 130], [150, 80, 20], [120, 60, 170], [90, 120, 30]];
-  const sources = [{ name: 'model', k: D.k, color: kFan }].concat((D.predictions || []).map((p, i) =>
+  // Without a model (inspect --predictions alone) the sources are the files'.
+  const sources = (D.model ? [{ name: 'model', k: D.k, color: kFan }] : []).concat((D.predictions || []).map((p, i) =>
     ({ name: p.name, k: p.k, color: kPredictionColors[i % kPredictionColors.length] })));
+  const firstFile = D.model ? 1 : 0;  // the source index of the first predictions file
   const cssOf = c => 'rgb(' + c.join(',') + ')';
   const fanCache = new Map();
   function fanOf(fi, src = 0) {  // [agent][K + 2][1 + pred][2] in metres, decoded on first use
-    const fan = src === 0 ? frames[fi].fan : (frames[fi].fans || [])[src - 1];
+    const fan = src < firstFile ? frames[fi].fan : (frames[fi].fans || [])[src - firstFile];
     if (!fan) return null;
     const key = fi + ':' + src;
     if (!fanCache.has(key)) {
@@ -85,9 +87,10 @@
   const timeline = document.getElementById('timeline');
   timeline.max = frames.length - 1;
   document.getElementById('scene-name').textContent = D.scene;
-  document.getElementById('model-name').textContent = 'model ' + D.model +
+  document.getElementById('model-name').textContent = D.model ? 'model ' + D.model +
     (D.runs ? ' and ' + (D.runs - 1) + ' more runs of its recipe (consensus modes, mean agreement ' + D.mean_agreement + ')' : '') +
-    ', K = ' + D.k + ' sampled futures per window';
+    ', K = ' + D.k + ' sampled futures per window'
+    : 'no model: the forecasts of ' + sources.map(s => s.name).join(', ') + ' (no edges: their modes are a model\'s)';
   let image = null;
   if (D.view.image) {
     image = new Image();
@@ -117,7 +120,7 @@
                                                           D.mode_colors[g], state.modes, g));
   const scenarioBoxes = D.scenarios.map((n, s) => addFilter(document.getElementById('scenario-filters'), 'scenario-' + n,
                                                             n, null, state.scenarios, s));
-  // With predictions files: a box per fan, by name (fan-0 the model's).
+  // With several sources: a box per fan, by name (fan-0 the model's, or without one the first file's).
   const fanBoxes = [];
   if (sources.length > 1) {
     const section = document.createElement('section'), list = document.createElement('div');
@@ -139,9 +142,10 @@
       : 'fewer than ' + Math.round(100 * D.min_agreement) + ' % of ' + D.runs + ' runs agree'));
     legend.append(row);
   }
-  [['rgb(220,30,30)', 'selected pedestrian'], ['rgba(40,90,200,0.6)', D.k + ' sampled futures'],
-   ['rgb(40,90,200)', 'single forecast'], [kText, 'ground truth (dashed)']].concat(sources.slice(1).map(s =>
-    [cssOf(s.color), s.name + ': its ' + s.k + ' futures, bold its sample 0'])).forEach(([c, n]) => {
+  const modelRows = D.model ? [['rgba(40,90,200,0.6)', D.k + ' sampled futures'], ['rgb(40,90,200)', 'single forecast']] : [];
+  [['rgb(220,30,30)', 'selected pedestrian']].concat(modelRows, [[kText, 'ground truth (dashed)']],
+    sources.slice(firstFile).map(s => [cssOf(s.color), s.name + ': its ' + s.k + ' futures, bold ' +
+                                       (D.predictions_single || 'its sample 0')])).forEach(([c, n]) => {
     const row = document.createElement('div');
     row.append(swatch(c), document.createTextNode(n));
     legend.append(row);

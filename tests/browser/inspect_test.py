@@ -233,6 +233,26 @@ def main():
         finally:
             d.quit()
 
+        # No model: two predictors' forecasts alone, their fans toggled by name, no edges (their modes are a model's).
+        nd = os.path.join(tmp, "nd", "crowds_zara01.ndjson")  # TrajNet++ names it after the data file
+        os.makedirs(os.path.dirname(nd))
+        run(binary, "sample", "--data", scene, "--model", model, "--format", "ndjson", "--k", "4", "--seed", "6", "--out", nd)
+        run(binary, "inspect", "--data", scene, "--predictions", preds, "--predictions", nd, "--out", os.path.join(tmp, "alone"))
+        d = browser()
+        try:
+            d.get("file://" + os.path.join(tmp, "alone", "index.html") + "#f=%d&a=%d" % (frame, agent))
+            wait_ready(d)
+            fans = d.execute_script("return inspector.drawnFans();")
+            check(fans == ["other.csv", "crowds_zara01.ndjson"], "without a model both files' fans are drawn (%s)" % fans)
+            d.find_element(By.ID, "fan-0").click()
+            fans = d.execute_script("return inspector.drawnFans();")
+            check(fans == ["crowds_zara01.ndjson"], "unticking other.csv hides its fan (%s)" % fans)
+            check(d.execute_script("return inspector.drawnEdges().length;") == 0, "without a model no edge is drawn")
+            check("no model" in d.find_element(By.ID, "model-name").text, "the page says it has no model")
+            check(not d.execute_script("return window.__errors;"), "no error in the console without a model")
+        finally:
+            d.quit()
+
         # A name with HTML in it is shown as text.
         name = "<img src=x onerror=alert(1)>.txt"
         odd = os.path.join(tmp, name)

@@ -173,3 +173,41 @@ TEST_CASE("CLI: render --predictions draws the file's fan; the model's own fan i
   CHECK(r.err.find(csv + ": no predictions for the window of crowds_zara01.txt ending its observation at frame 810") !=
         std::string::npos);
 }
+
+TEST_CASE("CLI: render --predictions without a model draws the same fan as with one; edges need a model", "[predictions]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  const std::string nd = dir.Path("crowds_zara01.ndjson");
+  REQUIRE(Modescope("sample --model " + model + " --data " + data + " --frame 800 --format ndjson --k 5 --seed 2 --out " + nd,
+                    dir).code == 0);
+  // A fan view of a file draws no edges, so the model changes nothing in it: the same pixels, legend too.
+  const std::string view = "render --data " + data + " --frame 800 --size 400x260 --predictions " + nd + " ";
+  REQUIRE(Modescope(view + "--model " + model + " --view fan --out " + dir.Path("with.png"), dir).code == 0);
+  const Run alone = Modescope(view + "--out " + dir.Path("alone.png"), dir);
+  INFO(alone.err);
+  REQUIRE(alone.code == 0);
+  const Image with = ReadImage(dir.Path("with.png")), without = ReadImage(dir.Path("alone.png"));
+  REQUIRE(with.width == without.width);
+  REQUIRE(with.height == without.height);
+  CHECK(with.rgba == without.rgba);
+  long blue = 0;  // the fan's ink is there at all (kFan, 40,90,200)
+  for (int y = 0; y < without.height; ++y)
+    for (int x = 0; x < without.width; ++x) blue += without.Pixel(x, y)[2] > 150 && without.Pixel(x, y)[0] < 120;
+  CHECK(blue > 50);
+  Run r = Modescope(view + "--view modes --out " + dir.Path("m.png"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--view modes: the edges' modes are a model's; give --model") != std::string::npos);
+  CHECK(Lines(r.err) == 1);
+  r = Modescope("render --data " + data + " --frame 800 --out " + dir.Path("n.png"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--model CKPT is required (or, for a fan of another predictor's forecasts alone, --predictions FILE)") !=
+        std::string::npos);
+  // video and sheet take the same path.
+  REQUIRE(Modescope("sheet --data " + data + " --frames 800,810 --cols 2 --size 200x130 --predictions " + nd + " --out " +
+                        dir.Path("s.png"),
+                    dir).code != 0);  // frame 810's window has no predictions: named, as with a model
+  REQUIRE(Modescope("sheet --data " + data + " --frames 800 --cols 1 --size 400x260 --predictions " + nd + " --out " +
+                        dir.Path("s.png"),
+                    dir).code == 0);
+  CHECK(ReadImage(dir.Path("s.png")).rgba == without.rgba);
+}

@@ -143,6 +143,16 @@ def test_render_draws_a_predictions_file_as_the_cli_does(scene, tmp_path):
     assert ms.evaluate(str(nd), test=scene)["sets"] == ms.evaluate(str(preds), test=scene)["sets"]
     # Not the model's own fan: another K, other draws.
     assert not np.array_equal(np.asarray(image), np.asarray(ms.render(scene, MODEL, 800, view="fan", size=(320, 200))))
+    # No model: the file's fan alone, the CLI's render without --model, pixel for pixel.
+    alone_png = tmp_path / "alone.png"
+    cli("render", "--data", scene, "--frame", "800", "--size", "320x200", "--predictions", str(preds), "--out", str(alone_png))
+    alone = ms.render(scene, None, 800, view="fan", size=(320, 200), predictions=str(preds))
+    np.testing.assert_array_equal(np.asarray(alone), ms.read_image(str(alone_png)).rgb)
+    np.testing.assert_array_equal(np.asarray(alone), np.asarray(image))  # a fan view draws no edges: the model adds nothing
+    with pytest.raises(ValueError, match="model: None needs predictions"):
+        ms.render(scene, None, 800, view="fan")
+    with pytest.raises(ValueError, match="--view both: the edges' modes are a model's"):
+        ms.render(scene, None, 800, view="both", predictions=str(preds))
 
 
 def test_audit_equals_the_cli_json(scene):
