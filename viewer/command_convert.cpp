@@ -28,8 +28,20 @@ int RunConvert(int argc, char** argv) {
   opts.positional_help("IN OUT");
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
-                     "modescope convert crowds_zara01.txt crowds_zara01.ndjson"}))
+                     "modescope convert crowds_zara01.txt crowds_zara01.ndjson"})) {
+    // Forecasts are not trajectories and are not converted, but a user looking for file formats looks here.
+    std::cout << "\nPredictions files (any predictor's forecasts, for eval/render/video/sheet/inspect/report "
+                 "--predictions; README):\n"
+                 "  CSV     scene,obs_frame,agent,sample,frame,x,y   one row per predicted position: scene the data\n"
+                 "          file's name, obs_frame the window's last observed frame, sample 0..K-1, frame the\n"
+                 "          predicted frame, x and y in metres, e.g.\n"
+                 "            crowds_zara01.txt,800,17,0,810,4.21,6.03\n"
+                 "  ndjson  TrajNet++'s: {\"track\": {\"f\": 810, \"p\": 17, \"x\": 4.21, \"y\": 6.03,\n"
+                 "          \"prediction_number\": 0, \"scene_id\": 3}} per predicted position, the file named after\n"
+                 "          its data file (crowds_zara01.ndjson)\n"
+                 "  modescope sample --format csv|ndjson writes a model's own in both.\n";
     return 0;
+  }
   CheckUser(args.count("files") && args["files"].as<std::vector<std::string>>().size() == 2,
             "convert: expected IN and OUT (modescope convert --help)");
   const auto files = args["files"].as<std::vector<std::string>>();

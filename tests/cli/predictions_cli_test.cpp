@@ -211,3 +211,23 @@ TEST_CASE("CLI: render --predictions without a model draws the same fan as with 
                     dir).code == 0);
   CHECK(ReadImage(dir.Path("s.png")).rgba == without.rgba);
 }
+
+TEST_CASE("CLI: convert --help documents the predictions formats with an example row that reads", "[predictions]") {
+  test::TempDir dir;
+  const Run h = Modescope("convert --help", dir);
+  REQUIRE(h.code == 0);
+  CHECK(h.out.find("scene,obs_frame,agent,sample,frame,x,y") != std::string::npos);
+  CHECK(h.out.find("prediction_number") != std::string::npos);
+  // The help's example row, under the header, is a predictions file the reader takes.
+  const size_t at = h.out.find("crowds_zara01.txt,800,");
+  REQUIRE(at != std::string::npos);
+  const std::string row = h.out.substr(at, h.out.find('\n', at) - at);
+  const std::string csv = dir.Path("one.csv");
+  test::WriteText(csv, "scene,obs_frame,agent,sample,frame,x,y\n" + row + "\n");
+  const Run r = Modescope("eval --predictions " + csv + " --test " + test::ZaraTest() + " --partial", dir);
+  INFO(r.err);
+  // One agent's one position is not a whole window's: the reader took the row, the matcher names its window.
+  CHECK(r.code != 0);
+  CHECK(r.err.find("the window of crowds_zara01.txt ending at frame 800 has no predictions for pedestrian") !=
+        std::string::npos);
+}
