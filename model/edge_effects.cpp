@@ -37,7 +37,7 @@ std::vector<std::vector<EdgeEffect>> EffectsOfChunk(const Predictor& model, inte
   const int64_t e = last.agent.size(0);
   std::vector<std::vector<EdgeEffect>> out(windows.size());
   if (e == 0) return out;
-  auto slices = net->Slices(internal::EdgeFeatures(last, b.pos.select(1, obs - 1), b.offset.select(1, obs - 1)));
+  auto slices = net->Slices(internal::EdgeFeatures(last, b.pos.select(1, obs - 1), b.offset.select(1, obs - 1), o.edge_frame));
   auto own_mode = slices.matmul(net->named_parameters()["mode_score.weight"].reshape({-1})).argmax(1);  // [E]
   const int64_t* ea = last.agent.data_ptr<int64_t>();
   const int64_t* en = last.neighbor.data_ptr<int64_t>();
@@ -83,7 +83,7 @@ std::vector<std::vector<EdgeEffect>> EffectsOfChunk(const Predictor& model, inte
       auto held = edges.neighbor == held_neighbor.index_select(0, edges.agent);
       auto forced = torch::where(held, row_forced.index_select(0, edges.agent),
                                  torch::full_like(edges.agent, ModeNetworkImpl::kKeepMode));
-      eta = net->EtaWithModes(internal::EdgeFeatures(edges, all_pos, all_offset), edges.agent, r, forced);
+      eta = net->EtaWithModes(internal::EdgeFeatures(edges, all_pos, all_offset, o.edge_frame), edges.agent, r, forced);
     }
     return net->CellStep(row_offset, eta, h, c);
   };

@@ -76,7 +76,8 @@ std::string ModelOptions::ToJson() const {
                       {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
                       {"min_agents", window.min_agents}};
   if (!mode_order.empty()) j["mode_order"] = mode_order;
-  if (offset_base != "zero") j["offset_base"] = offset_base;  // absent for the paper's: older digests stay
+  if (offset_base != "zero") j["offset_base"] = offset_base;
+  if (edge_frame != ReferenceFrame::kWorld) j["edge_frame"] = Name(edge_frame);  // absent for the paper's  // absent for the paper's: older digests stay
   if (!PaperSocialTerm()) {  // absent for the paper's term, so that older checkpoints' digests stay as they were
     j["social_feature"] = social_feature;
     j["social_membership"] = social_membership;
@@ -111,6 +112,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
     o.mode_order = j.value("mode_order", std::vector<int>{});  // absent before mode orders existed
     o.offset_base = j.value("offset_base", std::string("zero"));  // absent: the paper's
+    o.edge_frame = ParseReferenceFrame(j.value("edge_frame", std::string("world")), source + ": edge frame");
     o.social_feature = j.value("social_feature", std::string("slice"));  // these four absent: the paper's term
     o.social_membership = j.value("social_membership", std::string("sampled"));
     o.social_detach = j.value("social_detach", false);

@@ -65,6 +65,11 @@ struct ModelOptions {
   // "zero", the next offset itself (the paper's); "cv", its deviation from the agent's last
   // observed offset, so that a model whose mixture means are zero forecasts constant velocity.
   std::string offset_base = "zero";
+  // The frame of the network's edge features E_ij (docs/MODEL.md, "Edges in the agent's frame"):
+  // world, the paper's [p_i - p_j, v_i - v_j]; agent, the same two vectors in agent i's frame (its
+  // heading along x; a standing agent's x points at its neighbour), so that a mode can depend on
+  // where the neighbour is and how it moves relative to where i is going.
+  ReferenceFrame edge_frame = ReferenceFrame::kWorld;
   // Inference only: each drawn offset's sigma is multiplied by this (1: the mixture as
   // learned). Best-of-K rewards a spread matched to the error; choose it on val.
   double sample_sigma_scale = 1.0;

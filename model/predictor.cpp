@@ -246,7 +246,7 @@ std::vector<EdgeMode> ModesOfCandidates(internal::ModeNetwork& net, const ModelO
   const int64_t e = edges.agent.size(0);
   if (e == 0) return result;
   auto gen = internal::MakeGenerator(0);
-  auto s = net->Social(internal::EdgeFeatures(edges, pos, off), edges.agent, n, /*training=*/false,
+  auto s = net->Social(internal::EdgeFeatures(edges, pos, off, o.edge_frame), edges.agent, n, /*training=*/false,
                        internal::ModePick::kArgmax, gen);
   auto probs = s.log_p.exp().contiguous();
   auto agent = edges.agent.accessor<int64_t, 1>();
@@ -298,7 +298,7 @@ Eigen::MatrixXf Predictor::ModeSlices(const std::vector<Eigen::Vector2d>& pos_m,
   internal::Edges edges;
   std::tie(edges.agent, edges.neighbor) = PairIndices(pairs, pos_m.size(), "ModeSlices");
   edges.step = torch::zeros({e}, torch::kInt64);
-  auto slices = impl_->net->Slices(internal::EdgeFeatures(edges, pos, off)).contiguous();  // [E, G, R]
+  auto slices = impl_->net->Slices(internal::EdgeFeatures(edges, pos, off, o.edge_frame)).contiguous();  // [E, G, R]
   const int g = o.modes, r = o.mode_dim;
   Eigen::MatrixXf out(e, g * r);
   const float* p = slices.data_ptr<float>();

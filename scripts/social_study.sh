@@ -28,6 +28,8 @@ flags_of() {
     anchor) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10" ;;
     # Issue 34's screen: the anchor with the reference partition in the agent's own frame (docs/MODES.md).
     anchor-agent) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10 --reference-frame agent" ;;
+    # Issue 34's next screen: the same, with the network's edge features in the agent's frame too.
+    anchor-agent-edges) echo "--social-feature shared --social-membership soft --social-detach --balance 1 --anchor 1 --anchor-epochs 10 --reference-frame agent --edge-frame agent" ;;
     # Issue 35's screen (docs/RESULTS.md, "Forecasts worth drawing"): the mixture over deviations from
     # constant velocity; and with the rollout term, the epoch chosen by best-of-K and single ADE together.
     cv) echo "--offset-base cv" ;;
@@ -35,7 +37,7 @@ flags_of() {
     # The same training kept at its best single-forecast epoch on val (cv-rollout's mix picked epoch 1
     # or 2 on seed 1, docs/RESULTS.md).
     cv-rollout-single) echo "--offset-base cv --rollout 1 --select-by single" ;;
-    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, cv, cv-rollout, cv-rollout-single)" >&2; exit 2 ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single)" >&2; exit 2 ;;
   esac
 }
 

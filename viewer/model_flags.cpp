@@ -31,6 +31,8 @@ void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
       ("offset-base", "what the mixture is over: zero (the next offset, the paper's) or cv (its deviation from the "
        "agent's last observed offset: an unsure model forecasts constant velocity)",
        cxxopts::value<std::string>()->default_value(d.offset_base))
+      ("edge-frame", "the network's edge features: world ([p_i - p_j, v_i - v_j], the paper's) or agent (the same "
+       "in agent i's frame: its heading along x; docs/MODEL.md)", cxxopts::value<std::string>()->default_value(Name(d.edge_frame)))
       ("log-sigma-min", "floor of log sigma", cxxopts::value<double>()->default_value(s(d.log_sigma_min)))
       ("neighborhood", "radius:METRES or all", cxxopts::value<std::string>()->default_value(d.neighborhood.ToString()));
 }
@@ -48,6 +50,7 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.beta = a["beta"].as<double>();
   o.log_sigma_min = a["log-sigma-min"].as<double>();
   o.offset_base = a["offset-base"].as<std::string>();
+  o.edge_frame = ParseReferenceFrame(a["edge-frame"].as<std::string>(), "--edge-frame");
   o.social_feature = a["social-feature"].as<std::string>();
   o.social_membership = a["social-membership"].as<std::string>();
   o.social_detach = a.count("social-detach") > 0;

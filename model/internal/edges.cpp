@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "model/edge_descriptor.h"  // kStandingStepM: the one definition of standing
+
 namespace modescope::internal {
 
 namespace {
@@ -50,20 +52,40 @@ Edges EdgesOverSteps(const torch::Tensor& pos, const torch::Tensor& pair_i, cons
                torch::tensor(step, torch::TensorOptions().dtype(torch::kLong))};
 }
 
-torch::Tensor EdgeFeatures(const Edges& e, const torch::Tensor& pos, const torch::Tensor& offset) {
+namespace {
+
+// [d, w] in the frame whose x axis is the unit vector u (y: u turned left), per row.
+torch::Tensor InFrame(const torch::Tensor& d, const torch::Tensor& w, const torch::Tensor& u) {
+  auto ux = u.select(1, 0), uy = u.select(1, 1);
+  auto along = [&](const torch::Tensor& x) { return x.select(1, 0) * ux + x.select(1, 1) * uy; };
+  auto left = [&](const torch::Tensor& x) { return x.select(1, 1) * ux - x.select(1, 0) * uy; };
+  return torch::stack({along(d), left(d), along(w), left(w)}, 1);
+}
+
+}  // namespace
+
+torch::Tensor EdgeFeatures(const Edges& e, const torch::Tensor& pos, const torch::Tensor& offset, ReferenceFrame frame) {
+  torch::Tensor pi, pj, vi, vj;
   if (pos.dim() == 2) {
-    return torch::cat({pos.index_select(0, e.agent) - pos.index_select(0, e.neighbor),
-                       offset.index_select(0, e.agent) - offset.index_select(0, e.neighbor)},
-                      1);
+    pi = pos.index_select(0, e.agent), pj = pos.index_select(0, e.neighbor);
+    vi = offset.index_select(0, e.agent), vj = offset.index_select(0, e.neighbor);
+  } else {
+    const int64_t t = pos.size(1);
+    auto flat_p = pos.reshape({-1, 2});
+    auto flat_o = offset.reshape({-1, 2});
+    auto ai = e.agent * t + e.step;
+    auto ni = e.neighbor * t + e.step;
+    pi = flat_p.index_select(0, ai), pj = flat_p.index_select(0, ni);
+    vi = flat_o.index_select(0, ai), vj = flat_o.index_select(0, ni);
   }
-  const int64_t t = pos.size(1);
-  auto flat_p = pos.reshape({-1, 2});
-  auto flat_o = offset.reshape({-1, 2});
-  auto ai = e.agent * t + e.step;
-  auto ni = e.neighbor * t + e.step;
-  return torch::cat({flat_p.index_select(0, ai) - flat_p.index_select(0, ni),
-                     flat_o.index_select(0, ai) - flat_o.index_select(0, ni)},
-                    1);
+  auto d = pi - pj, w = vi - vj;
+  if (frame == ReferenceFrame::kWorld) return torch::cat({d, w}, 1);
+  // The heading, or for a standing agent the direction to its neighbour (-d); the clamps keep the
+  // branch torch::where does not take finite, so that its gradient is zero rather than NaN.
+  auto speed = vi.norm(2, 1, /*keepdim=*/true);
+  auto heading = vi / speed.clamp_min(kStandingStepM);
+  auto toward = -d / d.norm(2, 1, true).clamp_min(1e-9);
+  return InFrame(d, w, torch::where(speed >= kStandingStepM, heading, toward));
 }
 
 }  // namespace modescope::internal

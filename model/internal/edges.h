@@ -20,6 +20,9 @@ Edges EdgesOverSteps(const torch::Tensor& pos, const torch::Tensor& pair_i, cons
                      const torch::Tensor& present, const Neighborhood& rule);
 
 // E_ij = [p_i - p_j, v_i - v_j] for each edge: [E, 4]; pos and offset [N, T, 2] (or [N, 2] with step ignored).
-torch::Tensor EdgeFeatures(const Edges& e, const torch::Tensor& pos, const torch::Tensor& offset);
+// In the agent frame both vectors are written in agent i's frame: x along its offset v_i, y to its
+// left; an agent slower than kStandingStepM per step has no heading, and its x points at j instead.
+// Either way the features are differentiable in pos and offset.
+torch::Tensor EdgeFeatures(const Edges& e, const torch::Tensor& pos, const torch::Tensor& offset, ReferenceFrame frame);
 
 }  // namespace modescope::internal

@@ -162,7 +162,9 @@ torch::Tensor ModeNetworkImpl::ReferenceLabels(const Edges& edges, const torch::
   auto labels = torch::empty({features.size(0)}, torch::kLong);
   int64_t* out = labels.data_ptr<int64_t>();
   if (r.frame == ReferenceFrame::kWorld) {
-    auto f = features.detach().to(torch::kDouble).contiguous();
+    // The world frame's descriptors are the paper's features, whatever frame the network's are in.
+    auto f = (o_.edge_frame == ReferenceFrame::kWorld ? features : EdgeFeatures(edges, pos, offset, ReferenceFrame::kWorld))
+                 .detach().to(torch::kDouble).contiguous();
     const double* x = f.data_ptr<double>();
     for (int64_t e = 0; e < f.size(0); ++e) out[e] = r.Label(x + 4 * e);
     return labels;
@@ -210,7 +212,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     auto off_in = b.offset.narrow(1, 0, early);
     Edges edges = EdgesOverSteps(pos_in, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
     auto rows = edges.agent * early + edges.step;
-    SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in), rows, n * early, /*training=*/true,
+    SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in, o_.edge_frame), rows, n * early, /*training=*/true,
                             ModePick::kArgmax, gen, noise_for(edges));
     eta_t = s.eta.view({n, early, -1}).unbind(1);  // one unbind: per-step selects would zero-fill gradients
   } else {
@@ -233,7 +235,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       }
       return eta;
     }
-    auto features = EdgeFeatures(edges, pos, offset);
+    auto features = EdgeFeatures(edges, pos, offset, o_.edge_frame);
     SocialOutput s = Social(features, edges.agent, n, /*training=*/true, ModePick::kArgmax, gen, noise_for(edges));
     if (o_.anchor > 0 && s.log_p.defined())
       anchor_terms.push_back(-s.log_p.gather(1, ReferenceLabels(edges, pos, offset, features).unsqueeze(1)).sum());
@@ -305,7 +307,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       if (!o_.UsesEdges()) return eta;
       Edges edges = EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
       if (edges.agent.size(0) == 0) return eta;
-      return Social(EdgeFeatures(edges, pos, offset), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen,
+      return Social(EdgeFeatures(edges, pos, offset, o_.edge_frame), edges.agent, n, /*training=*/true, ModePick::kArgmax, gen,
                     noise_for(edges))
           .eta;
     };
@@ -350,7 +352,7 @@ torch::Tensor ModeNetworkImpl::Step(const torch::Tensor& pos, const torch::Tenso
     Edges edges = b.edges_at ? b.edges_at(pos, b.first_agent)
                              : EdgesOverSteps(pos, b.pair_i, b.pair_j, torch::Tensor(), o_.neighborhood);
     if (edges.agent.size(0) > 0) {
-      auto features = EdgeFeatures(edges, pos, offset);
+      auto features = EdgeFeatures(edges, pos, offset, o_.edge_frame);
       f = f + Eta(features, edges.agent, pos.size(0), pick, gen);
     }
   }

@@ -288,3 +288,18 @@ TEST_CASE("CLI: --select-by single keeps the epoch with the best single-forecast
   CHECK(r.code != 0);
   CHECK(r.err.find("--select-by") != std::string::npos);
 }
+
+TEST_CASE("CLI: train --edge-frame agent stores the frame in the checkpoint; info says it; a bad frame is named", "[cli]") {
+  test::TempDir dir;
+  const std::string run = dir.Path("run");
+  Run r = Modescope("train --set hotel --epochs 1 --max-windows 24 --val-k 2 --edge-frame agent --out " + run, dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(Predictor::Load(run + "/best.pt").Options().edge_frame == ReferenceFrame::kAgent);
+  r = Modescope("info " + run + "/best.pt", dir);
+  CHECK(r.out.find("edge_frame") != std::string::npos);
+  r = Modescope("train --set hotel --epochs 1 --max-windows 24 --edge-frame north --out " + dir.Path("bad"), dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--edge-frame") != std::string::npos);
+  CHECK(Lines(r.err) == 1);
+}

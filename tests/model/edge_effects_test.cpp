@@ -45,15 +45,18 @@ Window Meeting() { return MakeWalkWindow({{0, 0}, {6, 0.5f}}, {{0.4f, 0}, {-0.4f
 
 TEST_CASE("Effects: the edge's counterfactuals are the single-forecast path's own forecasts", "[model]") {
   const Window both = Meeting();
-  for (const char* base : {"zero", "cv"}) {
+  // The paper's features and the agent-frame ones (--edge-frame agent) take the same paths.
+  for (const auto& [base, frame] : std::vector<std::pair<const char*, ReferenceFrame>>{
+           {"zero", ReferenceFrame::kWorld}, {"cv", ReferenceFrame::kWorld}, {"zero", ReferenceFrame::kAgent}}) {
     ModelOptions o;
     o.offset_base = base;
+    o.edge_frame = frame;
     Predictor model(o, 3);
     const auto effects = EdgeEffects(model, {&both});
     REQUIRE(effects.size() == 1);
     REQUIRE(effects[0].size() == 2);  // 0 -> 1 and 1 -> 0
     for (const EdgeEffect& e : effects[0]) {
-      INFO("offset base " << base << ", agent " << e.agent);
+      INFO("offset base " << base << ", edge frame " << Name(frame) << ", agent " << e.agent);
       REQUIRE(e.forecast_m.size() == static_cast<size_t>(o.modes + 2));
       // As the model has it: the joint single forecast of the two.
       CheckClose(e.forecast_m[AsModelledIndex(o.modes)], AgentForecast(model.Sample({&both}, 1, 1)[0], e.agent), 1e-5);

@@ -108,6 +108,104 @@ TEST_CASE("Edges: the radius rule and presence over steps give the hand-listed e
         std::vector<int64_t>{0, 1, 1, 2});
 }
 
+TEST_CASE("Edges: agent-frame features are [d, w] in the agent's heading frame, hand-computed", "[model]") {
+  // Agent 0 at the origin walking north; agent 1 at (1, 2) walking east; agent 2 standing at (3, 0).
+  auto pos = torch::tensor({0.0f, 0.0f, 1.0f, 2.0f, 3.0f, 0.0f}).view({3, 2});
+  auto off = torch::tensor({0.0f, 0.5f, 0.3f, 0.0f, 0.01f, 0.0f}).view({3, 2});
+  Edges e;
+  e.agent = torch::tensor(std::vector<int64_t>{0, 2});
+  e.neighbor = torch::tensor(std::vector<int64_t>{1, 0});
+  e.step = torch::zeros({2}, torch::kLong);
+  auto row = [](const torch::Tensor& f, int i) { return std::vector<float>(f[i].data_ptr<float>(), f[i].data_ptr<float>() + 4); };
+  // World (the paper's): d = p_i - p_j, w = v_i - v_j.
+  const auto world = EdgeFeatures(e, pos, off, ReferenceFrame::kWorld);
+  CHECK(row(world, 0) == std::vector<float>{-1, -2, -0.3f, 0.5f});
+  // 0 -> 1: heading (0, 1), its left (-1, 0): d = (-1, -2) is 2 m behind and 1 m to the right's
+  // opposite (left coordinate +1); w = (-0.3, 0.5) is 0.5 along, 0.3 left.
+  const auto agent = EdgeFeatures(e, pos, off, ReferenceFrame::kAgent);
+  const std::vector<float> r0 = row(agent, 0), r2 = row(agent, 1);
+  const std::vector<float> want0 = {-2, 1, 0.5f, 0.3f};
+  for (int k = 0; k < 4; ++k) CHECK(r0[k] == Approx(want0[k]).margin(1e-6));
+  // 2 -> 0: agent 2 stands (0.01 m per step), so its x points at its neighbour, (-1, 0): d = (3, 0)
+  // is -3 along and 0 left; w = (0.01, -0.5) is -0.01 along and 0.5 left.
+  const std::vector<float> want2 = {-3, 0, -0.01f, 0.5f};
+  for (int k = 0; k < 4; ++k) CHECK(r2[k] == Approx(want2[k]).margin(1e-6));
+}
+
+TEST_CASE("Edges: agent-frame features do not turn with the scene; their gradient matches finite differences", "[model]") {
+  torch::manual_seed(3);
+  auto pos = (torch::rand({4, 3, 2}, torch::kDouble) * 4).requires_grad_(true);
+  auto off = (torch::rand({4, 3, 2}, torch::kDouble) - 0.5).requires_grad_(true);
+  auto pair_i = torch::tensor(std::vector<int64_t>{0, 1, 2, 3, 0, 2});
+  auto pair_j = torch::tensor(std::vector<int64_t>{1, 0, 3, 2, 2, 0});
+  Neighborhood all;
+  all.kind = NeighborhoodKind::kAll;
+  const Edges e = EdgesOverSteps(pos.detach(), pair_i, pair_j, torch::Tensor(), all);
+  REQUIRE(e.agent.size(0) == 18);
+  // Turned by 37 degrees about the origin: the agent frame's features stay, the world's turn.
+  const double a = 37 * M_PI / 180;
+  auto rot = torch::tensor({std::cos(a), std::sin(a), -std::sin(a), std::cos(a)}, torch::kDouble).view({2, 2});  // x R^T
+  auto turned = [&](const torch::Tensor& x) { return x.detach().matmul(rot); };
+  const auto f = EdgeFeatures(e, pos.detach(), off.detach(), ReferenceFrame::kAgent);
+  const auto g = EdgeFeatures(e, turned(pos), turned(off), ReferenceFrame::kAgent);
+  CHECK((f - g).abs().max().item<double>() < 1e-12);
+  const auto fw = EdgeFeatures(e, pos.detach(), off.detach(), ReferenceFrame::kWorld);
+  const auto gw = EdgeFeatures(e, turned(pos), turned(off), ReferenceFrame::kWorld);
+  CHECK((fw - gw).abs().max().item<double>() > 0.1);
+  // d(sum(weights * features)) against central differences, in pos and in off.
+  auto weights = torch::rand({18, 4}, torch::kDouble);
+  auto loss = [&](const torch::Tensor& p, const torch::Tensor& o) {
+    return (EdgeFeatures(e, p, o, ReferenceFrame::kAgent) * weights).sum();
+  };
+  loss(pos, off).backward();
+  const double h = 1e-6;
+  for (torch::Tensor* x : {&pos, &off}) {
+    auto flat = x->detach().reshape({-1});
+    auto grad = x->grad().reshape({-1});
+    for (int64_t k = 0; k < flat.numel(); ++k) {
+      auto up = flat.clone(), down = flat.clone();
+      up[k] += h;
+      down[k] -= h;
+      const bool is_pos = x == &pos;
+      const double lu = is_pos ? loss(up.view({4, 3, 2}), off.detach()).item<double>() : loss(pos.detach(), up.view({4, 3, 2})).item<double>();
+      const double ld = is_pos ? loss(down.view({4, 3, 2}), off.detach()).item<double>() : loss(pos.detach(), down.view({4, 3, 2})).item<double>();
+      INFO((is_pos ? "pos " : "offset ") << k);
+      CHECK(grad[k].item<double>() == Approx((lu - ld) / (2 * h)).margin(1e-6));
+    }
+  }
+}
+
+TEST_CASE("Network: --edge-frame agent trains, is stored in the checkpoint and changes the modes", "[model]") {
+  ModelOptions o;
+  o.edge_frame = ReferenceFrame::kAgent;
+  CHECK(ModelOptions::FromJson(o.ToJson(), "test").edge_frame == ReferenceFrame::kAgent);
+  CHECK(ModelOptions{}.ToJson().find("edge_frame") == std::string::npos);  // the paper's: older digests stay
+  std::string bad = o.ToJson();
+  bad.replace(bad.find("\"agent\""), 7, "\"north\"");
+  CHECK_THROWS_WITH(ModelOptions::FromJson(bad, "x.pt"), Catch::Contains("x.pt: edge frame"));
+  // The same weights read the same scene two ways: the modes differ (the features do).
+  Predictor agent(o, 4), world(ModelOptions{}, 4);
+  std::vector<Eigen::Vector2d> pos = {{0, 0}, {1, 2}, {3, 0}}, off = {{0, 0.5}, {0.3, 0}, {-0.2, 0.1}};
+  const auto ma = agent.EdgeModes(pos, off), mw = world.EdgeModes(pos, off);
+  REQUIRE(ma.size() == mw.size());
+  double differ = 0;
+  for (size_t k = 0; k < ma.size(); ++k)
+    for (size_t g = 0; g < ma[k].probs.size(); ++g) differ = std::max(differ, double(std::abs(ma[k].probs[g] - mw[k].probs[g])));
+  CHECK(differ > 1e-4);
+  // A training pass is finite and reaches the edge layers.
+  const Window w1 = ThreeWalkers();
+  Batch b = MakeBatch({&w1});
+  auto& net = agent.impl().net;
+  net->train();
+  auto gen = MakeGenerator(2);
+  auto out = net->ForwardTeacher(b, gen, false);
+  (out.mdn + o.beta * out.social).backward();
+  CHECK(std::isfinite(out.mdn.item<double>()));
+  for (const auto& p : net->named_parameters())
+    if (p.key().rfind("edge_embed", 0) == 0 && p.key().find("bias") == std::string::npos)
+      CHECK(p.value().grad().abs().sum().item<double>() > 0);
+}
+
 TEST_CASE("Network: a pedestrian outside the radius changes nothing for the agent", "[model]") {
   Predictor model(ModelOptions{}, 5);
   const Window near = ThreeWalkers();
