@@ -35,6 +35,8 @@ modescope_add_test(test_fuzz
   TAGS fuzz
   SOURCES fuzz/readers_fuzz_test.cpp
   LIBS modescope_analysis modescope_renderer)
+# No reader may hang on a mutation: the whole entry takes seconds, so five minutes is a hang.
+set_tests_properties(test_fuzz:fuzz PROPERTIES TIMEOUT 300)
 
 modescope_add_test(test_renderer
   TAGS renderer

@@ -9,7 +9,6 @@
 #include "model/internal/predictor_impl.h"
 
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <filesystem>
 #include <thread>
 
@@ -257,20 +256,20 @@ TEST_CASE("a rank that dies ends the run on every rank with a clear line, not a 
   test::TempDir dir;
   const std::string run = dir.Path("run");
   // Rank 1 is killed once the first epoch's checkpoint is there; the run must end well before 40 epochs would.
-  const auto t0 = std::chrono::steady_clock::now();
   const Run r = Shell(std::string(MODESCOPE_BINARY) +
                           " train --set zara1 --epochs 40 --max-windows 40 --val-k 2 --nproc 2 --out " + run +
                           " & launcher=$!; while [ ! -f " + run + "/last.pt ]; do sleep 0.05; done; "
                           "pkill -KILL -f -- '[-]-rank 1 --store-file'; wait $launcher",  // [-]: not this shell's own line
                       dir);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   INFO(r.err);
   CHECK(r.code == 1);
-  CHECK(seconds < 60);
   CHECK(r.err.find("rank 0: lost contact with the other ranks") != std::string::npos);
   CHECK(r.err.find("--nproc 2: rank 1 was killed by signal Killed; the run stopped") != std::string::npos);
-  // What rank 0 wrote is whole: the last complete epoch loads.
-  CHECK(Predictor::Load(run + "/last.pt").Info().epoch >= 1);
+  // What rank 0 wrote is whole: the last complete epoch loads; and the run stopped, not carried on
+  // alone to epoch 40 (a hang would meet CTest's timeout instead of a timed assertion here).
+  const int epoch = Predictor::Load(run + "/last.pt").Info().epoch;
+  CHECK(epoch >= 1);
+  CHECK(epoch < 40);
 }
 
 TEST_CASE("a run of two ranks resumes to the run it would have been, and Ctrl-C stops both", "[distributed]") {

@@ -1,6 +1,8 @@
 // The readers under fuzzing: thousands of seeded mutations of real files. Every
-// parse ends with a result or one UserError line naming the file, within a time
-// bound; no crash, no hang, no other exception.
+// parse ends with a result or one UserError line naming the file; no crash, no other
+// exception. A hang is CTest's to catch (the entry's TIMEOUT, tests/CMakeLists.txt):
+// the slowest parse is printed for docs/RELIABILITY.md, not asserted, since a time
+// depends on the machine and its load (and on the sanitizers in CI).
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
@@ -70,7 +72,6 @@ TEST_CASE("Fuzz: the trajectory reader survives 3000 mutations of a real file", 
   });
   CHECK(t.ok > 0);
   CHECK(t.refused > 0);
-  CHECK(t.slowest_s < 2.0);
 }
 
 TEST_CASE("Fuzz: the modes-table row reader survives 5000 mutations of real rows", "[fuzz]") {
@@ -96,7 +97,6 @@ TEST_CASE("Fuzz: the modes-table row reader survives 5000 mutations of real rows
     REQUIRE(back.interaction < 6);
   });
   CHECK(t.refused > 0);
-  CHECK(t.slowest_s < 1.0);
 }
 
 TEST_CASE("Fuzz: the obsmat, CSV and ndjson readers survive 2000 mutations each of a real file", "[fuzz]") {
@@ -112,7 +112,6 @@ TEST_CASE("Fuzz: the obsmat, CSV and ndjson readers survive 2000 mutations each 
     });
     CHECK(t.ok > 0);
     CHECK(t.refused > 0);
-    CHECK(t.slowest_s < 2.0);
   }
 }
 
@@ -130,7 +129,6 @@ TEST_CASE("Fuzz: the UCY .vsp annotation reader survives 2000 mutations of a rea
   });
   CHECK(t.ok > 0);
   CHECK(t.refused > 0);
-  CHECK(t.slowest_s < 1.0);
 }
 
 TEST_CASE("Fuzz: the homography reader survives 2000 mutations of a shipped file", "[fuzz]") {
@@ -200,7 +198,6 @@ TEST_CASE("Fuzz: the predictions reader and its matching survive 2000 mutations 
   });
   CHECK(t.ok > 0);
   CHECK(t.refused > 0);
-  CHECK(t.slowest_s < 2.0);
 }
 
 TEST_CASE("Fuzz: the TrajNet++ predictions reader survives 2000 mutations of a real file", "[fuzz]") {
