@@ -36,7 +36,8 @@ int RunEval(int argc, char** argv) {
       ("baseline", "cv, kalman or cv-sampled (K headings around constant velocity) instead of a model",
        cxxopts::value(baseline))
       ("predictions", "instead of a model: another predictor's forecasts, a predictions CSV or TrajNet++ ndjson (.ndjson) "
-                      "(scene,obs_frame,agent,sample,frame,x,y; README), scored on the same windows; K = 1 is sample 0 "
+                      "(scene,obs_frame,agent,sample,frame,x,y; README), or a folder of .ndjson files (one per data "
+                      "file, as TrajNet++ lays out a split), scored on the same windows; K = 1 is sample 0 "
                       "(--single mean: the samples' mean)", cxxopts::value(predictions))
       ("partial", "--predictions: leave out (and count) the data's windows without predictions instead of failing")
       ("heading-sigma", "cv-sampled: the standard deviation of each sample's heading change, degrees",
@@ -66,8 +67,8 @@ int RunEval(int argc, char** argv) {
   CheckUser((model_path.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) + (predictions.empty() ? 0 : 1) == 1,
             "eval: give exactly one of --model FILE, --baseline cv|kalman|cv-sampled or --predictions FILE");
   CheckUser(!args.count("partial") || !predictions.empty(), "--partial: needs --predictions FILE");
-  CheckUser(predictions.empty() || std::filesystem::is_regular_file(predictions),
-            "--predictions: no such file " + predictions);
+  CheckUser(predictions.empty() || std::filesystem::exists(predictions),
+            "--predictions: no such file or folder " + predictions);
   CheckUser(baseline.empty() || baseline == "cv" || baseline == "kalman" || baseline == "cv-sampled",
             "--baseline: expected cv, kalman or cv-sampled, got \"" + baseline + "\"");
   CheckUser(heading_sigma >= 0, "--heading-sigma: expected a non-negative angle in degrees");

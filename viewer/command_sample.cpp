@@ -1,8 +1,11 @@
 #include <cxxopts.hpp>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "base/atomic_file.h"
+#include "base/output_folder.h"
 #include "base/user_error.h"
 #include "model/evaluate.h"
 #include "model/predictions/predictions.h"
@@ -27,8 +30,9 @@ int RunSample(int argc, char** argv) {
       ("data", "trajectory file (a file or folder with --format csv)", cxxopts::value(data))
       ("frame", "frame id of the last observed step (--format csv without it: every window)", cxxopts::value(frame))
       ("format", "json (one window, with its past and true future), csv (predictions: "
-                 "scene,obs_frame,agent,sample,frame,x,y) or ndjson (TrajNet++'s predictions, one data file: name "
-                 "--out after it, e.g. crowds_zara01.ndjson)", cxxopts::value(format)->default_value("json"))
+                 "scene,obs_frame,agent,sample,frame,x,y) or ndjson (TrajNet++'s predictions: for one data file, name "
+                 "--out after it, e.g. crowds_zara01.ndjson; for a folder, --out is a folder of one STEM.ndjson per "
+                 "data file)", cxxopts::value(format)->default_value("json"))
       ("k", "samples", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("out", "write JSON to FILE instead of stdout", cxxopts::value(out))
@@ -47,8 +51,11 @@ int RunSample(int argc, char** argv) {
             "--format: expected json, csv or ndjson, got \"" + format + "\"");
   CheckUser(args.count("frame") > 0 || format != "json",
             "sample: --frame F is required (or --format csv or ndjson: every window)");
-  CheckUser(format != "ndjson" || ListSceneFiles(data).size() == 1,
-            "--format ndjson: TrajNet++ keeps one predictions file per data file, named after it; give --data FILE");
+  // TrajNet++ keeps one predictions file per data file, named after it: a folder's go into a folder.
+  const bool ndjson_folder = format == "ndjson" && std::filesystem::is_directory(data);
+  CheckUser(!ndjson_folder || !out.empty(), "--format ndjson of a folder: --out FOLDER is required (one STEM.ndjson "
+                                            "per data file, as TrajNet++ lays them out)");
+  CheckUser(!ndjson_folder || args.count("frame") == 0, "--frame: a window of one data file; give --data FILE");
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
   ApplySampleSpreadFlag(args, model);
@@ -68,6 +75,26 @@ int RunSample(int argc, char** argv) {
     std::vector<const Window*> ptrs;
     for (const Window& w : windows) ptrs.push_back(&w);
     const int obs = model.Options().window.obs_steps;
+    if (ndjson_folder) {
+      // Each data file's windows (they come grouped by file, in ListSceneFiles' order) to its own file.
+      OutputFolder folder(out);
+      std::set<std::string> stems;
+      for (const std::string& file : ListSceneFiles(data)) {
+        const std::string name = std::filesystem::path(file).filename().string();
+        CheckUser(stems.insert(std::filesystem::path(file).stem().string()).second,
+                  file + ": another data file of " + data + " has the same name; TrajNet++ names predictions by it");
+        std::vector<const Window*> here;
+        std::vector<Futures> theirs;
+        for (size_t w = 0; w < windows.size(); ++w)
+          if (windows[w].scene == name) here.push_back(&windows[w]), theirs.push_back(futures[w]);
+        if (here.empty()) continue;  // too short for a window: no predictions to write
+        const std::string stem = std::filesystem::path(file).stem().string();
+        WriteFileAtomically(folder.File(stem + ".ndjson"),
+                            FormatPredictionsNdjson(here, theirs, obs, LoadScene(file).options.step_s));
+      }
+      folder.Commit();
+      return 0;
+    }
     const std::string csv = format == "csv" ? FormatPredictionsCsv(ptrs, futures, obs)
                                             : FormatPredictionsNdjson(ptrs, futures, obs, LoadScene(data).options.step_s);
     if (out.empty()) std::cout << csv;

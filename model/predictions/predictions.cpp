@@ -1,10 +1,12 @@
 // Matching read predictions to the data's windows (predictions.h).
 #include "model/predictions/predictions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "base/read_file.h"
 #include "base/user_error.h"
 #include "model/formats/fields.h"
 
@@ -45,6 +47,35 @@ void FinishPredictions(Predictions& p) {
     }
 }
 
+const std::string& FileOf(const Predictions& p, const WindowPredictions& w) { return w.file.empty() ? p.path : w.file; }
+
+Predictions ReadPredictions(const std::string& path) {
+  if (!std::filesystem::is_directory(path)) {
+    if (std::filesystem::path(path).extension() == ".ndjson")
+      return ParsePredictionsNdjson(ReadTextFile(path, "the predictions file"), path);
+    return ReadPredictionsCsv(path);
+  }
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(path))
+    if (e.is_regular_file() && e.path().extension() == ".ndjson") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  CheckUser(!files.empty(), path + ": a folder of predictions holds TrajNet++ .ndjson files (one per data file); none here");
+  Predictions all;
+  all.path = path;
+  all.by_stem = true;
+  for (const std::string& file : files) {
+    Predictions one = ParsePredictionsNdjson(ReadTextFile(file, "the predictions file"), file);
+    CheckUser(all.k == 0 || one.k == all.k, file + ": " + std::to_string(one.k) + " samples per agent, but " + files[0] +
+                                                " has " + std::to_string(all.k));
+    all.k = one.k;
+    for (auto& [key, w] : one.windows) {
+      w.file = file;
+      all.windows.emplace(key, std::move(w));  // keys differ: each file's scene is its own stem
+    }
+  }
+  return all;
+}
+
 namespace {
 
 // The key of `w`'s predictions: its scene's name (or stem) and its last observed frame.
@@ -68,11 +99,11 @@ std::optional<Futures> PredictionsOfWindow(const Predictions& p, const Window& w
   f.pos_m.assign(static_cast<size_t>(f.k) * f.agents * pred_steps * 2, 0.f);
   for (int a = 0; a < f.agents; ++a) {
     const auto ai = wp.agents.find(w.ped_ids[a]);
-    CheckUser(ai != wp.agents.end(), p.path + ": the window of " + w.scene + " ending at frame " +
+    CheckUser(ai != wp.agents.end(), FileOf(p, wp) + ": the window of " + w.scene + " ending at frame " +
                                          std::to_string(obs_frame) + " has no predictions for pedestrian " +
                                          std::to_string(w.ped_ids[a]));
     const WindowPredictions::Agent& ag = ai->second;
-    const std::string where = formats::Where(p.path, ag.line) + "pedestrian " + std::to_string(w.ped_ids[a]) + ": ";
+    const std::string where = formats::Where(FileOf(p, wp), ag.line) + "pedestrian " + std::to_string(w.ped_ids[a]) + ": ";
     CheckUser(static_cast<int>(ag.at.size()) == f.k * pred_steps,
               where + std::to_string(ag.at.size()) + " rows, expected " + std::to_string(f.k) + " samples x " +
                   std::to_string(pred_steps) + " frames (the data's horizon)");
@@ -92,7 +123,7 @@ std::optional<Futures> PredictionsOfWindow(const Predictions& p, const Window& w
   for (const auto& [ped, ag] : wp.agents) {
     bool known = false;
     for (int id : w.ped_ids) known = known || id == ped;
-    CheckUser(known, formats::Where(p.path, ag.line) + "pedestrian " + std::to_string(ped) +
+    CheckUser(known, formats::Where(FileOf(p, wp), ag.line) + "pedestrian " + std::to_string(ped) +
                          " is not in the data's window of " + w.scene + " ending at frame " + std::to_string(obs_frame));
   }
   f.most_likely_m = sample_mean ? SingleForecastFromSamples(f, SingleForecast::kSampleMean)
@@ -118,7 +149,7 @@ MatchedPredictions MatchPredictions(const Predictions& p, const std::vector<Wind
     m.futures.push_back(std::move(*f));
   }
   for (const auto& [key, wp] : p.windows)
-    CheckUser(used.count(key) > 0, formats::Where(p.path, wp.agents.begin()->second.line) + "no window of the data is " +
+    CheckUser(used.count(key) > 0, formats::Where(FileOf(p, wp), wp.agents.begin()->second.line) + "no window of the data is " +
                                        formats::Shorten(key.first) + " ending its observation at frame " + std::to_string(key.second));
   CheckUser(!m.windows.empty(), p.path + ": no window of the data has predictions");
   return m;

@@ -25,6 +25,7 @@ struct WindowPredictions {
     int line = 0;                                               // its first row, for messages
   };
   std::map<int, Agent> agents;
+  std::string file;  // the file it was read from, for a folder of files (empty: Predictions::path)
 };
 
 struct Predictions {
@@ -36,8 +37,13 @@ struct Predictions {
   std::map<std::pair<std::string, int>, WindowPredictions> windows;  // (scene, obs_frame) -> its predictions
 };
 
-// Reads a predictions file by its extension: .ndjson as TrajNet++'s (predictions_ndjson.cpp), else CSV.
+// Reads a predictions file by its extension: .ndjson as TrajNet++'s (predictions_ndjson.cpp), else CSV;
+// or a folder of TrajNet++ .ndjson files, one per data file as TrajNet++ lays out a split's predictions,
+// as one set (every file the same K; messages name the file at fault).
 Predictions ReadPredictions(const std::string& path);
+
+// The file `w` was read from (a folder's file, or p.path).
+const std::string& FileOf(const Predictions& p, const WindowPredictions& w);
 
 // TrajNet++'s predictions ndjson: {"track": {"f", "p", "x", "y", "prediction_number", "scene_id"}}
 // records, one per predicted position; the scene is the file's stem, each scene_id's window ends its

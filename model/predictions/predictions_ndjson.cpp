@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "base/read_file.h"
 #include "base/user_error.h"
 #include "model/formats/fields.h"
 #include "model/predictions/predictions.h"
@@ -105,12 +104,6 @@ std::string FormatPredictionsNdjson(const std::vector<const Window*>& windows, c
                  "\n";
   }
   return out;
-}
-
-Predictions ReadPredictions(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".ndjson") return ParsePredictionsNdjson(ReadTextFile(path, "the predictions file"), path);
-  return ReadPredictionsCsv(path);
 }
 
 }  // namespace modescope

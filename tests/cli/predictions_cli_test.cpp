@@ -1,6 +1,7 @@
 // Any predictor's forecasts: sample --format csv, eval --predictions, and clear refusals.
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -131,12 +132,54 @@ TEST_CASE("CLI: TrajNet++ ndjson predictions score exactly as the CSV's; bad rec
   refused(text + "not json\n", "expected one JSON object per line");
   refused(Replace(text, "\"prediction_number\":1,", "\"prediction_number\":7,"), "samples 0..");
   refused(Replace(text, "\"x\":", "\"x\":null,\"z\":"), "track \"x\": expected a number");
-  // --format ndjson writes one data file's predictions.
-  r = Modescope("sample --model " + model + " --data " + std::string(MODESCOPE_ASSETS_DIR) +
-                    "/data/eth_ucy/univ/test --format ndjson --k 2 --out " + dir.Path("u.ndjson"),
-                dir);
+}
+
+TEST_CASE("CLI: a folder's ndjson predictions are a folder of one file per data file; eval reads it whole", "[predictions]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
+  // Two data files in one folder, as univ's test split has: zara1's first 1500 frames under two names.
+  const std::string slice = test::ZaraTestSlice(dir.Path("slice"));
+  const std::string data = dir.Path("two");
+  test::WriteText(data + "/first.txt", ReadAll(slice));
+  test::WriteText(data + "/second.txt", ReadAll(slice));
+  const std::string preds = dir.Path("preds");
+  Run r = Modescope("sample --model " + model + " --data " + data + " --format ndjson --k 3 --out " + preds, dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(ReadAll(preds + "/first.ndjson").rfind("{\"scene\":{", 0) == 0);
+  // The same windows (eval's draws differ: each window has its own place in the split's draws).
+  CHECK(Lines(ReadAll(preds + "/second.ndjson")) == Lines(ReadAll(preds + "/first.ndjson")));
+  // The round trip: the folder scores as the model's own draws (eval --model), in both conventions.
+  r = Modescope("eval --predictions " + preds + " --test " + data + " --json", dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto got = nlohmann::json::parse(r.out)["sets"][0];
+  r = Modescope("eval --model " + model + " --test " + data + " --k 3 --json", dir);
+  REQUIRE(r.code == 0);
+  const auto own = nlohmann::json::parse(r.out)["sets"][0];
+  for (const char* key : {"windows", "agents", "ade_per_pedestrian", "fde_per_pedestrian", "ade_joint", "fde_joint"})
+    CHECK(got[key] == own[key]);
+  // Without one file, that file's windows have none: named, or left out with --partial.
+  std::filesystem::remove(preds + "/second.ndjson");
+  r = Modescope("eval --predictions " + preds + " --test " + data, dir);
   CHECK(r.code != 0);
-  CHECK(r.err.find("--format ndjson: TrajNet++ keeps one predictions file per data file") != std::string::npos);
+  CHECK(r.err.find(preds + ": no predictions for the window of second.txt") != std::string::npos);
+  // A file with another K is named.
+  REQUIRE(Modescope("sample --model " + model + " --data " + data + "/second.txt --format ndjson --k 2 --out " + preds +
+                        "/second.ndjson",
+                    dir).code == 0);
+  r = Modescope("eval --predictions " + preds + " --test " + data, dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find(preds + "/second.ndjson: 2 samples per agent, but " + preds + "/first.ndjson has 3") != std::string::npos);
+  CHECK(Lines(r.err) == 1);
+  // A folder without ndjson files, and a folder's ndjson without --out.
+  std::filesystem::create_directories(dir.Path("none"));
+  r = Modescope("eval --predictions " + dir.Path("none") + " --test " + data, dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("holds TrajNet++ .ndjson files (one per data file); none here") != std::string::npos);
+  r = Modescope("sample --model " + model + " --data " + data + " --format ndjson --k 2", dir);
+  CHECK(r.code != 0);
+  CHECK(r.err.find("--format ndjson of a folder: --out FOLDER is required") != std::string::npos);
 }
 
 TEST_CASE("CLI: render --predictions draws the file's fan; the model's own fan is its samples", "[predictions]") {
