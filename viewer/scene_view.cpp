@@ -294,8 +294,7 @@ FrameContent SceneViewer::Compute(int frame, bool strict) const {
   r.strict = strict;
   r.runs = runs_;
   r.predictions = predictions_;
-  CheckUser(model_ || predictions_, "fan: without --model the fan's futures come from --predictions FILE");
-  return ComputeFrame(scene_, model_, frame, r);
+  return ComputeFrame(scene_, model_, frame, r);  // it refuses a fan with neither a model nor predictions
 }
 
 Image SceneViewer::Render(int frame, bool strict) { return Render(Compute(frame, strict)); }
