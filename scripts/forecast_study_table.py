@@ -5,6 +5,12 @@ pinned default seeds (docs/results/study33/) and each screened setting's seeds
 beside constant velocity and sampled constant velocity (`modescope eval --baseline`, run here).
 
     scripts/forecast_study_table.py [SET...]   (default: hotel zara1)
+
+After the table it prints issue 35's verdict for SETTING (default cv-rollout-single, env SETTING),
+read on val as three-seed means: per set, the single forecast against constant velocity and
+best-of-20 against sampled constant velocity; over the sets, best-of-20's average against the
+default recipe's (the bar: not worse by more than 0.01 m). The test targets are printed beside,
+reported and not chosen on.
 """
 import json
 import os
@@ -34,8 +40,58 @@ def cell(a, b):
     return f"{a:.3f}/{b:.3f}"
 
 
+def seed_means(study, setting, set_):
+    """The three-seed mean of (val row, test row), or None unless all three seeds are measured."""
+    rows = []
+    for seed in (1, 2, 3):
+        name = f"docs/results/{study}/{set_}-{setting}-s{seed}"
+        val, test = row_of(f"{name}.val.json"), row_of(f"{name}.test.json")
+        if not (val and test):
+            return None
+        rows.append((val, test))
+    return [[statistics.mean(r[i][j] for r in rows) for j in range(4)] for i in (0, 1)]
+
+
+def verdict(sets, setting, baselines):
+    """Issue 35's bars on val, per set and over the sets; the paper's targets on test."""
+    print()
+    print(f"Verdict for {setting}, three-seed means (val decides; test reported):")
+    print("| set | val single / CV | val best-of-20 / sampled CV | val best-of-20, default | test single / CV | test best-of-20 / sampled CV |")
+    print("|---|---|---|---|---|---|")
+    passed, missing, new_b20, old_b20, test_single, test_b20 = True, False, [], [], [], []
+    for set_ in sets:
+        new, old = seed_means("study35", setting, set_), seed_means("study33", "default", set_)
+        if not new or not old:
+            print(f"| {set_} | not all three seeds of {setting} and default are measured | | | | |")
+            missing = True
+            continue
+        cv_val, cv_test, cvs_val, cvs_test = baselines[set_]
+        single_ok, b20_ok = new[0][2] < cv_val[0], new[0][0] < cvs_val[0]
+        passed = passed and single_ok and b20_ok
+        mark = lambda ok: "ahead" if ok else "**behind**"
+        print(f"| {set_} | {new[0][2]:.3f} / {cv_val[0]:.3f} {mark(single_ok)} | {new[0][0]:.3f} / {cvs_val[0]:.3f} {mark(b20_ok)} | "
+              f"{old[0][0]:.3f} | {new[1][2]:.3f} / {cv_test[0]:.3f} | {new[1][0]:.3f} / {cvs_test[0]:.3f} |")
+        new_b20.append(new[0][0]); old_b20.append(old[0][0])
+        test_single.append((new[1][2], new[1][3])); test_b20.append((new[1][0], new[1][1]))
+    if len(new_b20) == len(sets):
+        a_new, a_old = statistics.mean(new_b20), statistics.mean(old_b20)
+        avg_ok = a_new <= a_old + 0.01
+        print(f"best-of-20 on val, average over {len(sets)} sets: {a_new:.3f} against the default's {a_old:.3f} "
+              f"({'within' if avg_ok else 'worse than'} the 0.01 m bar)")
+        passed = passed and avg_ok
+        ts = [statistics.mean(t[i] for t in test_single) for i in (0, 1)]
+        tb = [statistics.mean(t[i] for t in test_b20) for i in (0, 1)]
+        print(f"test, average over {len(sets)} sets: single {ts[0]:.3f}/{ts[1]:.3f} (Model-V2 0.46/1.10), "
+              f"best-of-20 {tb[0]:.3f}/{tb[1]:.3f} (Model-V1 0.33/0.67)")
+    if not passed:  # one missed bar decides, measured or not the rest
+        print("verdict: a bar is missed on val: do not ship")
+    else:
+        print("verdict: " + ("not every run is measured yet" if missing else "every bar is met on val: ship"))
+
+
 def main():
     sets = sys.argv[1:] or ["hotel", "zara1"]
+    baselines = {}
     print("| set | setting | seeds | val best-of-20 | val single | test best-of-20 | test single |")
     print("|---|---|---|---|---|---|---|")
     for set_ in sets:
@@ -57,8 +113,10 @@ def main():
                       f"{cell(mean[4], mean[5])} | {cell(mean[6], mean[7])} |")
         cv_val, cv_test = baseline("cv", set_, "val"), baseline("cv", set_, "test")
         cvs_val, cvs_test = baseline("cv-sampled", set_, "val"), baseline("cv-sampled", set_, "test")
+        baselines[set_] = (cv_val, cv_test, cvs_val, cvs_test)
         print(f"| {set_} | constant velocity | | | {cell(*cv_val)} | | {cell(*cv_test)} |")
         print(f"| {set_} | sampled CV (σ 25°, K 20) | | {cell(*cvs_val)} | | {cell(*cvs_test)} | |")
+    verdict(sets, os.environ.get("SETTING", "cv-rollout-single"), baselines)
 
 
 if __name__ == "__main__":
