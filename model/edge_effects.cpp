@@ -37,8 +37,8 @@ std::vector<std::vector<EdgeEffect>> EffectsOfChunk(const Predictor& model, inte
   const int64_t e = last.agent.size(0);
   std::vector<std::vector<EdgeEffect>> out(windows.size());
   if (e == 0) return out;
-  auto slices = net->Slices(internal::EdgeFeatures(last, b.pos.select(1, obs - 1), b.offset.select(1, obs - 1), o.edge_frame));
-  auto own_mode = slices.matmul(net->named_parameters()["mode_score.weight"].reshape({-1})).argmax(1);  // [E]
+  auto own_mode = net->ArgmaxModes(
+      net->Slices(internal::EdgeFeatures(last, b.pos.select(1, obs - 1), b.offset.select(1, obs - 1), o.edge_frame)));
   const int64_t* ea = last.agent.data_ptr<int64_t>();
   const int64_t* en = last.neighbor.data_ptr<int64_t>();
   const int64_t* em = own_mode.data_ptr<int64_t>();

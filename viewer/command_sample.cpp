@@ -75,6 +75,8 @@ int RunSample(int argc, char** argv) {
     std::vector<const Window*> ptrs;
     for (const Window& w : windows) ptrs.push_back(&w);
     const int obs = model.Options().window.obs_steps;
+    // The windows were read with the default scene options: their step is ndjson's 1 / fps.
+    const double step_s = SceneOptions{}.step_s;
     if (ndjson_folder) {
       // Each data file's windows (they come grouped by file, in ListSceneFiles' order) to its own file.
       OutputFolder folder(out);
@@ -90,13 +92,13 @@ int RunSample(int argc, char** argv) {
         if (here.empty()) continue;  // too short for a window: no predictions to write
         const std::string stem = std::filesystem::path(file).stem().string();
         WriteFileAtomically(folder.File(stem + ".ndjson"),
-                            FormatPredictionsNdjson(here, theirs, obs, LoadScene(file).options.step_s));
+                            FormatPredictionsNdjson(here, theirs, obs, step_s));
       }
       folder.Commit();
       return 0;
     }
     const std::string csv = format == "csv" ? FormatPredictionsCsv(ptrs, futures, obs)
-                                            : FormatPredictionsNdjson(ptrs, futures, obs, LoadScene(data).options.step_s);
+                                            : FormatPredictionsNdjson(ptrs, futures, obs, step_s);
     if (out.empty()) std::cout << csv;
     else WriteFileAtomically(out, csv);
     return 0;

@@ -131,8 +131,7 @@ torch::Tensor ModeNetworkImpl::EtaWithModes(const torch::Tensor& features, const
   // As in Eta: the chosen slice times its pattern row, summed per row in edge order.
   auto pattern = (pattern_embed_->weight.t() + pattern_embed_->bias).contiguous();  // [G, R]
   auto emb = edge_embed_(features).relu_().view({e * g, r});
-  auto argmax = emb.mv(mode_score_->weight.reshape({r})).view({e, g}).argmax(-1);
-  auto idx = torch::where(forced >= 0, forced, argmax);
+  auto idx = torch::where(forced >= 0, forced, ArgmaxModes(emb));
   auto kept = (forced != kDropEdge).nonzero().squeeze(1);
   idx = idx.index_select(0, kept);
   auto slice = emb.index_select(0, kept * g + idx);
@@ -152,6 +151,12 @@ torch::Tensor ModeNetworkImpl::CellStep(const torch::Tensor& offset, const torch
 
 torch::Tensor ModeNetworkImpl::Slices(const torch::Tensor& features) {
   return torch::relu(edge_embed_(features)).view({features.size(0), o_.modes, o_.mode_dim});
+}
+
+torch::Tensor ModeNetworkImpl::ArgmaxModes(const torch::Tensor& slices) {
+  // The score's bias is shared by all modes: the argmax ignores it.
+  const int64_t r = o_.mode_dim, g = o_.modes;
+  return slices.reshape({-1, r}).mv(mode_score_->weight.reshape({r})).view({-1, g}).argmax(-1);
 }
 
 torch::Tensor ModeNetworkImpl::SharedFeature(const torch::Tensor& features) { return Slices(features).mean(1); }

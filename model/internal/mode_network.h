@@ -98,6 +98,10 @@ class ModeNetworkImpl : public torch::nn::Module {
   // E_hat of each edge, [E, G, R]: every mode's R-slice (paper step 2).
   torch::Tensor Slices(const torch::Tensor& features);
 
+  // Each edge's mode outside training [E]: the argmax of its scores (paper step 4), from its slices
+  // [E, G, R] (or their [E * G, R] view).
+  torch::Tensor ArgmaxModes(const torch::Tensor& slices);
+
   // The mean of an edge's G slices of E_hat [E, R]: the social term's shared Z ("shared"), the same
   // whatever the edge's mode.
   torch::Tensor SharedFeature(const torch::Tensor& features);
