@@ -7,7 +7,8 @@ portable path (docs/results/study33/). Per pedestrian best-of-20 ADE, calibrated
     scripts/machine_vs_seed.py
 
 "path effect" is the largest change of one seed between the two paths; "seed range" is the
-spread of the three seeds on one path (max - min).
+spread of the three seeds on one path (max - min); "mean" is each path's three-seed mean, the number
+the earlier verdicts compared (docs/MODES.md).
 """
 import json
 import os
@@ -31,16 +32,22 @@ def spread(values):
     return f"{max(known) - min(known):.3f}" if len(known) >= 2 else "—"
 
 
+def mean(values):
+    return "—" if None in values else f"{sum(values) / len(values):.3f}"
+
+
 def main():
-    print("| set | split | seeds 1, 2, 3: study binary | seeds 1, 2, 3: portable path | path effect (largest) | seed range: study, portable |")
-    print("|---|---|---|---|---|---|")
+    print("| set | split | seeds 1, 2, 3: study binary | seeds 1, 2, 3: portable path | path effect (largest) | "
+          "seed range: study, portable | mean: study, portable |")
+    print("|---|---|---|---|---|---|---|")
     for set_ in SETS:
         for split in ("val", "test"):
             old = [ade("study23", set_, s, split) for s in (1, 2, 3)]
             new = [ade("study33", set_, s, split) for s in (1, 2, 3)]
             moves = [abs(a - b) for a, b in zip(old, new) if a is not None and b is not None]
             moved = f"{max(moves):.3f}" if moves else "—"
-            print(f"| {set_} | {split} | {cells(old)} | {cells(new)} | {moved} | {spread(old)}, {spread(new)} |")
+            print(f"| {set_} | {split} | {cells(old)} | {cells(new)} | {moved} | {spread(old)}, {spread(new)} | "
+                  f"{mean(old)}, {mean(new)} |")
 
 
 if __name__ == "__main__":

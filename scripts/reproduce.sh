@@ -12,7 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=${1:-}
 case "$set_name" in
-  eth|zara1|zara2) seed=1 ;;
+  zara1|zara2) seed=1 ;;
+  eth) seed=2 ;;  # the best val of the three pinned seeds (docs/RESULTS.md)
   hotel) seed=1 ;;  # the best val of the three pinned seeds (docs/RESULTS.md)
   univ) seed=2 ;;
   *) echo "usage: scripts/reproduce.sh SET [RUN_DIR]   (SET: eth, hotel, univ, zara1, zara2)" >&2; exit 2 ;;
