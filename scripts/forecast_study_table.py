@@ -83,10 +83,13 @@ def verdict(sets, setting, baselines):
         tb = [statistics.mean(t[i] for t in test_b20) for i in (0, 1)]
         print(f"test, average over {len(sets)} sets: single {ts[0]:.3f}/{ts[1]:.3f} (Model-V2 0.46/1.10), "
               f"best-of-20 {tb[0]:.3f}/{tb[1]:.3f} (Model-V1 0.33/0.67)")
+    everything = set(sets) >= {"eth", "hotel", "univ", "zara1", "zara2"}
     if not passed:  # one missed bar decides, measured or not the rest
         print("verdict: a bar is missed on val: do not ship")
+    elif missing or not everything:
+        print(f"verdict: every bar is met on val so far ({', '.join(s for s in sets)}); the verdict needs all five sets")
     else:
-        print("verdict: " + ("not every run is measured yet" if missing else "every bar is met on val: ship"))
+        print("verdict: every bar is met on val: ship")
 
 
 def main():
