@@ -56,6 +56,7 @@ def verdict(sets, setting, baselines):
     """Issue 35's bars on val, per set and over the sets; the paper's targets on test."""
     print()
     print(f"Verdict for {setting}, three-seed means (val decides; test reported):")
+    print()
     print("| set | val single / CV | val best-of-20 / sampled CV | val best-of-20, default | test single / CV | test best-of-20 / sampled CV |")
     print("|---|---|---|---|---|---|")
     passed, missing, new_b20, old_b20, test_single, test_b20 = True, False, [], [], [], []
@@ -73,6 +74,7 @@ def verdict(sets, setting, baselines):
               f"{old[0][0]:.3f} | {new[1][2]:.3f} / {cv_test[0]:.3f} | {new[1][0]:.3f} / {cvs_test[0]:.3f} |")
         new_b20.append(new[0][0]); old_b20.append(old[0][0])
         test_single.append((new[1][2], new[1][3])); test_b20.append((new[1][0], new[1][1]))
+    print()  # the lines below are not table rows
     if len(new_b20) == len(sets):
         a_new, a_old = statistics.mean(new_b20), statistics.mean(old_b20)
         avg_ok = a_new <= a_old + 0.01
