@@ -85,3 +85,8 @@ else()
   add_test(NAME python COMMAND sh -c "echo 'python: the module was not built (pybind11-dev missing)'; exit 77")
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The study scripts that decide what ships (scripts/forecast_study_table.py's verdict,
+# scripts/ship_best_seed.py's choice), on made-up measurements; Debian's pytest, no build needed.
+add_test(NAME scripts COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+set_tests_properties(scripts PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
