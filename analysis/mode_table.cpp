@@ -41,10 +41,28 @@ void ForEachModeRow(const Scene& scene, const std::function<FrameModes(int step)
   }
 }
 
-void StreamModeRows(const std::string& data, const ModeSource& source, const RelationOptions& relation,
-                    const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
-                    const std::function<void(const ModeRow&)>& row,
-                    const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+namespace {
+
+// The scenes of a table, one at a time: read from a file or folder, or already in memory.
+using EachScene = std::function<void(const std::function<void(size_t, size_t, const Scene&)>&)>;
+
+EachScene ScenesUnder(const std::string& data, const SceneOptions& options) {
+  return [&data, &options](const std::function<void(size_t, size_t, const Scene&)>& each) {
+    const auto files = ListSceneFiles(data);
+    for (size_t i = 0; i < files.size(); ++i) each(i, files.size(), LoadScene(files[i], options));
+  };
+}
+
+EachScene ScenesIn(const std::vector<Scene>& scenes) {
+  return [&scenes](const std::function<void(size_t, size_t, const Scene&)>& each) {
+    for (size_t i = 0; i < scenes.size(); ++i) each(i, scenes.size(), scenes[i]);
+  };
+}
+
+void StreamRows(const EachScene& scenes, const ModeSource& source, const RelationOptions& relation,
+                const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                const std::function<void(const ModeRow&)>& row,
+                const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
   std::unique_ptr<Predictor> model;
   ReferencePartition partition;
   Neighborhood rule;  // the model's own, radius:4 for the reference
@@ -59,9 +77,7 @@ void StreamModeRows(const std::string& data, const ModeSource& source, const Rel
         source.reference_modes, source.reference_seed, source.reference_frame);
   }
   on_modes(model ? model->Options().modes : source.reference_modes);
-  const auto files = ListSceneFiles(data);
-  for (size_t i = 0; i < files.size(); ++i) {
-    const Scene scene = LoadScene(files[i], scene_options);
+  scenes([&](size_t i, size_t n, const Scene& scene) {
     long edges = 0;
     auto modes_at = [&](int step) {
       return model ? ModesAtStep(*model, scene, step, &rule) : ReferenceModesAtStep(partition, scene, step, rule);
@@ -70,16 +86,15 @@ void StreamModeRows(const std::string& data, const ModeSource& source, const Rel
       ++edges;
       row(r);
     });
-    if (on_scene) on_scene(i, files.size(), scene.name, edges);
-  }
+    if (on_scene) on_scene(i, n, scene.name, edges);
+  });
 }
 
-void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSource>& sources,
-                             const RelationOptions& relation, const SceneOptions& scene_options,
-                             const std::function<void(int modes)>& on_modes,
-                             const std::function<void(const ModeConsensus&)>& on_runs,
-                             const std::function<void(const ModeRow&)>& row,
-                             const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+void StreamConsensus(const EachScene& scenes, const std::vector<ModeSource>& sources, const RelationOptions& relation,
+                     const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                     const std::function<void(const ModeConsensus&)>& on_runs,
+                     const std::function<void(const ModeRow&)>& row,
+                     const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
   CheckUser(!sources.empty(), "modes: no model");
   // Each run once for its modes (only the labels and the edges' keys are kept: a table can outgrow
   // memory), then the first run again for its rows with the consensus beside them.
@@ -96,8 +111,8 @@ void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSour
     int scene = -1;
     size_t e = 0;
     std::string last_scene;
-    StreamModeRows(
-        data, sources[m], relation, scene_options,
+    StreamRows(
+        scenes, sources[m], relation, scene_options,
         [&](int g) {
           CheckUser(m == 0 || g == modes, sources[m].model_path + ": " + std::to_string(g) + " modes, the first model " +
                                               std::to_string(modes) + " (consensus needs runs of one recipe)");
@@ -121,13 +136,47 @@ void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSour
   on_modes(modes);
   if (on_runs) on_runs(c);
   size_t e = 0;
-  StreamModeRows(data, sources[0], relation, scene_options, [](int) {}, [&](const ModeRow& r) {
+  StreamRows(scenes, sources[0], relation, scene_options, [](int) {}, [&](const ModeRow& r) {
     ModeRow out = r;
     out.consensus = c.mode[e];
     out.agreement = c.agreement[e];
     ++e;
     row(out);
-  });
+  }, {});
+}
+
+}  // namespace
+
+void StreamModeRows(const std::string& data, const ModeSource& source, const RelationOptions& relation,
+                    const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                    const std::function<void(const ModeRow&)>& row,
+                    const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  StreamRows(ScenesUnder(data, scene_options), source, relation, scene_options, on_modes, row, on_scene);
+}
+
+void StreamModeRows(const std::vector<Scene>& scenes, const ModeSource& source, const RelationOptions& relation,
+                    const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                    const std::function<void(const ModeRow&)>& row,
+                    const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  StreamRows(ScenesIn(scenes), source, relation, scene_options, on_modes, row, on_scene);
+}
+
+void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSource>& sources,
+                             const RelationOptions& relation, const SceneOptions& scene_options,
+                             const std::function<void(int modes)>& on_modes,
+                             const std::function<void(const ModeConsensus&)>& on_runs,
+                             const std::function<void(const ModeRow&)>& row,
+                             const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  StreamConsensus(ScenesUnder(data, scene_options), sources, relation, scene_options, on_modes, on_runs, row, on_scene);
+}
+
+void StreamConsensusModeRows(const std::vector<Scene>& scenes, const std::vector<ModeSource>& sources,
+                             const RelationOptions& relation, const SceneOptions& scene_options,
+                             const std::function<void(int modes)>& on_modes,
+                             const std::function<void(const ModeConsensus&)>& on_runs,
+                             const std::function<void(const ModeRow&)>& row,
+                             const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  StreamConsensus(ScenesIn(scenes), sources, relation, scene_options, on_modes, on_runs, row, on_scene);
 }
 
 std::string ModeCsvHeader(int modes, bool consensus) {

@@ -55,12 +55,24 @@ void StreamModeRows(const std::string& data, const ModeSource& source, const Rel
                     const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
                     const std::function<void(const ModeRow&)>& row,
                     const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+// The same over scenes already read (stats --data keeps them for what follows each mode);
+// scene_options is only for a reference partition's fit.
+void StreamModeRows(const std::vector<Scene>& scenes, const ModeSource& source, const RelationOptions& relation,
+                    const SceneOptions& scene_options, const std::function<void(int modes)>& on_modes,
+                    const std::function<void(const ModeRow&)>& row,
+                    const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
 
 // Several runs of one recipe on the same edges (analysis/mode_consensus.h): the rows of the first
 // source, each with its consensus mode and agreement. Every source must give the same edges (the
 // same neighbourhood rule); `on_runs` sees the relabellings and the mean agreement before any row.
 struct ModeConsensus;
 void StreamConsensusModeRows(const std::string& data, const std::vector<ModeSource>& sources,
+                             const RelationOptions& relation, const SceneOptions& scene_options,
+                             const std::function<void(int modes)>& on_modes,
+                             const std::function<void(const ModeConsensus&)>& on_runs,
+                             const std::function<void(const ModeRow&)>& row,
+                             const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+void StreamConsensusModeRows(const std::vector<Scene>& scenes, const std::vector<ModeSource>& sources,
                              const RelationOptions& relation, const SceneOptions& scene_options,
                              const std::function<void(int modes)>& on_modes,
                              const std::function<void(const ModeConsensus&)>& on_runs,

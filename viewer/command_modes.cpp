@@ -218,9 +218,9 @@ int RunStats(int argc, char** argv) {
     SetComputeThreads(1);
     if (models.size() == 1) {
       source.model_path = models[0];
-      StreamModeRows(data, source, rel, SceneOptionsOf(scene), start, add, ScenesProgress);
+      StreamModeRows(scenes, source, rel, SceneOptionsOf(scene), start, add, ScenesProgress);
     } else {
-      StreamConsensusModeRows(data, SourcesOf(source, models), rel, SceneOptionsOf(scene), start,
+      StreamConsensusModeRows(scenes, SourcesOf(source, models), rel, SceneOptionsOf(scene), start,
                               [&](const ModeConsensus& c) { PrintConsensus(c, models); }, add, ScenesProgress);
     }
     CheckUser(edges > 0, data + ": no edges");
