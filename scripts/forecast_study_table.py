@@ -60,6 +60,7 @@ def verdict(sets, setting, baselines):
     print("| set | val single / CV | val best-of-20 / sampled CV | val best-of-20, default | test single / CV | test best-of-20 / sampled CV |")
     print("|---|---|---|---|---|---|")
     passed, missing, new_b20, old_b20, test_single, test_b20 = True, False, [], [], [], []
+    everything = set(sets) >= {"eth", "hotel", "univ", "zara1", "zara2"}
     for set_ in sets:
         new, old = seed_means("study35", setting, set_), seed_means("study33", "default", set_)
         if not new or not old:
@@ -78,14 +79,15 @@ def verdict(sets, setting, baselines):
     if len(new_b20) == len(sets):
         a_new, a_old = statistics.mean(new_b20), statistics.mean(old_b20)
         avg_ok = a_new <= a_old + 0.01
+        # The bar is on the five-set average: a subset's average is shown, and decides nothing.
+        bar = "the 0.01 m bar" if everything else "the bar is on all five sets"
         print(f"best-of-20 on val, average over {len(sets)} sets: {a_new:.3f} against the default's {a_old:.3f} "
-              f"({'within' if avg_ok else 'worse than'} the 0.01 m bar)")
-        passed = passed and avg_ok
+              f"({'not worse' if avg_ok else 'worse'} by more than 0.01 m; {bar})")
+        passed = passed and (avg_ok or not everything)
         ts = [statistics.mean(t[i] for t in test_single) for i in (0, 1)]
         tb = [statistics.mean(t[i] for t in test_b20) for i in (0, 1)]
         print(f"test, average over {len(sets)} sets: single {ts[0]:.3f}/{ts[1]:.3f} (Model-V2 0.46/1.10), "
               f"best-of-20 {tb[0]:.3f}/{tb[1]:.3f} (Model-V1 0.33/0.67)")
-    everything = set(sets) >= {"eth", "hotel", "univ", "zara1", "zara2"}
     if not passed:  # one missed bar decides, measured or not the rest
         print("verdict: a bar is missed on val: do not ship")
     elif missing or not everything:

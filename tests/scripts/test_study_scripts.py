@@ -70,6 +70,12 @@ def test_best_of_20_worse_than_the_default_by_more_than_a_centimetre_stops_it(tm
     assert verdict(tmp_path, SETS, baselines, capsys, monkeypatch) == "verdict: every bar is met on val: ship"
 
 
+def test_a_subsets_average_decides_nothing(tmp_path, capsys, monkeypatch):
+    # One set 0.02 m behind the default: the bar is on the five-set average, not on one set's.
+    baselines = study_tree(tmp_path, new_b20=0.30, old_b20=0.28)
+    assert "needs all five sets" in verdict(tmp_path, ("zara2",), baselines, capsys, monkeypatch)
+
+
 def test_a_missing_seed_gives_no_verdict(tmp_path, capsys, monkeypatch):
     baselines = study_tree(tmp_path)
     os.remove(tmp_path / "docs/results/study35/zara2-cv-rollout-single-s3.val.json")
