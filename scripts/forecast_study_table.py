@@ -18,13 +18,15 @@ import statistics
 import subprocess
 import sys
 
+from study_results import SETS, measured
+
 BIN = os.environ.get("MODESCOPE", "build/viewer/modescope")
 
 
-def row_of(path):
-    if not os.path.exists(path):
+def row_of(study, name, split):
+    s = measured(study, name, split)
+    if not s:
         return None
-    s = json.load(open(path))["sets"][0]
     return s["ade_per_pedestrian"], s["fde_per_pedestrian"], s["single_forecasts"]["mixture-mean"]["ade"], \
         s["single_forecasts"]["mixture-mean"]["fde"]
 
@@ -44,8 +46,8 @@ def seed_means(study, setting, set_):
     """The three-seed mean of (val row, test row), or None unless all three seeds are measured."""
     rows = []
     for seed in (1, 2, 3):
-        name = f"docs/results/{study}/{set_}-{setting}-s{seed}"
-        val, test = row_of(f"{name}.val.json"), row_of(f"{name}.test.json")
+        name = f"{set_}-{setting}-s{seed}"
+        val, test = row_of(study, name, "val"), row_of(study, name, "test")
         if not (val and test):
             return None
         rows.append((val, test))
@@ -60,7 +62,7 @@ def verdict(sets, setting, baselines):
     print("| set | val single / CV | val best-of-20 / sampled CV | val best-of-20, default | test single / CV | test best-of-20 / sampled CV |")
     print("|---|---|---|---|---|---|")
     passed, missing, new_b20, old_b20, test_single, test_b20 = True, False, [], [], [], []
-    everything = set(sets) >= {"eth", "hotel", "univ", "zara1", "zara2"}
+    everything = set(sets) >= set(SETS)
     for set_ in sets:
         new, old = seed_means("study35", setting, set_), seed_means("study33", "default", set_)
         if not new or not old:
@@ -107,8 +109,8 @@ def main():
             rows = {}
             for seed in (1, 2, 3):
                 name = f"{set_}-{setting}-s{seed}"
-                val = row_of(f"docs/results/{study}/{name}.val.json")
-                test = row_of(f"docs/results/{study}/{name}.test.json")
+                val = row_of(study, name, "val")
+                test = row_of(study, name, "test")
                 if val and test:
                     rows[seed] = (val, test)
             for seed, (val, test) in rows.items():

@@ -10,17 +10,12 @@ portable path (docs/results/study33/). Per pedestrian best-of-20 ADE, calibrated
 spread of the three seeds on one path (max - min); "mean" is each path's three-seed mean, the number
 the earlier verdicts compared (docs/MODES.md).
 """
-import json
-import os
-
-SETS = ("eth", "hotel", "univ", "zara1", "zara2")
+from study_results import SETS, measured
 
 
 def ade(study, set_, seed, split):
-    path = f"docs/results/{study}/{set_}-default-s{seed}.{split}.json"
-    if not os.path.exists(path):
-        return None
-    return json.load(open(path))["sets"][0]["ade_per_pedestrian"]
+    row = measured(study, f"{set_}-default-s{seed}", split)
+    return row and row["ade_per_pedestrian"]
 
 
 def cells(values):

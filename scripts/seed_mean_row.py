@@ -7,12 +7,10 @@
 Reads docs/results/STUDY/SET-SETTING-sSEED.SPLIT.json (scripts/social_study.sh measure), for
 example `scripts/seed_mean_row.py study33 default` for the pinned default seeds.
 """
-import json
-import os
 import statistics
 import sys
 
-SETS = ("eth", "hotel", "univ", "zara1", "zara2")
+from study_results import SETS, measured
 
 
 def main():
@@ -24,10 +22,10 @@ def main():
     for set_ in SETS:
         rows = []
         for seed in (1, 2, 3):
-            path = f"docs/results/{study}/{set_}-{setting}-s{seed}.{split}.json"
-            if not os.path.exists(path):
-                sys.exit(f"seed_mean_row: {path}: not measured (scripts/social_study.sh measure {set_})")
-            s = json.load(open(path))["sets"][0]
+            s = measured(study, f"{set_}-{setting}-s{seed}", split)
+            if not s:
+                sys.exit(f"seed_mean_row: docs/results/{study}/{set_}-{setting}-s{seed}.{split}.json: not measured "
+                         f"(scripts/social_study.sh measure {set_})")
             rows.append((s["ade_per_pedestrian"], s["fde_per_pedestrian"]))
         a, f = [r[0] for r in rows], [r[1] for r in rows]
         ades.append(statistics.mean(a))

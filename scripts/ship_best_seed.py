@@ -11,19 +11,18 @@ assets/models/study/SET-SETTING-sSEED.{pt,train.log}. Refuses a set whose three 
 measured. Afterwards: re-bless the goldens that read the shipped zara1 model
 (scripts/bless_goldens.sh) and rerun docs/RESULTS.md's Table 1 commands.
 """
-import json
 import os
 import shutil
 import sys
 
-SETS = ("eth", "hotel", "univ", "zara1", "zara2")
+from study_results import SETS, measured
 
 
 def val_ade(study, name):
-    path = f"docs/results/{study}/{name}.val.json"
-    if not os.path.exists(path):
-        sys.exit(f"ship_best_seed: {path}: not measured (scripts/social_study.sh measure)")
-    return json.load(open(path))["sets"][0]["ade_per_pedestrian"]
+    row = measured(study, name, "val")
+    if not row:
+        sys.exit(f"ship_best_seed: docs/results/{study}/{name}.val.json: not measured (scripts/social_study.sh measure)")
+    return row["ade_per_pedestrian"]
 
 
 def main():

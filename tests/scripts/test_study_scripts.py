@@ -9,6 +9,7 @@ import sys
 import pytest
 
 SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "..", "scripts")
+sys.path.insert(0, SCRIPTS)  # the scripts import their shared study_results
 SETS = ("eth", "hotel", "univ", "zara1", "zara2")
 
 
