@@ -42,8 +42,9 @@ $ms stats --modes "$out/modes-zara1.csv" --out "$out/stats"
 $ms stats --modes "$out/modes-zara1.csv" --format pdf --resamples 200 --permutations 0 --out "$out/stats-pdf"
 $ms gallery --model "$model" --data assets/data/eth_ucy/zara1/test --effects --out "$out/gallery"
 
-echo "main: what the three default seeds of zara1 agree on (consensus modes; disagreed edges grey)"
-seeds=(--model assets/models/study/zara1-default-s1.pt --model assets/models/study/zara1-default-s2.pt --model assets/models/study/zara1-default-s3.pt)
+echo "main: what the three seeds of the shipped zara1 recipe agree on (consensus modes; disagreed edges grey)"
+recipe=assets/models/study/zara1-cv-rollout-single  # the shipped zara1 model is its seed 3 (docs/RESULTS.md)
+seeds=(--model "$recipe-s1.pt" --model "$recipe-s2.pt" --model "$recipe-s3.pt")
 $ms render --data "$zara1" "${seeds[@]}" --frame 800 --view edges --out "$out/consensus-zara1-f800.png"
 $ms modes --data assets/data/eth_ucy/zara1/test "${seeds[@]}" --out "$out/consensus-zara1.csv"
 $ms stats --modes "$out/consensus-zara1.csv" --resamples 200 --permutations 0 --out "$out/stats-consensus"
@@ -52,9 +53,8 @@ echo "main: the interactive inspector of zara1 (open inspect/index.html in any b
 $ms inspect --data "$zara1" --model "$model" --background scene --effects --out "$out/inspect"
 
 echo "main: the HTML report"
-$ms report --model "$model" --set zara1 --consensus-model assets/models/study/zara1-default-s1.pt \
-  --consensus-model assets/models/study/zara1-default-s2.pt --consensus-model assets/models/study/zara1-default-s3.pt \
-  --out "$out/report"
+$ms report --model "$model" --set zara1 --consensus-model "$recipe-s1.pt" \
+  --consensus-model "$recipe-s2.pt" --consensus-model "$recipe-s3.pt" --out "$out/report"
 
 echo "main: outputs are in $out/"
 ls -1 "$out"

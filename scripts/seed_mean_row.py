@@ -2,7 +2,9 @@
 """Prints docs/RESULTS.md's Table 1 row of a recipe over its three seeds: per set, the mean
 (min–max) of the per-pedestrian best-of-20 ADE and FDE on test, and the five-set average of the means.
 
-    scripts/seed_mean_row.py STUDY SETTING [SPLIT]     (SPLIT: test, or val)
+    scripts/seed_mean_row.py [--single] STUDY SETTING [SPLIT]     (SPLIT: test, or val)
+
+--single: the single forecast's (mixture-mean, K = 1) ADE and FDE instead of best-of-20's.
 
 Reads docs/results/STUDY/SET-SETTING-sSEED.SPLIT.json (scripts/social_study.sh measure), for
 example `scripts/seed_mean_row.py study33 default` for the pinned default seeds.
@@ -13,11 +15,21 @@ import sys
 from study_results import SETS, measured
 
 
+def errors(s, single):
+    """(ADE, FDE) of one measured run: best-of-20 per pedestrian, or the single forecast."""
+    if single:
+        return s["single_forecasts"]["mixture-mean"]["ade"], s["single_forecasts"]["mixture-mean"]["fde"]
+    return s["ade_per_pedestrian"], s["fde_per_pedestrian"]
+
+
 def main():
-    if len(sys.argv) not in (3, 4):
-        sys.exit("usage: scripts/seed_mean_row.py STUDY SETTING [SPLIT]")
-    study, setting = sys.argv[1], sys.argv[2]
-    split = sys.argv[3] if len(sys.argv) == 4 else "test"
+    args = sys.argv[1:]
+    single = "--single" in args
+    args = [a for a in args if a != "--single"]
+    if len(args) not in (2, 3):
+        sys.exit("usage: scripts/seed_mean_row.py [--single] STUDY SETTING [SPLIT]")
+    study, setting = args[0], args[1]
+    split = args[2] if len(args) == 3 else "test"
     cells, ades, fdes = [], [], []
     for set_ in SETS:
         rows = []
@@ -26,12 +38,13 @@ def main():
             if not s:
                 sys.exit(f"seed_mean_row: docs/results/{study}/{set_}-{setting}-s{seed}.{split}.json: not measured "
                          f"(scripts/social_study.sh measure {set_})")
-            rows.append((s["ade_per_pedestrian"], s["fde_per_pedestrian"]))
+            rows.append(errors(s, single))
         a, f = [r[0] for r in rows], [r[1] for r in rows]
         ades.append(statistics.mean(a))
         fdes.append(statistics.mean(f))
         cells.append(f"{ades[-1]:.3f} ({min(a):.3f}–{max(a):.3f}) / {fdes[-1]:.3f} ({min(f):.3f}–{max(f):.3f})")
-    print(f"| {setting}, 3 seeds, mean (min–max), {split} | " + " | ".join(cells) +
+    what = "single forecast" if single else "best-of-20"
+    print(f"| {setting}, {what}, 3 seeds, mean (min–max), {split} | " + " | ".join(cells) +
           f" | {statistics.mean(ades):.3f}/{statistics.mean(fdes):.3f} |")
 
 

@@ -104,7 +104,7 @@ int RunModes(int argc, char** argv) {
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt --out modes.csv",
-                     "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/study/zara1-default-s1.pt --model assets/models/study/zara1-default-s2.pt --model assets/models/study/zara1-default-s3.pt --out consensus.csv",
+                     "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/study/zara1-cv-rollout-single-s1.pt --model assets/models/study/zara1-cv-rollout-single-s2.pt --model assets/models/study/zara1-cv-rollout-single-s3.pt --out consensus.csv",
                      "modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train --reference-seed 1 --out reference.csv   (then stats --modes reference.csv)",
                      "modescope modes --data assets/data/eth_ucy/zara1/test --reference assets/data/eth_ucy/zara1/train --reference-frame agent --out reference-agent.csv"}))
     return 0;

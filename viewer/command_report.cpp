@@ -24,7 +24,7 @@ int RunReport(int argc, char** argv) {
       ("background", "scene: views, gallery and video on the set's shipped camera image", cxxopts::value(o.background))
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(o.dim)->default_value("0.3"))
       ("consensus-model", "a run of one recipe for the section \"What the seeds agree on\" (give two or more, "
-                          "e.g. assets/models/study/zara1-default-s{1,2,3}.pt)", cxxopts::value(o.consensus_models))
+                          "e.g. assets/models/study/zara1-cv-rollout-single-s{1,2,3}.pt)", cxxopts::value(o.consensus_models))
       ("predictions", "another predictor's forecasts on the set's test split, a predictions CSV or TrajNet++ ndjson "
                       "(README): a row of the accuracy table (give several for several rows)",
        cxxopts::value(o.predictions))

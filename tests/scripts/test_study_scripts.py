@@ -118,3 +118,19 @@ def test_ship_refuses_an_unmeasured_seed_and_leaves_the_model(tmp_path):
     assert "hotel-recipe-s2.val.json: not measured" in r.stderr
     assert (tmp_path / "assets/models/hotel-v1.pt").read_bytes() == b"shipped"
     assert ship(tmp_path, "st", "recipe", "nowhere").returncode != 0
+
+
+def seed_mean_row(root, *args):
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "seed_mean_row.py"), *args], cwd=root,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return r.stdout.strip()
+
+
+def test_seed_mean_row_is_the_mean_and_range_of_three_seeds(tmp_path):
+    study_tree(tmp_path, new_single=0.40, new_b20=0.30)  # seeds at 0.30, 0.31, 0.29 (FDE twice)
+    cells = seed_mean_row(tmp_path, "study35", "cv-rollout-single").split(" | ")
+    assert cells[1] == "0.300 (0.290–0.310) / 0.600 (0.580–0.620)"  # eth: mean (min–max) of the seeds
+    assert cells[-1] == "0.300/0.600 |"                              # the five-set average of the means
+    single = seed_mean_row(tmp_path, "--single", "study35", "cv-rollout-single", "val").split(" | ")
+    assert "single forecast" in single[0] and single[1] == "0.400 (0.400–0.400) / 0.800 (0.800–0.800)"
