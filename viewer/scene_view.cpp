@@ -256,7 +256,8 @@ void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
                        Mark::kLine});
     } else {
       items.push_back({std::to_string(o_.k) + " sampled futures", kFan.WithAlpha(0.6f), Mark::kThinLine});
-      items.push_back({"most likely (K = 1)", kFan, Mark::kLine});
+      // Named by what it is (--single), not "most likely": the default is the mixture's mean.
+      items.push_back({std::string("single forecast, ") + Name(o_.single) + " (K = 1)", kFan, Mark::kLine});
     }
     items.push_back({"ground truth", kText, Mark::kDashed});
   }

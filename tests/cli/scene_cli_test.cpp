@@ -35,6 +35,22 @@ TEST_CASE("CLI: render on the shipped camera as PNG and PDF, in the photo's aspe
   CHECK(r.out.find("Page size:       960 x 720 pts") != std::string::npos);
 }
 
+TEST_CASE("CLI: the fan's legend names the single forecast it draws (--single)", "[cli]") {
+  test::TempDir dir;
+  const std::string base = "render --data " + kZara + " --model " + kAssets + "/models/zara1-v1.pt --frame 80 --agent 5 "
+                           "--view fan ";
+  auto legend = [&](const std::string& extra) {
+    Run r = Modescope(base + extra + "--out " + dir.Path("fan.svg"), dir);
+    REQUIRE(r.code == 0);
+    std::ifstream in(dir.Path("fan.svg"));
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string by_default = legend("");
+  CHECK(by_default.find(">single forecast, mixture-mean (K = 1)<") != std::string::npos);
+  CHECK(by_default.find("most likely") == std::string::npos);
+  CHECK(legend("--single mode ").find(">single forecast, mode (K = 1)<") != std::string::npos);
+}
+
 TEST_CASE("CLI: bad backgrounds fail in one line and write nothing", "[cli]") {
   test::TempDir dir;
   const std::string mine = test::WriteText(dir.Path("mine.txt"), "0 1 1 1\n10 1 2 2\n20 1 3 3\n");
