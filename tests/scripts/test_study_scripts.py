@@ -1,5 +1,6 @@
 """The study scripts that decide what ships (scripts/forecast_study_table.py's verdict,
-scripts/ship_best_seed.py's choice), on made-up measurements in a temporary tree."""
+scripts/ship_best_seed.py's choice) and print what RESULTS reports of it (seed_mean_row.py,
+shipped_models_table.py), on made-up measurements in a temporary tree."""
 import importlib.util
 import json
 import os
@@ -134,3 +135,32 @@ def test_seed_mean_row_is_the_mean_and_range_of_three_seeds(tmp_path):
     assert cells[-1] == "0.300/0.600 |"                              # the five-set average of the means
     single = seed_mean_row(tmp_path, "--single", "study35", "cv-rollout-single", "val").split(" | ")
     assert "single forecast" in single[0] and single[1] == "0.400 (0.400–0.400) / 0.800 (0.800–0.800)"
+
+
+def test_shipped_models_table_reads_the_kept_epoch_scale_and_test_row(tmp_path):
+    """Per set: the seed and flags from the log's recorded command, the epoch the checkpoint kept (its
+    last best), the chosen scale's val row, and the test row of v1.json."""
+    os.makedirs(tmp_path / "assets/models")
+    os.makedirs(tmp_path / "docs/results")
+    sets = []
+    for i, set_ in enumerate(SETS):
+        command = f"modescope train --set {set_} --epochs 3 --seed {i + 1} --rotate --offset-base cv --out runs/x/{set_}"
+        log = ("# provenance: " + json.dumps({"command": command}) + "\n"
+               "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best,val_single_ade,val_single_fde\n"
+               "1,0,0,0,0.50,1.00,1,1,0.60,1.20\n"
+               "2,0,0,0,0.40,0.80,1,1,0.45,0.90\n"   # kept: the last row marked best
+               "3,0,0,0,0.30,0.60,1,0,0.70,1.40\n")
+        (tmp_path / f"assets/models/{set_}-v1.train.log").write_text(log)
+        trials = [{"sigma_scale": sc, "ade_per_pedestrian": a, "fde_per_pedestrian": 2 * a}
+                  for sc, a in ((1.0, 0.35), (0.35, 0.25))]
+        json.dump({"chosen_sigma_scale": 0.35, "trials": trials}, open(tmp_path / f"docs/results/calibrate-{set_}.json", "w"))
+        sets.append({"set": set_, "ade_per_pedestrian": 0.2, "fde_per_pedestrian": 0.4, "ade_joint": 0.3,
+                     "fde_joint": 0.6, "ade_k1": 0.5, "fde_k1": 1.0})
+    json.dump({"sets": sets}, open(tmp_path / "docs/results/v1.json", "w"))
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "shipped_models_table.py")], cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = r.stdout.strip().splitlines()
+    assert len(rows) == 2 + 5
+    assert rows[3] == ("| hotel | seed 2, `--offset-base cv` | 3 | 2 | 0.400/0.800 | 0.450/0.900 | 0.35 | 0.250/0.500 "
+                       "| 0.200/0.400 | 0.300/0.600 | 0.500/1.000 |")
