@@ -112,7 +112,9 @@ int RunTrain(int argc, char** argv) {
   AddTrainFlags(opts, o, nproc);
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
-                     "modescope train --set zara1 --epochs 40 --out runs/zara1-v1",
+                     "modescope train --set zara1 --epochs 40 --out runs/zara1-v1   (the paper's recipe)",
+                     "modescope train --set zara1 --epochs 40 --seed 3 --rotate --offset-base cv --rollout 1 --select-by single "
+                     "--out runs/zara1-v1   (the shipped recipe; then calibrate and order-modes)",
                      "modescope train --train my-data/train --val my-data/val --epochs 40 --out runs/mine",
                      "modescope train --set zara1 --epochs 40 --nproc 2 --out runs/zara1-2p",
                      "modescope train ... --world-size 2 --rank 0 --master 10.0.0.1:29500   (on 10.0.0.1)",
