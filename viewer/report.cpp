@@ -113,7 +113,7 @@ Metrics AccuracySection(Report& r) {
   const std::string K = std::to_string(k);
   r.html << "<h2>Accuracy (ADE / FDE in metres, " << m.windows << " windows, " << m.agents << " agents)</h2>\n<table>"
          << "<tr><th>method</th><th>best-of-" << K << " per pedestrian</th><th>best-of-" << K
-         << " joint per window</th><th>K = 1</th></tr>\n"
+         << " joint per window</th><th>K = 1 (the model's: " << Name(kDefaultSingleForecast) << ")</th></tr>\n"
          << "<tr><td>model</td><td>" << Pair(m.ade_ped, m.fde_ped) << "</td><td>" << Pair(m.ade_joint, m.fde_joint)
          << "</td><td>" << Pair(m.ade_k1, m.fde_k1) << "</td></tr>\n"
          << "<tr><td>sampled constant velocity (heading &sigma; " << kHeadingSigmaDeg

@@ -98,6 +98,7 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
     const size_t model_row = html.find("<tr><td>model</td><td>"), file_row = html.find("<tr><td>own-draws.csv (predictions, K = 2)</td><td>");
     REQUIRE(model_row != std::string::npos);
     REQUIRE(file_row != std::string::npos);
+    CHECK(html.find("<th>K = 1 (the model's: mixture-mean)</th>") != std::string::npos);  // which single forecast
     const auto cells = [&](size_t at, int n) {  // the first n cells after the row's name
       size_t p = html.find("</td>", at);
       std::string out;
