@@ -18,24 +18,20 @@ import statistics
 import subprocess
 import sys
 
-from study_results import SETS, measured
+from study_results import SETS, best_of_k, measured, single_forecast
 
 BIN = os.environ.get("MODESCOPE", "build/viewer/modescope")
 
 
 def row_of(study, name, split):
     s = measured(study, name, split)
-    if not s:
-        return None
-    return s["ade_per_pedestrian"], s["fde_per_pedestrian"], s["single_forecasts"]["mixture-mean"]["ade"], \
-        s["single_forecasts"]["mixture-mean"]["fde"]
+    return best_of_k(s) + single_forecast(s) if s else None
 
 
 def baseline(name, set_, split):
     out = subprocess.run([BIN, "eval", "--baseline", name, "--set", set_, "--split", split, "--json"],
                          capture_output=True, text=True, check=True).stdout
-    s = json.loads(out)["sets"][0]
-    return s["ade_per_pedestrian"], s["fde_per_pedestrian"]
+    return best_of_k(json.loads(out)["sets"][0])
 
 
 def cell(a, b):
@@ -93,7 +89,7 @@ def verdict(sets, setting, baselines):
     if not passed:  # one missed bar decides, measured or not the rest
         print("verdict: a bar is missed on val: do not ship")
     elif missing or not everything:
-        print(f"verdict: every bar is met on val so far ({', '.join(s for s in sets)}); the verdict needs all five sets")
+        print(f"verdict: every bar is met on val so far ({', '.join(sets)}); the verdict needs all five sets")
     else:
         print("verdict: every bar is met on val: ship")
 

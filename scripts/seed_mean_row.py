@@ -12,14 +12,7 @@ example `scripts/seed_mean_row.py study33 default` for the pinned default seeds.
 import statistics
 import sys
 
-from study_results import SETS, measured
-
-
-def errors(s, single):
-    """(ADE, FDE) of one measured run: best-of-20 per pedestrian, or the single forecast."""
-    if single:
-        return s["single_forecasts"]["mixture-mean"]["ade"], s["single_forecasts"]["mixture-mean"]["fde"]
-    return s["ade_per_pedestrian"], s["fde_per_pedestrian"]
+from study_results import SETS, best_of_k, measured, single_forecast
 
 
 def main():
@@ -38,7 +31,7 @@ def main():
             if not s:
                 sys.exit(f"seed_mean_row: docs/results/{study}/{set_}-{setting}-s{seed}.{split}.json: not measured "
                          f"(scripts/social_study.sh measure {set_})")
-            rows.append(errors(s, single))
+            rows.append(single_forecast(s) if single else best_of_k(s))
         a, f = [r[0] for r in rows], [r[1] for r in rows]
         ades.append(statistics.mean(a))
         fdes.append(statistics.mean(f))

@@ -19,7 +19,7 @@ from study_results import SETS
 def training_log(set_):
     """The recorded training command and the epoch rows of a shipped model's log."""
     path = f"assets/models/{set_}-v1.train.log"
-    command, rows = None, []
+    command = None
     with open(path) as f:
         lines = f.read().splitlines()
     for line in lines:

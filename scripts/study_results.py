@@ -12,3 +12,14 @@ def measured(study, name, split):
     if not os.path.exists(path):
         return None
     return json.load(open(path))["sets"][0]
+
+
+def best_of_k(row):
+    """(ADE, FDE) of an eval row's best-of-K, per pedestrian."""
+    return row["ade_per_pedestrian"], row["fde_per_pedestrian"]
+
+
+def single_forecast(row):
+    """(ADE, FDE) of an eval row's default single forecast (mixture-mean; `eval --single all`)."""
+    s = row["single_forecasts"]["mixture-mean"]
+    return s["ade"], s["fde"]
