@@ -8,6 +8,7 @@ modescope_add_library(modescope_analysis
   neighborhood.cpp
   html.cpp
   accuracy_table.cpp
+  social_share.cpp
   agreement_table.cpp
   neighborhood_compare.cpp
   rule_accuracy.cpp

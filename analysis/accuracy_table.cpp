@@ -11,17 +11,34 @@ namespace {
 
 constexpr size_t kSingles = sizeof(kSingleForecasts) / sizeof(kSingleForecasts[0]);
 
+std::vector<const Window*> Pointers(const std::vector<Window>& windows) {
+  std::vector<const Window*> ptrs;
+  for (const Window& w : windows) ptrs.push_back(&w);
+  return ptrs;
+}
+
 AccuracyRow ScoreModel(const AccuracyRequest& r, const AccuracyTarget& t) {
-  AccuracyRow row{t, {}, {}};
+  AccuracyRow row;
+  row.target = t;
   Predictor model = Predictor::Load(t.model);
   if (r.sample_sigma_scale) model.SetSampleSigmaScale(*r.sample_sigma_scale);
   const auto windows = BuildFolderWindows(t.folder, model.Options().window);
   if (r.all_singles) {
-    const SingleForecastMetrics sm = EvaluateSingleForecasts(model, windows, r.k, r.seed);
+    const SingleForecastMetrics sm = EvaluateSingleForecasts(model, windows, r.k, r.seed, 64, r.collisions);
     row.metrics = sm.best_of_k;
     row.singles = sm.single;
+    row.collisions = sm.collisions;
   } else {
-    row.metrics = Evaluate(model, windows, r.k, r.seed, 64, {}, r.single);
+    // Evaluate's own draws (SampleWindows), kept for the collisions.
+    const std::vector<Futures> futures = SampleWindows(model, windows, r.k, r.seed, 64, r.single);
+    const std::vector<const Window*> ptrs = Pointers(windows);
+    row.metrics = ScoreFutures(ptrs, futures, model.Options().window.obs_steps);
+    row.collisions = ScoreCollisions(ptrs, futures, model.Options().window.obs_steps, r.collisions);
+    if (r.alone) {
+      const std::vector<Futures> alone = SampleWindows(model, windows, r.k, r.seed, 64, r.single, NoEdges());
+      row.alone = MeasureSocialShare(ptrs, futures, alone, model.Options().window.obs_steps, r.bootstrap);
+      row.alone_collisions = ScoreCollisions(ptrs, alone, model.Options().window.obs_steps, r.collisions);
+    }
   }
   return row;
 }
@@ -38,7 +55,11 @@ AccuracyRow ScoreBaseline(const AccuracyRequest& r, const AccuracyTarget& t) {
   }
   if (r.baseline == "cv-sampled")
     futures = PredictSampledConstantVelocity(windows, w.obs_steps, w.pred_steps, r.k, r.heading_sigma_deg, r.seed);
-  return {t, ScoreFutures(ptrs, futures, w.obs_steps), {}};
+  AccuracyRow row;
+  row.target = t;
+  row.metrics = ScoreFutures(ptrs, futures, w.obs_steps);
+  row.collisions = ScoreCollisions(ptrs, futures, w.obs_steps, r.collisions);
+  return row;
 }
 
 AccuracyRow ScorePredictions(const AccuracyRequest& r, const AccuracyTarget& t) {
@@ -49,7 +70,10 @@ AccuracyRow ScorePredictions(const AccuracyRequest& r, const AccuracyTarget& t) 
   const Predictions& p = r.given_predictions ? *r.given_predictions : read;
   const MatchedPredictions m = MatchPredictions(p, windows, w.obs_steps, w.pred_steps, r.partial,
                                                 r.single == SingleForecast::kSampleMean);
-  AccuracyRow row{t, ScoreFutures(m.windows, m.futures, w.obs_steps), {}};
+  AccuracyRow row;
+  row.target = t;
+  row.metrics = ScoreFutures(m.windows, m.futures, w.obs_steps);
+  row.collisions = ScoreCollisions(m.windows, m.futures, w.obs_steps, r.collisions);
   row.left_out = m.left_out;
   return row;
 }
@@ -59,11 +83,18 @@ std::vector<double> Columns(const Metrics& m) {
   return {m.ade_ped, m.fde_ped, m.ade_joint, m.fde_joint, m.ade_k1, m.fde_k1};
 }
 
+// The collision columns, in the text table's order (shares).
+std::vector<double> CollisionColumns(const CollisionRates& c) { return {c.col1, c.col2, c.col1_k, c.col2_k, c.truth}; }
+constexpr int kColumns = 6, kCollisionColumns = 5;
+
+// The accuracy columns, then the collision columns, averaged over the rows.
 std::vector<double> AverageColumns(const AccuracyTable& t) {
-  std::vector<double> sum(6, 0.0);
+  std::vector<double> sum(kColumns + kCollisionColumns, 0.0);
   for (const AccuracyRow& row : t.rows) {
-    const auto v = Columns(row.metrics);
-    for (int i = 0; i < 6; ++i) sum[i] += v[i];
+    auto v = Columns(row.metrics);
+    const auto c = CollisionColumns(row.collisions);
+    v.insert(v.end(), c.begin(), c.end());
+    for (int i = 0; i < kColumns + kCollisionColumns; ++i) sum[i] += v[i];
   }
   for (double& x : sum) x /= static_cast<double>(t.rows.size());
   return sum;
@@ -84,8 +115,9 @@ AccuracyTable EvaluateAccuracy(const AccuracyRequest& request, const std::functi
 
 std::string TextHeader() {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%-6s %-5s %7s %8s %8s   %s   %s   %s\n", "set", "split", "windows", "agents", "K",
-                "ADE/FDE per-ped", "ADE/FDE joint", "ADE/FDE K=1");
+  std::snprintf(buf, sizeof buf, "%-6s %-5s %7s %8s %8s   %s   %s   %s   %s   %s   %s\n", "set", "split", "windows",
+                "agents", "K", "ADE/FDE per-ped", "ADE/FDE joint", "ADE/FDE K=1", "Col-I/II K=1 %", "Col-I/II K %",
+                "Col truth %");
   return buf;
 }
 
@@ -93,10 +125,30 @@ std::string ToText(const AccuracyRow& row, bool all_singles) {
   const Metrics& m = row.metrics;
   const auto v = Columns(m);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n",
+  const auto c = CollisionColumns(row.collisions);
+  std::snprintf(buf, sizeof buf,
+                "%-6s %-5s %7ld %8ld %8d   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f   %5.1f / %5.1f    %5.1f / %5.1f  "
+                "%6.1f\n",
                 row.target.set.c_str(), row.target.split.c_str(), m.windows, m.agents, m.k, v[0], v[1], v[2], v[3], v[4],
-                v[5]);
+                v[5], 100 * c[0], 100 * c[1], 100 * c[2], 100 * c[3], 100 * c[4]);
   std::string text = buf;
+  if (row.alone) {
+    const SocialShare& a = *row.alone;
+    auto diff = [](const SocialShareStat& st) {
+      char cell[96];
+      std::snprintf(cell, sizeof cell, "%+.3f [%+.3f, %+.3f]", st.diff, st.ci.lo, st.ci.hi);
+      return std::string(cell);
+    };
+    std::snprintf(buf, sizeof buf,
+                  "         alone (no neighbours)      %.3f / %.3f                   %.3f / %.3f   %5.1f / %5.1f    "
+                  "%5.1f / %5.1f\n",
+                  a.min_ade.alone, a.min_fde.alone, a.ade_k1.alone, a.fde_k1.alone, 100 * row.alone_collisions.col1,
+                  100 * row.alone_collisions.col2, 100 * row.alone_collisions.col1_k, 100 * row.alone_collisions.col2_k);
+    text += buf;
+    text += "         alone - modelled: ADE per-ped " + diff(a.min_ade) + ", K=1 " + diff(a.ade_k1) + "; FDE per-ped " +
+            diff(a.min_fde) + ", K=1 " + diff(a.fde_k1) + " (95 % over " + std::to_string(a.blocks) +
+            " blocks of windows)\n";
+  }
   if (!all_singles) return text;
   // In name order, as the JSON object lists them.
   std::vector<std::pair<std::string, PointMetrics>> named;
@@ -114,8 +166,11 @@ std::string TextAverage(const AccuracyTable& t) {
   const auto a = AverageColumns(t);
   const std::string split = t.rows.front().target.split;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-6s %-5s %7s %8s %8s   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f\n", "avg",
-                split.c_str(), "", "", "", a[0], a[1], a[2], a[3], a[4], a[5]);
+  std::snprintf(buf, sizeof buf,
+                "%-6s %-5s %7s %8s %8s   %.3f / %.3f     %.3f / %.3f   %.3f / %.3f   %5.1f / %5.1f    %5.1f / %5.1f  "
+                "%6.1f\n",
+                "avg", split.c_str(), "", "", "", a[0], a[1], a[2], a[3], a[4], a[5], 100 * a[6], 100 * a[7], 100 * a[8],
+                100 * a[9], 100 * a[10]);
   return buf;
 }
 
@@ -127,8 +182,16 @@ std::string ToJson(const AccuracyTable& t) {
     const Metrics& m = row.metrics;
     rows.push_back({{"set", row.target.set}, {"split", row.target.split}, {"windows", m.windows}, {"agents", m.agents},
                     {"k", m.k}, {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
-                    {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}, {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1}});
+                    {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}, {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1},
+                    {"col1", row.collisions.col1}, {"col2", row.collisions.col2}, {"col1_k", row.collisions.col1_k},
+                    {"col2_k", row.collisions.col2_k}, {"col_truth", row.collisions.truth}});
     if (!r.predictions.empty()) rows.back()["left_out_windows"] = row.left_out;
+    if (row.alone) {
+      nlohmann::json alone = ToJson(*row.alone);
+      const CollisionRates& c = row.alone_collisions;
+      alone["collisions"] = {{"col1", c.col1}, {"col2", c.col2}, {"col1_k", c.col1_k}, {"col2_k", c.col2_k}};
+      rows.back()["alone"] = alone;
+    }
     if (!r.all_singles) continue;
     nlohmann::json singles;
     for (size_t s = 0; s < row.singles.size(); ++s) {
@@ -146,6 +209,7 @@ std::string ToJson(const AccuracyTable& t) {
     j["single"] = r.all_singles ? "all" : Name(r.single);
   }
   if (r.baseline == "cv-sampled") j["heading_sigma_deg"] = r.heading_sigma_deg;
+  j["collision_radius_m"] = r.collisions.person_radius_m;
   if (r.average && !t.rows.empty()) {
     const double n = static_cast<double>(t.rows.size());
     if (r.all_singles) {
@@ -156,7 +220,9 @@ std::string ToJson(const AccuracyTable& t) {
     }
     const auto a = AverageColumns(t);
     j["average"] = {{"ade_per_pedestrian", a[0]}, {"fde_per_pedestrian", a[1]}, {"ade_joint", a[2]},
-                    {"fde_joint", a[3]},          {"ade_k1", a[4]},             {"fde_k1", a[5]}};
+                    {"fde_joint", a[3]},          {"ade_k1", a[4]},             {"fde_k1", a[5]},
+                    {"col1", a[6]},               {"col2", a[7]},               {"col1_k", a[8]},
+                    {"col2_k", a[9]},             {"col_truth", a[10]}};
   }
   return j.dump(2) + "\n";
 }

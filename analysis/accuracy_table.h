@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/social_share.h"
+#include "model/collisions.h"
 #include "model/evaluate.h"
 #include "model/predictor.h"
 
@@ -40,6 +42,10 @@ struct AccuracyRequest {
   bool all_singles = false;                 // score every single-forecast option from the same draws
   std::optional<double> sample_sigma_scale;  // overrides each checkpoint's
   bool average = false;                     // add the mean over the rows (--all)
+  CollisionOptions collisions;              // Col-I and Col-II (model/collisions.h)
+  // A model's forecasts also with every neighbour left out, on the same draws (analysis/social_share.h).
+  bool alone = false;
+  BootstrapOptions bootstrap;               // the social share's interval
 };
 
 struct AccuracyRow {
@@ -47,6 +53,9 @@ struct AccuracyRow {
   Metrics metrics;
   std::vector<PointMetrics> singles;  // per kSingleForecasts entry, with all_singles
   long left_out = 0;                  // predictions: the data's windows without any (partial)
+  CollisionRates collisions;          // of the futures scored (K = 1 and over the K samples)
+  std::optional<SocialShare> alone;   // with request.alone
+  CollisionRates alone_collisions;    // of the forecasts alone
 };
 
 struct AccuracyTable {

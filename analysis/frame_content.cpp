@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_effects.h"
 #include "base/user_error.h"
 #include "model/predictions/predictions.h"
 
@@ -27,6 +28,7 @@ FrameContent ComputeFrame(const Scene& scene, const Predictor* model, int frame,
   else
     c.modes = r.edges ? ModesAtStep(*model, scene, c.step, r.rule) : PedestriansAtStep(scene, c.step);
   c.modes.frame = frame;
+  if (r.edges && r.effects && HasEdgeEffects(*model)) c.effect_m = EdgeEffectsAtFrame(*model, scene, frame, c.modes);
   c.agent = r.agent >= 0 ? c.modes.IndexOf(r.agent) : -1;
   CheckUser(!r.strict || r.agent < 0 || c.agent >= 0,
             "--agent: pedestrian " + std::to_string(r.agent) + " is not present in " + scene.name + " at frame " +

@@ -33,6 +33,9 @@ struct FrameRequest {
   // instead of the model's samples (k and seed then unused; the bold line is sample 0, or with
   // single kSampleMean the samples' mean).
   const Predictions* predictions = nullptr;
+  // Each edge's own effect (FrameContent::effect_m): the window of the model's length ending its
+  // observation at the frame, every edge as modelled against its neighbour left out.
+  bool effects = false;
   // strict: a frame off the grid or with nobody, an absent agent, or (for fans) no window
   // ending here is a UserError; otherwise those parts are left empty (videos run through them).
   bool strict = true;
@@ -52,6 +55,10 @@ struct FrameContent {
   // With several runs: per edge of `modes`, the share of runs that give it its (consensus) mode;
   // empty with one model.
   std::vector<double> agreement;
+  // With request.effects: per edge of `modes`, its own effect on the agent's final forecast position
+  // in metres (analysis/mode_effects.h, the modes table's effect_m); NaN where the window has not
+  // both agents, or none ends here. Empty without request.effects or discrete modes.
+  std::vector<double> effect_m;
 };
 
 FrameContent ComputeFrame(const Scene& scene, const Predictor& model, int frame, const FrameRequest& request);

@@ -18,8 +18,10 @@ constexpr int kParts = 6;  // final, path, away, along, side, nothing
 constexpr int kScenarios = 5;
 // The groups of edges each mode is summarised over: every edge, each scenario, each interaction
 // type (edges held in the mode), and the edges the model puts in it (as it has them).
+// The own-effect groups take every edge as the model has it whatever its mode (kept as mode 0).
 constexpr int kHeld = 0, kScenario0 = 1, kInteraction0 = kScenario0 + kScenarios,
-              kAsModelled = kInteraction0 + kInteractionTypes, kGroups = kAsModelled + 1;
+              kAsModelled = kInteraction0 + kInteractionTypes, kOwnAll = kAsModelled + 1, kOwnScenario0 = kOwnAll + 1,
+              kOwnInteraction0 = kOwnScenario0 + kScenarios, kGroups = kOwnInteraction0 + kInteractionTypes;
 
 int Stat(int group, int mode, int part, int modes) { return (group * modes + mode) * kParts + part; }
 
@@ -48,13 +50,19 @@ const char* const kEffectLabelRule =
     "does-nothing threshold; \"avoiding\" when its mean away-from-neighbour effect is positive and its "
     "interval lies above every other mode's; \"slowing\" (\"speeding\") when its mean along-heading effect "
     "is negative (positive) and its interval lies below (above) every other mode's; otherwise unlabelled. "
-    "Effects are the edge held in the mode against the neighbour left out, every edge, 95 % intervals from "
+    "Effects are each edge in the mode the model gives it, as the model has it, against the neighbour left out "
+    "(the held-in-every-mode labels read the same rule off every edge held in the mode), 95 % intervals from "
     "resampled agent-neighbour tracks";
 
 void EffectsOptions::Check() const {
   relation.Check();
   bootstrap.Check();
   CheckUser(nothing_m > 0, "--nothing: expected a positive distance in metres");
+}
+
+double FinalEffectOf(const std::vector<float>& forecast, const std::vector<float>& left_out) {
+  const size_t last = forecast.size() - 2;
+  return Eigen::Vector2d(double(forecast[last]) - left_out[last], double(forecast[last + 1]) - left_out[last + 1]).norm();
 }
 
 EffectParts EffectOf(const std::vector<float>& forecast, const std::vector<float>& left_out,
@@ -86,11 +94,18 @@ EffectParts EffectOf(const std::vector<float>& forecast, const std::vector<float
 void ForEachEffectRow(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
                       const std::function<void(const EffectRow&)>& row,
                       const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+  for (size_t si = 0; si < scenes.size(); ++si) {
+    const long edges = ForEachEffectRowOfScene(model, scenes[si], o, row);
+    if (on_scene) on_scene(si, scenes.size(), scenes[si].name, edges);
+  }
+}
+
+long ForEachEffectRowOfScene(const Predictor& model, const Scene& scene, const EffectsOptions& o,
+                             const std::function<void(const EffectRow&)>& row) {
   o.Check();
   const ModelOptions& mo = model.Options();
   const int g = mo.modes, obs = mo.window.obs_steps;
-  for (size_t si = 0; si < scenes.size(); ++si) {
-    const Scene& scene = scenes[si];
+  {
     const std::vector<Window> windows = BuildWindows(scene, mo.window);
     std::vector<const Window*> ptrs;
     for (const Window& w : windows) ptrs.push_back(&w);
@@ -108,6 +123,7 @@ void ForEachEffectRow(const Predictor& model, const std::vector<Scene>& scenes, 
         };
         EffectRow r;
         r.scene = scene.name;
+        r.step = step;
         r.frame = scene.FrameOfStep(step);
         r.agent = w.ped_ids[e.agent];
         r.neighbor = w.ped_ids[e.neighbor];
@@ -126,8 +142,60 @@ void ForEachEffectRow(const Predictor& model, const std::vector<Scene>& scenes, 
         ++edges;
       }
     }
-    if (on_scene) on_scene(si, scenes.size(), scene.name, edges);
+    return edges;
   }
+}
+
+uint64_t OwnEffects::Key(int step, int agent, int neighbor) {
+  return (static_cast<uint64_t>(static_cast<uint32_t>(step)) << 42) ^
+         (static_cast<uint64_t>(static_cast<uint32_t>(agent)) << 21) ^ static_cast<uint32_t>(neighbor);
+}
+
+void OwnEffects::Add(int step, int agent, int neighbor, double final_m) {
+  CheckUser(step >= 0 && step < (1 << 21) && agent >= 0 && agent < (1 << 21) && neighbor >= 0 && neighbor < (1 << 21),
+            "effects: step or pedestrian id out of range (0 to 2097151)");
+  effect_[Key(step, agent, neighbor)] = final_m;
+}
+
+double OwnEffects::At(int step, int agent, int neighbor) const {
+  if (step < 0 || agent < 0 || neighbor < 0) return std::nan("");
+  const auto it = effect_.find(Key(step, agent, neighbor));
+  return it == effect_.end() ? std::nan("") : it->second;
+}
+
+bool HasEdgeEffects(const Predictor& model) {
+  return model.Options().variant == "v1" || model.Options().variant == "v3";
+}
+
+std::vector<double> EdgeEffectsAtFrame(const Predictor& model, const Scene& scene, int frame, const FrameModes& modes) {
+  std::vector<double> out(modes.edges.size(), std::nan(""));
+  if (!HasEdgeEffects(model) || modes.edges.empty()) return out;
+  Window w;
+  try {
+    w = WindowEndingObservationAt(scene, frame, model.Options().window);
+  } catch (const UserError&) {
+    return out;  // no window of the model's length ends here
+  }
+  const int g = model.Options().modes;
+  std::map<std::pair<int, int>, double> own;  // (agent id, neighbour id)
+  const auto effects = EdgeEffects(model, {&w});
+  for (const EdgeEffect& e : effects[0])
+    own[{w.ped_ids[e.agent], w.ped_ids[e.neighbor]}] =
+        FinalEffectOf(e.forecast_m[AsModelledIndex(g)], e.forecast_m[LeftOutIndex(g)]);
+  for (size_t i = 0; i < modes.edges.size(); ++i) {
+    const auto it = own.find({modes.ped_ids[modes.edges[i].agent], modes.ped_ids[modes.edges[i].neighbor]});
+    if (it != own.end()) out[i] = it->second;
+  }
+  return out;
+}
+
+OwnEffects OwnEffectsOfScene(const Predictor& model, const Scene& scene) {
+  OwnEffects own;
+  if (!HasEdgeEffects(model)) return own;
+  const int g = model.Options().modes;
+  ForEachEffectRowOfScene(model, scene, EffectsOptions{},
+                          [&](const EffectRow& r) { own.Add(r.step, r.agent, r.neighbor, r.effect[g].final_m); });
+  return own;
 }
 
 ModeEffects MeasureModeEffects(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
@@ -150,6 +218,9 @@ void ModeEffectsBuilder::Add(const EffectRow& r) {
     if (r.interaction >= 0) AddParts(means_, unit, kInteraction0 + r.interaction, g, modes_, r.effect[g], o_.nothing_m);
   }
   AddParts(means_, unit, kAsModelled, r.mode, modes_, r.effect[modes_], o_.nothing_m);
+  AddParts(means_, unit, kOwnAll, 0, modes_, r.effect[modes_], o_.nothing_m);
+  AddParts(means_, unit, kOwnScenario0 + static_cast<int>(r.rel.scenario), 0, modes_, r.effect[modes_], o_.nothing_m);
+  if (r.interaction >= 0) AddParts(means_, unit, kOwnInteraction0 + r.interaction, 0, modes_, r.effect[modes_], o_.nothing_m);
 }
 
 ModeEffects ModeEffectsBuilder::Finish() const {
@@ -173,11 +244,17 @@ ModeEffects ModeEffectsBuilder::Finish() const {
   for (int t = 0; t < kInteractionTypes; ++t)
     for (int g = 0; g < modes_; ++g)
       e.held_by_interaction[t].push_back(SummaryOf(mean, n, ci, kInteraction0 + t, g, modes_));
-  e.labels = LabelModesByEffect(e.held, o_.nothing_m);
+  e.own_all = SummaryOf(mean, n, ci, kOwnAll, 0, modes_);
+  for (int c = 0; c < kScenarios; ++c) e.own_by_scenario.push_back(SummaryOf(mean, n, ci, kOwnScenario0 + c, 0, modes_));
+  for (int t = 0; t < kInteractionTypes; ++t)
+    e.own_by_interaction.push_back(SummaryOf(mean, n, ci, kOwnInteraction0 + t, 0, modes_));
+  e.labels = LabelModesByEffect(e.as_modelled, o_.nothing_m);
+  e.held_labels = LabelModesByEffect(e.held, o_.nothing_m);
   return e;
 }
 
 std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& held, double nothing_m) {
+  // `held` is whichever effects are read: as modelled (the labels) or held in every mode.
   const int modes = static_cast<int>(held.size());
   // Mode g's interval of `part` lies above (sign +1) or below (-1) every other mode's.
   auto apart = [&](int g, EffectStat EffectSummary::*part, int sign) {
@@ -244,8 +321,9 @@ nlohmann::json SummaryJson(const EffectSummary& s) {
           {"along_m", ToJsonValue(s.along_m)}, {"side_m", ToJsonValue(s.side_m)}, {"does_nothing_share", ToJsonValue(s.nothing)}};
 }
 
-void SummaryTable(std::ostringstream& o, const std::vector<EffectSummary>& rows, const std::vector<std::string>& names) {
-  o << "| mode | final (cm) | path (cm) | away (cm) | along heading (cm) | sideways, away (cm) | does nothing |\n"
+void SummaryTable(std::ostringstream& o, const std::vector<EffectSummary>& rows, const std::vector<std::string>& names,
+                  const char* what = "mode") {
+  o << "| " << what << " | final (cm) | path (cm) | away (cm) | along heading (cm) | sideways, away (cm) | does nothing |\n"
     << "|---|---|---|---|---|---|---|\n";
   for (size_t g = 0; g < rows.size(); ++g) {
     const EffectSummary& s = rows[g];
@@ -302,7 +380,7 @@ std::string ToJson(const ModeEffects& e) {
                     {"level", e.options.bootstrap.level}, {"seed", e.options.bootstrap.seed}};
   j["label_rule"] = kEffectLabelRule;
   for (int g = 0; g < e.modes; ++g) {
-    nlohmann::json m = {{"mode", g + 1}, {"label", e.labels[g]}, {"own_edges", e.own[g]}};
+    nlohmann::json m = {{"mode", g + 1}, {"label", e.labels[g]}, {"held_label", e.held_labels[g]}, {"own_edges", e.own[g]}};
     m["held"] = SummaryJson(e.held[g]);
     m["as_modelled"] = SummaryJson(e.as_modelled[g]);
     for (size_t s = 0; s < e.held_by_scenario.size(); ++s)
@@ -311,6 +389,12 @@ std::string ToJson(const ModeEffects& e) {
       m["held_by_interaction"][kInteractionTypeNames[t]] = SummaryJson(e.held_by_interaction[t][g]);
     j["by_mode"].push_back(m);
   }
+  // How many edges matter at all: every edge as the model has it, whatever its mode.
+  nlohmann::json own = {{"all", SummaryJson(e.own_all)}};
+  for (size_t c = 0; c < e.own_by_scenario.size(); ++c) own["by_scenario"][kScenarioNames[c]] = SummaryJson(e.own_by_scenario[c]);
+  for (size_t t = 0; t < e.own_by_interaction.size(); ++t)
+    own["by_interaction"][kInteractionTypeNames[t]] = SummaryJson(e.own_by_interaction[t]);
+  j["own"] = own;
   return j.dump(1) + "\n";
 }
 
@@ -323,12 +407,29 @@ std::string ToMarkdown(const ModeEffects& e) {
     << "with the edge in the mode, minus its forecast with the neighbour left out, in the agent's frame at its last "
     << "observed step; means with 95 % intervals from " << e.options.bootstrap.resamples
     << " resamples of whole tracks. \"Does nothing\": a final effect under " << e.options.nothing_m * 100 << " cm.\n\n"
-    << "## Every edge held in each mode\n\n";
-  SummaryTable(o, e.held, names);
-  o << "\nLabels: " << kEffectLabelRule << ".\n\n## The edges the model puts in each mode, as it has them\n\n";
+    << "## How many edges matter (each as the model has it, whatever its mode)\n\n";
+  std::vector<EffectSummary> own_rows = {e.own_all};
+  std::vector<std::string> own_groups = {"every edge"};
+  for (size_t c = 0; c < e.own_by_scenario.size(); ++c) {
+    own_rows.push_back(e.own_by_scenario[c]);
+    own_groups.push_back(std::string("scenario ") + kScenarioNames[c]);
+  }
+  for (size_t t = 0; t < e.own_by_interaction.size(); ++t) {
+    own_rows.push_back(e.own_by_interaction[t]);
+    own_groups.push_back(std::string("TrajNet++ ") + kInteractionTypeNames[t]);
+  }
+  SummaryTable(o, own_rows, own_groups, "edges of");
+  o << "\n## The edges the model puts in each mode, as it has them\n\n";
   std::vector<std::string> own_names;
-  for (int g = 0; g < e.modes; ++g) own_names.push_back(std::to_string(g + 1) + " (" + std::to_string(e.own[g]) + " edges)");
+  for (int g = 0; g < e.modes; ++g)
+    own_names.push_back(std::to_string(g + 1) + " (" + e.labels[g] + "; " + std::to_string(e.own[g]) + " edges)");
   SummaryTable(o, e.as_modelled, own_names);
+  o << "\nLabels: " << kEffectLabelRule << ".\n\n## Every edge held in each mode (a second view)\n\n"
+    << "Holding an edge in a mode the model would not give it puts the network outside what it was trained on: "
+    << "these effects are larger than any the data show (docs/MODES.md), and their labels are a second view only.\n\n";
+  std::vector<std::string> held_names;
+  for (int g = 0; g < e.modes; ++g) held_names.push_back(std::to_string(g + 1) + " (held: " + e.held_labels[g] + ")");
+  SummaryTable(o, e.held, held_names);
   AwayByCategory(o, "scenario", std::vector<const char*>(kScenarioNames.begin(), kScenarioNames.end()),
                  e.held_by_scenario, e.modes);
   AwayByCategory(o, "TrajNet++ interaction type",

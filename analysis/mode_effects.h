@@ -12,8 +12,10 @@
 
 #include <map>
 #include <tuple>
+#include <unordered_map>
 
 #include "analysis/cluster_bootstrap.h"
+#include "analysis/frame_modes.h"
 #include "analysis/relation.h"
 #include "analysis/track_bootstrap.h"
 #include "model/predictor.h"
@@ -31,6 +33,9 @@ struct EffectParts {
   double side_m = 0;   // across the heading, + towards the side away from the neighbour; NaN standing
 };
 
+// EffectOf's final_m alone: |forecast - left_out| at the last step.
+double FinalEffectOf(const std::vector<float>& forecast, const std::vector<float>& left_out);
+
 // forecast and left_out [step][xy]; the agent's and the neighbour's positions and the agent's
 // offset at the last observed step; a heading needs an offset of at least standing_step_m.
 EffectParts EffectOf(const std::vector<float>& forecast, const std::vector<float>& left_out,
@@ -40,6 +45,7 @@ EffectParts EffectOf(const std::vector<float>& forecast, const std::vector<float
 // One edge at one window's last observed step.
 struct EffectRow {
   std::string scene;
+  int step = 0;                // the last observed step of the scene
   int frame = 0;               // the last observed frame
   int agent = 0, neighbor = 0; // pedestrian ids
   int mode = 0;                // the model's own mode there (0-based)
@@ -60,6 +66,30 @@ struct EffectsOptions {
 void ForEachEffectRow(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
                       const std::function<void(const EffectRow&)>& row,
                       const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+// The same over one scene; returns its edge count.
+long ForEachEffectRowOfScene(const Predictor& model, const Scene& scene, const EffectsOptions& o,
+                             const std::function<void(const EffectRow&)>& row);
+
+// Each edge's own effect, the modes table's effect_m: the final effect of the edge as the model has
+// it against the neighbour left out (EffectRow::effect[G].final_m), keyed by the window's last
+// observed step, agent and neighbour.
+class OwnEffects {
+ public:
+  void Add(int step, int agent, int neighbor, double final_m);
+  double At(int step, int agent, int neighbor) const;  // NaN: no window of the model's length there
+  size_t Size() const { return effect_.size(); }
+
+ private:
+  static uint64_t Key(int step, int agent, int neighbor);
+  std::unordered_map<uint64_t, double> effect_;
+};
+// Every edge's own effect in the scene's windows; empty for a model without discrete modes.
+OwnEffects OwnEffectsOfScene(const Predictor& model, const Scene& scene);
+// Whether a model has discrete modes that `effects` can hold (v1, v3).
+bool HasEdgeEffects(const Predictor& model);
+// Per edge of `modes` (a frame's, analysis/frame_modes.h), its own effect as in OwnEffects from the
+// window ending its observation at `frame`; NaN where there is none or it lacks either agent.
+std::vector<double> EdgeEffectsAtFrame(const Predictor& model, const Scene& scene, int frame, const FrameModes& modes);
 
 struct EffectStat {
   double mean = 0;
@@ -81,7 +111,16 @@ struct ModeEffects {
   std::vector<EffectSummary> as_modelled;      // [g] the edges the model puts in mode g, as it has them
   std::vector<std::vector<EffectSummary>> held_by_scenario;     // [A, B, C, D, none][g]
   std::vector<std::vector<EffectSummary>> held_by_interaction;  // [InteractionType][g]
-  std::vector<std::string> labels;             // per mode (kEffectLabelRule)
+  // Every edge as the model has it, whatever its mode (its own effect, the modes table's effect_m):
+  // how many edges matter at all, over all edges, per scenario and per TrajNet++ type.
+  EffectSummary own_all;
+  std::vector<EffectSummary> own_by_scenario;     // [A, B, C, D, none]
+  std::vector<EffectSummary> own_by_interaction;  // [InteractionType]
+  // Per mode (kEffectLabelRule), read from `as_modelled`: the effects the data support.
+  std::vector<std::string> labels;
+  // The same rule read from `held`, a second view: an edge held in a mode the model would not give it
+  // is outside the training's distribution (docs/MODES.md: held effects are 6-30 times the modelled).
+  std::vector<std::string> held_labels;
   EffectsOptions options;
 };
 
@@ -112,8 +151,9 @@ extern const char* const kEffectLabelRule;
 nlohmann::json ToJsonValue(const EffectStat& s);
 std::string FormatEffectStat(const EffectStat& s, double scale, const char* format);
 
-// Names each mode from the intervals of its effects held on every edge (kEffectLabelRule).
-std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& held, double nothing_m);
+// Names each mode from the intervals of its effects (kEffectLabelRule): those of the edges the
+// model puts in it as it has them (ModeEffects::labels), or every edge held in it (held_labels).
+std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& effects, double nothing_m);
 
 // The per-edge table: scene, frame, agent, neighbour, mode (1-based), scenario, interaction, then per
 // counterfactual (mode 1..G, then "own") its final, path, away, along and side effect in metres.

@@ -1,5 +1,6 @@
 #include "analysis/mode_table.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include "analysis/frame_modes.h"
 #include "analysis/interaction_types.h"
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_effects.h"
 #include "analysis/reference_partition.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
@@ -82,9 +84,13 @@ void StreamRows(const EachScene& scenes, const ModeSource& source, const Relatio
     auto modes_at = [&](int step) {
       return model ? ModesAtStep(*model, scene, step, &rule) : ReferenceModesAtStep(partition, scene, step, rule);
     };
+    const OwnEffects own = model && source.effects ? OwnEffectsOfScene(*model, scene) : OwnEffects{};
     ForEachModeRow(scene, modes_at, relation, [&](const ModeRow& r) {
       ++edges;
-      row(r);
+      if (own.Size() == 0) return row(r);
+      ModeRow with = r;
+      with.effect_m = own.At(r.step, r.agent, r.neighbor);
+      row(with);
     });
     if (on_scene) on_scene(i, n, scene.name, edges);
   });
@@ -111,8 +117,10 @@ void StreamConsensus(const EachScene& scenes, const std::vector<ModeSource>& sou
     int scene = -1;
     size_t e = 0;
     std::string last_scene;
+    ModeSource modes_only = sources[m];  // the effects only in the last pass, the rows written
+    modes_only.effects = false;
     StreamRows(
-        scenes, sources[m], relation, scene_options,
+        scenes, modes_only, relation, scene_options,
         [&](int g) {
           CheckUser(m == 0 || g == modes, sources[m].model_path + ": " + std::to_string(g) + " modes, the first model " +
                                               std::to_string(modes) + " (consensus needs runs of one recipe)");
@@ -182,7 +190,7 @@ void StreamConsensusModeRows(const std::vector<Scene>& scenes, const std::vector
 std::string ModeCsvHeader(int modes, bool consensus) {
   std::string h = "scene,step,frame,agent,neighbor";
   for (int g = 1; g <= modes; ++g) h += ",p" + std::to_string(g);
-  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction" +
+  return h + ",mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction,effect_m" +
          (consensus ? ",consensus_mode,agreement\n" : "\n");
 }
 
@@ -197,7 +205,11 @@ std::string ToCsv(const ModeRow& r) {
   s += buf;
   s += std::string(Name(r.rel.direction)) + "," + Name(r.rel.position) + "," +
        (r.rel.approaching ? "approaching" : "receding") + "," + Name(r.rel.scenario) + "," +
-       (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
+       (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") + ",";
+  if (!std::isnan(r.effect_m)) {
+    std::snprintf(buf, sizeof buf, "%.5f", r.effect_m);
+    s += buf;
+  }
   if (r.consensus >= 0) {
     std::snprintf(buf, sizeof buf, ",%d,%.4f", r.consensus + 1, r.agreement);
     s += buf;
@@ -214,7 +226,9 @@ std::string ToJsonLine(const ModeRow& r) {
     << ",\"direction\":\"" << Name(r.rel.direction) << "\",\"position\":\"" << Name(r.rel.position)
     << "\",\"approach\":\"" << (r.rel.approaching ? "approaching" : "receding") << "\",\"scenario\":\""
     << Name(r.rel.scenario) << "\",\"interaction\":\""
-    << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") << "\"";
+    << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-") << "\",\"effect_m\":";
+  if (std::isnan(r.effect_m)) o << "null";
+  else o << r.effect_m;
   if (r.consensus >= 0) o << ",\"consensus_mode\":" << r.consensus + 1 << ",\"agreement\":" << r.agreement;
   o << "}\n";
   return o.str();
@@ -224,13 +238,17 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
   std::vector<std::string> f;
   std::stringstream ss(line);
   for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
+  // Through interaction; then effect_m (a trailing blank one is no field to getline), then the consensus.
   const size_t expected = 5 + modes + 8;
+  bool effect = false;
   if (consensus) {
-    CheckUser(f.size() == expected + 2, where + ": expected " + std::to_string(expected + 2) + " columns, found " +
-                                            std::to_string(f.size()));
+    CheckUser(f.size() == expected + 2 || f.size() == expected + 3,
+              where + ": expected " + std::to_string(expected + 3) + " columns, found " + std::to_string(f.size()));
+    effect = f.size() == expected + 3;
   } else {
-    CheckUser(f.size() == expected || f.size() == expected - 1, where + ": expected " + std::to_string(expected) + " columns, found " +
-                                        std::to_string(f.size()));
+    CheckUser(f.size() == expected || f.size() == expected - 1 || f.size() == expected + 1,
+              where + ": expected " + std::to_string(expected + 1) + " columns, found " + std::to_string(f.size()));
+    effect = f.size() == expected + 1;
   }
   ModeRow r;
   try {
@@ -262,10 +280,21 @@ ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& wher
   if (f.size() >= expected && f[12 + modes] != "-") {
     r.interaction = pick(f[12 + modes], kInteractionTypeNames, "interaction");
   }
+  if (effect && !f[13 + modes].empty()) {
+    size_t used = 0;
+    try {
+      r.effect_m = std::stod(f[13 + modes], &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    CheckUser(used == f[13 + modes].size() && r.effect_m >= 0, where + ": expected a distance in metres or a blank in "
+                                                                        "the effect_m column");
+  }
+  const size_t c = 13 + modes + (effect ? 1 : 0);
   if (consensus) {
     try {
-      r.consensus = std::stoi(f[13 + modes]) - 1;
-      r.agreement = std::stod(f[14 + modes]);
+      r.consensus = std::stoi(f[c]) - 1;
+      r.agreement = std::stod(f[c + 1]);
     } catch (const std::exception&) {
       throw UserError(where + ": expected numbers in the consensus_mode and agreement columns");
     }

@@ -2,6 +2,7 @@
 // The per-edge modes table: one row per (step, agent, neighbour) of a scene,
 // with the mode distribution and the relation indicators.
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct ModeRow {
   int mode = 0;      // 0-based; written 1-based
   Relation rel;
   int interaction = -1;  // InteractionType of the edge's TrajNet++ window; -1: no full window at this step
+  // The edge's own effect on the agent's final forecast position, metres: the window of the model's
+  // length whose observation ends at this step, the edge as the model has it against the neighbour
+  // left out (analysis/mode_effects.h, OwnEffects; docs/MODES.md, "Does the edge matter?").
+  // NaN (written blank): no such window with both agents, no edge of the model's rule, or no
+  // discrete modes (a reference partition, v4, lstm).
+  double effect_m = std::numeric_limits<double>::quiet_NaN();
   // With several runs (StreamConsensusModeRows): the consensus mode (0-based, the first run's
   // numbering; written 1-based) and the share of runs that give it; -1: one run only.
   int consensus = -1;
@@ -46,6 +53,7 @@ struct ModeSource {
   int reference_modes = 3;
   ReferenceFrame reference_frame = ReferenceFrame::kWorld;  // the descriptors' frame (model/edge_descriptor.h)
   std::string neighborhood;   // a rule's text; empty: the model's own (radius:4 for the reference)
+  bool effects = true;        // fill ModeRow::effect_m (a model's; about the cost of `effects` on the data)
 };
 
 // Every edge of every scene under `data` (a file or folder), scene by scene in order:
@@ -79,8 +87,8 @@ void StreamConsensusModeRows(const std::vector<Scene>& scenes, const std::vector
                              const std::function<void(const ModeRow&)>& row,
                              const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
 
-// The last column, interaction, is absent in tables before it existed; consensus_mode and
-// agreement follow it in tables of several runs.
+// The columns interaction and effect_m are absent in tables before they existed; consensus_mode
+// and agreement follow them in tables of several runs.
 std::string ModeCsvHeader(int modes, bool consensus = false);
 std::string ToCsv(const ModeRow& r);
 std::string ToJsonLine(const ModeRow& r);

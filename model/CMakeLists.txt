@@ -18,6 +18,7 @@ modescope_add_library(modescope_model
   edge_descriptor.cpp
   predictor.cpp
   evaluate.cpp
+  collisions.cpp
   edge_effects.cpp
   predictions/predictions.cpp
   predictions/predictions_csv.cpp

@@ -58,6 +58,32 @@ Metrics SumsOfFutures(const std::vector<const Window*>& windows, const std::vect
   return m;
 }
 
+std::vector<AgentErrors> AgentErrorsOf(const Window& w, const Futures& f, int obs_steps) {
+  CheckUser(f.agents == w.NumAgents() && obs_steps + f.pred_steps <= w.num_steps,
+            "AgentErrorsOf: futures do not match the window");
+  auto dist = [&](float x, float y, int a, int t) {
+    const double dx = x - w.Pos(a, obs_steps + t, 0), dy = y - w.Pos(a, obs_steps + t, 1);
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  std::vector<AgentErrors> out(f.agents);
+  for (int a = 0; a < f.agents; ++a) {
+    AgentErrors& e = out[a];
+    e.min_ade = e.min_fde = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < f.k; ++s) {
+      double sum = 0;
+      for (int t = 0; t < f.pred_steps; ++t) sum += dist(f.At(s, a, t, 0), f.At(s, a, t, 1), a, t);
+      e.min_ade = std::min(e.min_ade, sum / f.pred_steps);
+      e.min_fde = std::min(e.min_fde, dist(f.At(s, a, f.pred_steps - 1, 0), f.At(s, a, f.pred_steps - 1, 1), a,
+                                           f.pred_steps - 1));
+    }
+    double sum = 0;
+    for (int t = 0; t < f.pred_steps; ++t) sum += dist(f.MostLikely(a, t, 0), f.MostLikely(a, t, 1), a, t);
+    e.ade_k1 = sum / f.pred_steps;
+    e.fde_k1 = dist(f.MostLikely(a, f.pred_steps - 1, 0), f.MostLikely(a, f.pred_steps - 1, 1), a, f.pred_steps - 1);
+  }
+  return out;
+}
+
 Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps) {
   return MeansOf(SumsOfFutures(windows, futures, obs_steps));
 }
@@ -124,7 +150,7 @@ PointMetrics ScorePoint(const std::vector<const Window*>& windows, const std::ve
 }
 
 SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std::vector<Window>& windows, int k,
-                                              uint64_t seed, int batch) {
+                                              uint64_t seed, int batch, const CollisionOptions& collisions) {
   const int obs = model.Options().window.obs_steps, pred = model.Options().window.pred_steps;
   constexpr size_t n = sizeof(kSingleForecasts) / sizeof(kSingleForecasts[0]);
   std::vector<const Window*> all;
@@ -150,18 +176,23 @@ SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std:
   });
   SingleForecastMetrics out;
   out.best_of_k = ScoreFutures(all, futures, obs);
+  out.collisions = ScoreCollisions(all, futures, obs, collisions);
   for (size_t s = 0; s < n; ++s) out.single.push_back(ScorePoint(all, forecasts[s], obs, pred));
   return out;
 }
 
 std::vector<Futures> SampleWindows(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed,
-                                   int batch, SingleForecast single) {
+                                   int batch, SingleForecast single, const EdgeRule& edge_rule) {
   std::vector<Futures> futures;
   ForEachChunk(windows, k, batch, [&](const std::vector<const Window*>& chunk, size_t i) {
-    auto f = model.Sample(chunk, k, seed + i, {}, single);  // Evaluate's seed of the chunk
+    auto f = model.Sample(chunk, k, seed + i, edge_rule, single);  // Evaluate's seed of the chunk
     futures.insert(futures.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
   });
   return futures;
+}
+
+EdgeRule NoEdges() {
+  return [](const std::vector<Eigen::Vector2d>&) { return std::vector<std::pair<int, int>>{}; };
 }
 
 Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed, int batch,

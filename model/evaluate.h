@@ -3,6 +3,7 @@
 // in both conventions (docs/RESULTS.md, "Table 1": per pedestrian and joint per window).
 #include <vector>
 
+#include "model/collisions.h"
 #include "model/predictor.h"
 #include "model/window.h"
 
@@ -26,6 +27,13 @@ Metrics ScoreFutures(const std::vector<const Window*>& windows, const std::vecto
 Metrics SumsOfFutures(const std::vector<const Window*>& windows, const std::vector<Futures>& futures, int obs_steps);
 Metrics MeansOf(Metrics sums);
 
+// One agent's errors in one window: its best of the K samples (ADE and FDE each) and its single forecast's.
+struct AgentErrors {
+  double min_ade = 0, min_fde = 0, ade_k1 = 0, fde_k1 = 0;
+};
+// The errors of every agent of one window, in its agents' order (SumsOfFutures' terms).
+std::vector<AgentErrors> AgentErrorsOf(const Window& w, const Futures& f, int obs_steps);
+
 // ADE/FDE (per agent, averaged) of one forecast per agent, [agent][step][xy] per window.
 struct PointMetrics {
   double ade = 0, fde = 0;
@@ -38,10 +46,11 @@ PointMetrics ScorePoint(const std::vector<const Window*>& windows, const std::ve
 // the best-of-K metrics of the same draws (Evaluate's, its K = 1 column the default single forecast's).
 struct SingleForecastMetrics {
   Metrics best_of_k;
+  CollisionRates collisions;  // of the same draws, K = 1 the default single forecast
   std::vector<PointMetrics> single;
 };
 SingleForecastMetrics EvaluateSingleForecasts(const Predictor& model, const std::vector<Window>& windows, int k,
-                                              uint64_t seed, int batch = 64);
+                                              uint64_t seed, int batch = 64, const CollisionOptions& collisions = {});
 
 // Samples K futures of every window (in batches) and scores them.
 // With `edge_rule`, the rollouts take their edges from it instead of the model's rule.
@@ -51,7 +60,11 @@ Metrics Evaluate(const Predictor& model, const std::vector<Window>& windows, int
 
 // Evaluate's draws of every window, in order: the futures it scores with the same k and seed.
 std::vector<Futures> SampleWindows(const Predictor& model, const std::vector<Window>& windows, int k, uint64_t seed,
-                                   int batch = 64, SingleForecast single = kDefaultSingleForecast);
+                                   int batch = 64, SingleForecast single = kDefaultSingleForecast,
+                                   const EdgeRule& edge_rule = {});
+
+// The edge rule of no edges: every agent forecast with every neighbour left out (eval --alone).
+EdgeRule NoEdges();
 
 // Evaluate's pass shared by `parts` processes (the ranks of a training's validation): this one
 // samples every parts-th of Evaluate's chunks from `part` on, with the same seeds, and returns

@@ -86,7 +86,7 @@ namespace {
 
 py::object Evaluate(const py::object& predictions, const std::string& model, const std::string& baseline,
                     const std::string& set, const std::string& split, const std::string& test, int k, uint64_t seed,
-                    bool partial, const std::string& single) {
+                    bool partial, const std::string& single, bool alone, double collision_radius) {
   const bool given = !predictions.is_none();
   CheckUser((given ? 1 : 0) + (model.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) == 1,
             "evaluate: give exactly one of predictions, model= or baseline=");
@@ -95,9 +95,13 @@ py::object Evaluate(const py::object& predictions, const std::string& model, con
   CheckUser(std::find(kSets.begin(), kSets.end(), set) != kSets.end(),
             "set: expected eth, hotel, univ, zara1 or zara2, got \"" + set + "\"");
   CheckUser(split == "test" || split == "val" || split == "train", "split: expected test, val or train, got \"" + split + "\"");
+  CheckUser(!alone || !model.empty(), "alone: needs model= (it leaves out the model's own edges)");
   AccuracyRequest r;
   r.baseline = baseline;
   r.partial = partial;
+  r.alone = alone;
+  r.collisions.person_radius_m = collision_radius;
+  r.collisions.Check();
   r.k = k;
   r.seed = seed;
   if (!single.empty()) r.single = ParseSingleForecast(single);
@@ -124,8 +128,10 @@ py::object Evaluate(const py::object& predictions, const std::string& model, con
 void BindAnalysis(py::module_& m) {
   m.def("evaluate", &Evaluate, py::arg("predictions") = py::none(), py::arg("model") = "", py::arg("baseline") = "",
         py::arg("set") = "zara1", py::arg("split") = "test", py::arg("test") = "", py::arg("k") = 20,
-        py::arg("seed") = 1, py::arg("partial") = false, py::arg("single") = "",
-        "ADE/FDE best-of-K in both conventions and K = 1, as `modescope eval --json` gives them, of: predictions (a "
+        py::arg("seed") = 1, py::arg("partial") = false, py::arg("single") = "", py::arg("alone") = false,
+        py::arg("collision_radius") = 0.1,
+        "ADE/FDE best-of-K in both conventions and K = 1 and the collision rates, as `modescope eval --json` gives "
+        "them (alone=True: also with every neighbour left out, as --alone), of: predictions (a "
         "predictions CSV path; columns scene, obs_frame, agent, sample, frame, x, y as a dict or DataFrame; or one "
         "(agents, K, 12, 2) array per window of windows(set=, split=) in order), model= a checkpoint, or baseline= "
         "cv, kalman or cv-sampled; on set=/split= or test= a folder.");

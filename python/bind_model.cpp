@@ -40,7 +40,7 @@ py::dict ModeColumns(const std::string& model_path, const std::string& data, con
   std::vector<std::string> scene, direction, position, approach, scenario, interaction;
   std::vector<int> step, frame, agent, neighbor, mode;
   std::vector<std::vector<float>> probs;
-  std::vector<double> distance, rel_speed;
+  std::vector<double> distance, rel_speed, effect;
   {
     py::gil_scoped_release free;
     StreamModeRows(
@@ -60,6 +60,7 @@ py::dict ModeColumns(const std::string& model_path, const std::string& data, con
           approach.push_back(r.rel.approaching ? "approaching" : "receding");
           scenario.push_back(Name(r.rel.scenario));
           interaction.push_back(r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
+          effect.push_back(r.effect_m);  // NaN where the CSV is blank
         });
   }
   py::dict d;
@@ -77,6 +78,7 @@ py::dict ModeColumns(const std::string& model_path, const std::string& data, con
   d["approach"] = approach;
   d["scenario"] = scenario;
   d["interaction"] = interaction;
+  d["effect_m"] = Column(effect);
   return d;
 }
 

@@ -26,7 +26,7 @@ py::array_t<std::uint8_t> Rgb(const Image& image) {
 
 Image Render(const std::string& data, const std::optional<std::string>& model, int frame, const std::string& view, int agent,
              int k, uint64_t seed, const std::string& single, const std::vector<int>& size, const std::string& background,
-             const std::string& neighborhood, const py::object& predictions) {
+             const std::string& neighborhood, const py::object& predictions, double min_effect) {
   CheckUser(size.size() == 2, "size: expected (width, height)");
   ViewOptions o;
   o.view = view;
@@ -38,6 +38,7 @@ Image Render(const std::string& data, const std::optional<std::string>& model, i
   o.height = size[1];
   o.background = background;
   o.neighborhood = neighborhood;
+  o.min_effect_m = min_effect;
   o.Check();
   CheckUser(model || !predictions.is_none(), "model: None needs predictions (the fan is then theirs alone)");
   CheckUser(predictions.is_none() || view == "fan" || view == "both",
@@ -75,9 +76,11 @@ void BindViews(py::module_& m) {
   m.def("render", &Render, py::arg("data"), py::arg("model"), py::arg("frame"), py::arg("view") = "modes",
         py::arg("agent") = -1, py::arg("k") = 20, py::arg("seed") = 1, py::arg("single") = Name(kDefaultSingleForecast),
         py::arg("size") = std::vector<int>{1280, 720}, py::arg("background") = "", py::arg("neighborhood") = "",
-        py::arg("predictions") = py::none(),
+        py::arg("predictions") = py::none(), py::arg("min_effect") = 0.05,
         "One view of a scene at a frame, as `modescope render` draws it: view modes, edges, fan or both; agent a "
-        "pedestrian id (-1 every agent); background 'scene' for the camera image; predictions (a predictions file, "
+        "pedestrian id (-1 every agent); min_effect: edges that move the forecast less (metres) thin and grey, as "
+        "--min-effect (0 every edge in its mode); background 'scene' for the camera image; predictions (a predictions "
+        "file, "
         "columns, or one (agents, K, 12, 2) array per window of windows(data), as evaluate takes them) whose samples "
         "make the fan instead of the model's; model None draws their fan alone (view 'fan').");
   m.def("read_image", [](const std::string& path) { return ReadImage(path); }, py::arg("path"),

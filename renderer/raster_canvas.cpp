@@ -299,17 +299,22 @@ void RasterCanvas::DrawPolyline(const std::vector<Vec2>& pts, float w, const Col
 }
 
 void RasterCanvas::DrawDashedPolyline(const std::vector<Vec2>& pts, float w, float dash, float gap, const Color& c) {
-  float phase = 0;  // distance into the current dash+gap period, carried across vertices
-  const float period = dash + gap;
+  // In double, and with a tolerance at a dash's end: in float a position just short of a dash's
+  // end could advance by nothing, and the loop never ended.
+  constexpr double kTolerance = 1e-6;
+  const double period = static_cast<double>(dash) + gap;
+  if (!(period > kTolerance) || !(dash > 0)) return DrawPolyline(pts, w, c);
+  double phase = 0;  // distance into the current dash+gap period, carried across vertices
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
     const Vec2 d = pts[i + 1] - pts[i];
-    const float len = d.norm();
-    float s = 0;
+    const double len = d.norm();
+    double s = 0;
     while (s < len) {
-      const float in_period = std::fmod(phase + s, period);
-      if (in_period < dash) {
-        const float e = std::min(len, s + (dash - in_period));
-        DrawPolyline({pts[i] + d * (s / len), pts[i] + d * (e / len)}, w, c);
+      double in_period = std::fmod(phase + s, period);
+      if (period - in_period < kTolerance) in_period = 0;  // a period's end, rounded
+      if (in_period < dash - kTolerance) {
+        const double e = std::min(len, s + (dash - in_period));
+        DrawPolyline({pts[i] + d * static_cast<float>(s / len), pts[i] + d * static_cast<float>(e / len)}, w, c);
         s = e;
       } else {
         s += period - in_period;

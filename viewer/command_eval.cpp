@@ -26,7 +26,8 @@ std::string Replace(std::string text, const std::string& key, const std::string&
 
 int RunEval(int argc, char** argv) {
   cxxopts::Options opts("modescope eval", "ADE/FDE of a model (or a baseline) on a set's split, best-of-K in both "
-                                          "conventions: per pedestrian and joint per window.");
+                                          "conventions (per pedestrian and joint per window) and K = 1, and the collision "
+                                          "rates Col-I and Col-II of TrajNet++.");
   std::string model_path, set, split, baseline, predictions, data_root = AssetsDir() + "/data/eth_ucy", out, test_dir;
   int k = 20;
   uint64_t seed = 1;
@@ -49,6 +50,11 @@ int RunEval(int argc, char** argv) {
       ("k", "samples per window", cxxopts::value(k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(seed)->default_value("1"))
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
+      ("alone", "--model: also every forecast with every neighbour left out of every agent's edges (the model's own "
+                "counterfactual, on the same draws), and the difference with its 95 % interval over blocks of windows")
+      ("collision-radius", "a pedestrian's radius for Col-I and Col-II, metres: two forecasts collide when their centres come "
+                           "within twice it (TrajNet++'s person_radius)",
+       cxxopts::value<double>()->default_value("0.1"))
       ("json", "print JSON")
       ("out", "also write the JSON to FILE", cxxopts::value(out))
       ("h,help", "show this help");
@@ -60,6 +66,7 @@ int RunEval(int argc, char** argv) {
                      "modescope eval --baseline kalman --all",
                      "modescope eval --baseline cv-sampled --heading-sigma 25 --k 20 --all",
                      "modescope eval --model assets/models/zara1-v1.pt --set zara1 --single mean",
+                     "modescope eval --model 'assets/models/{set}-v1.pt' --all --alone   (how much the neighbours matter)",
                      "modescope eval --model 'runs/{set}-v1/best.pt' --all --json",
                      "modescope eval --model runs/mine/best.pt --test my-data/test",
                      "modescope eval --predictions my-model.csv --set zara1   (another predictor's samples)"}))
@@ -90,6 +97,11 @@ int RunEval(int argc, char** argv) {
             "--single: with --predictions, K = 1 is sample 0 or mean (of the samples)");
   if (args.count("sample-sigma-scale")) r.sample_sigma_scale = args["sample-sigma-scale"].as<double>();
   r.average = args.count("all") > 0;
+  r.alone = args.count("alone") > 0;
+  CheckUser(!r.alone || !model_path.empty(), "--alone: needs --model (it leaves out the model's own edges)");
+  CheckUser(!r.alone || !r.all_singles, "--alone: not with --single all");
+  r.collisions.person_radius_m = args["collision-radius"].as<double>();
+  r.collisions.Check();
   CheckUser(test_dir.empty() || (!r.average && args.count("set") == 0 && args.count("split") == 0),
             "--test: give it alone, not with --set, --split or --all");
   // What each row measures: a shipped set's split, or the folder given ("-" as its set).

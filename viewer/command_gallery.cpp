@@ -40,6 +40,10 @@ int RunGallery(int argc, char** argv) {
        "(with --homography)", cxxopts::value(so.background))
       ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(so.homography))
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(so.dim)->default_value("0.3"))
+      ("min-effect", "only edges that move the agent's forecast by at least METRES are candidates (each edge as "
+                     "modelled against its neighbour left out, docs/MODES.md); the tiles draw the weaker edges thin and "
+                     "grey; 0: every edge",
+       cxxopts::value(so.min_effect_m)->default_value("0.05"))
       ("effects", "title each sheet with what its mode does to the forecast, the label by effect (modescope "
                   "effects: every edge's counterfactuals, about 8 s on zara1's test split)")
       ("h,help", "show this help");
@@ -61,6 +65,7 @@ int RunGallery(int argc, char** argv) {
   so.tile_height = sized.height;
   CheckUser(so.cols >= 1 && so.cols <= 12, "--cols: expected 1 to 12 tiles per row");
   CheckUser(so.span_m > 0, "--span: expected a positive number of metres");
+  CheckUser(so.min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
   go.Check();
   SetComputeThreads(1);
   const Predictor model = Predictor::Load(models[0]);

@@ -36,6 +36,9 @@ int RunInspect(int argc, char** argv) {
        cxxopts::value(size)->default_value("1280x720"))
       ("k", "sampled futures of each window", cxxopts::value(o.k)->default_value("20"))
       ("seed", "sampling seed", cxxopts::value(o.seed)->default_value("1"))
+      ("min-effect", "edges that move the agent's forecast by less than METRES are drawn thin and grey at first "
+                     "(the page's slider and its every-edge toggle change it); 0: every edge in its mode",
+       cxxopts::value(o.min_effect_m)->default_value("0.05"))
       ("effects", "what each edge does to its agent's forecast in its tooltip (at each window's last observed "
                   "step), and each mode's label by effect in the legend (modescope effects; about 8 s on zara1)")
       ("predictions", "another predictor's forecasts, a predictions CSV or TrajNet++ ndjson (README): its fan beside "

@@ -79,7 +79,8 @@ void ScenesProgress(size_t i, size_t n, const std::string& name, long edges) {
 
 int RunModes(int argc, char** argv) {
   cxxopts::Options opts("modescope modes", "Per-edge modes for every step of a file or folder: one row per (step, "
-                                           "agent, neighbour) with the mode probabilities and relation indicators.");
+                                           "agent, neighbour) with the mode probabilities, the relation indicators and "
+                                           "the edge's own effect on the forecast (effect_m, docs/MODES.md).");
   std::string data, out, format = "csv";
   ModeSource source;
   RelationOptions rel;
@@ -98,10 +99,12 @@ int RunModes(int argc, char** argv) {
       ("neighborhood", "radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)",
        cxxopts::value(source.neighborhood))
       ("format", "csv or jsonl", cxxopts::value(format)->default_value("csv"))
+      ("no-effect", "leave the effect_m column blank (it costs about what `effects` costs on the same data)")
       ("out", "output file", cxxopts::value(out))
       ("h,help", "show this help");
   AddRelationFlags(opts, rel);
   auto args = opts.parse(argc, argv);
+  source.effects = args.count("no-effect") == 0;
   if (HelpShown(opts, args, {
                      "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/zara1-v1.pt --out modes.csv",
                      "modescope modes --data assets/data/eth_ucy/zara1/test --model assets/models/study/zara1-cv-rollout-single-s1.pt --model assets/models/study/zara1-cv-rollout-single-s2.pt --model assets/models/study/zara1-cv-rollout-single-s3.pt --out consensus.csv",

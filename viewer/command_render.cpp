@@ -55,6 +55,10 @@ void AddViewFlags(cxxopts::Options& opts, ViewArgs& a, const char* default_view)
       ("cells", "draw the Voronoi cells of the pedestrians under the overlay", cxxopts::value(a.view.cells))
       ("neighborhood", "edges drawn: radius:METRES, all, voronoi or voronoi+radius:METRES (default: the model's)",
        cxxopts::value(a.view.neighborhood))
+      ("min-effect", "edges that move the agent's forecast by less than METRES (each edge as modelled against its "
+                     "neighbour left out, docs/MODES.md) are drawn thin and grey, edges with no full window to measure "
+                     "it dashed; 0 draws every edge in its mode",
+       cxxopts::value(a.view.min_effect_m)->default_value("0.05"))
       ("background", "camera image under the view: scene (the shipped camera of --data) or an IMAGE file "
        "(with --homography)", cxxopts::value(a.view.background))
       ("homography", "3x3 homography from world metres to --background IMAGE's pixels", cxxopts::value(a.view.homography))

@@ -2,6 +2,7 @@
 // one agent-centred tile per edge with its caption, one contact sheet per mode.
 #include "viewer/gallery.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/mode_consensus.h"
+#include "analysis/mode_effects.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "renderer/image_sink.h"
@@ -20,7 +22,12 @@ std::string GalleryCaption(const GalleryEdge& e) {
   char buf[200];
   std::snprintf(buf, sizeof buf, "scenario %s  %.2f m  rel. %.2f m/s  p = %.3f", Name(e.row.rel.scenario),
                 e.row.rel.distance_m, e.row.rel.rel_speed_mps, e.confidence);
-  return buf;
+  std::string text = buf;
+  if (!std::isnan(e.row.effect_m)) {
+    std::snprintf(buf, sizeof buf, "  effect %.0f cm", 100 * e.row.effect_m);
+    text += buf;
+  }
+  return text;
 }
 
 std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
@@ -30,11 +37,21 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
   const int g = model.Options().modes;
   std::vector<GalleryEdge> candidates;
   std::map<std::string, SceneRuns> runs;  // per scene name, with several runs
+  const bool by_effect = so.min_effect_m > 0 && HasEdgeEffects(model);
+  long weak = 0;
   for (const Scene& scene : scenes) {
+    // With --min-effect, each edge's own effect, and only the edges that matter are candidates.
+    const OwnEffects own = by_effect ? OwnEffectsOfScene(model, scene) : OwnEffects{};
+    auto add = [&](const ModeRow& r) {
+      ModeRow row = r;
+      if (by_effect) {
+        row.effect_m = own.At(r.step, r.agent, r.neighbor);
+        if (!(row.effect_m >= so.min_effect_m)) return void(++weak);  // NaN (no window) too
+      }
+      candidates.push_back({row, r.probs[r.mode]});
+    };
     if (others.empty()) {
-      ForEachModeRow(model, scene, nullptr, RelationOptions{}, [&](const ModeRow& r) {
-        candidates.push_back({r, r.probs[r.mode]});
-      });
+      ForEachModeRow(model, scene, nullptr, RelationOptions{}, add);
       continue;
     }
     const SceneRuns& sr = runs[scene.name] = MatchRuns(scene, model, others, nullptr, min_agreement);
@@ -45,11 +62,15 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
       return ConsensusModesAtStep(model, sr, scene, step, nullptr, &agreement);
     };
     ForEachModeRow(scene, consensus_at, RelationOptions{}, [&](const ModeRow& r) {
-      if (agreement[edge++] >= min_agreement - 1e-9) candidates.push_back({r, r.probs[r.mode]});
+      if (agreement[edge++] >= min_agreement - 1e-9) add(r);
     });
   }
-  CheckUser(!candidates.empty(), others.empty() ? "gallery: no edges in the data"
-                                                : "gallery: no edge on which the runs agree (lower --min-agreement)");
+  if (by_effect)
+    std::fprintf(stderr, "gallery: %ld edges left out, their effect under %.3f m or unmeasured (--min-effect)\n", weak,
+                 so.min_effect_m);
+  CheckUser(!candidates.empty(), by_effect       ? "gallery: no edge moves the forecast by --min-effect (lower it)"
+                                 : others.empty() ? "gallery: no edges in the data"
+                                                  : "gallery: no edge on which the runs agree (lower --min-agreement)");
   const auto chosen = SelectGallery(std::move(candidates), g, go);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -94,6 +115,7 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
       vo.background = so.background;
       vo.homography = so.homography;
       vo.dim = so.dim;
+      vo.min_effect_m = so.min_effect_m;
       const Scene& scene = *by_name.at(e.row.scene);
       SceneViewer viewer(scene, model, vo);
       if (!others.empty()) viewer.SetRuns(&runs.at(scene.name));
@@ -110,6 +132,7 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
                        {"scenario", Name(e.row.rel.scenario)}, {"distance_m", e.row.rel.distance_m},
                        {"rel_speed_mps", e.row.rel.rel_speed_mps}});
       if (titled) index.back()["mode_by_effect"] = so.effect_labels[m];
+      if (!std::isnan(e.row.effect_m)) index.back()["effect_m"] = e.row.effect_m;
     }
     WriteImage(path, sheet);
     written.push_back(path);

@@ -18,9 +18,12 @@ struct GallerySheetOptions {
   // Per mode, what it does to the forecast (the labels by effect, analysis/mode_effects.h): a title
   // strip on each sheet and a field of each edge in gallery.json. Empty: no title.
   std::vector<std::string> effect_labels;
+  // Only edges whose own effect on the agent's forecast (the modes table's effect_m) is at least
+  // this many metres are candidates, and the tiles draw the weaker edges thin and grey; 0: every edge.
+  double min_effect_m = 0;
 };
 
-// What is written under a tile: scenario, distance, relative speed, probability.
+// What is written under a tile: scenario, distance, relative speed, probability (and the effect, when measured).
 std::string GalleryCaption(const GalleryEdge& e);
 
 // Writes DIR/modeN.png for every mode with edges and DIR/gallery.json; returns the sheets' paths.

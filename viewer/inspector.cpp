@@ -42,6 +42,13 @@ std::string Fixed4(double v) {
   return buf;
 }
 
+// The modes table's effect_m digits.
+std::string Fixed5(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.5f", v);
+  return buf;
+}
+
 // Every window that ends its observation at a frame: its agents, and for each agent its K samples,
 // the single forecast and the ground truth, each from the last observed point, as centimetres in
 // int16 (base64): [agent][K + 2][1 + pred_steps][x, y]. With `predictions`, their samples (K theirs,
@@ -105,6 +112,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   CheckUser(!o.model_path.empty() || !o.effects, "--effects: what a mode does is a model's; give --model");
   CheckUser(std::filesystem::is_regular_file(o.data), "--data: " + o.data + " is not a trajectory file (one scene)");
   CheckUser(o.k >= 1 && o.k <= 100, "--k: expected 1 to 100 samples");
+  CheckUser(o.min_effect_m >= 0 && o.min_effect_m <= 10, "--min-effect: expected 0 to 10 metres");
   // Without a model: the pedestrians and the predictions' fans, no edges (their modes are a model's).
   std::optional<Predictor> loaded_model;
   if (!o.model_path.empty()) loaded_model = Predictor::Load(o.model_path);
@@ -151,11 +159,15 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   // Each edge's effect as the model has it (its own mode against the neighbour left out), by step:
   // [agent, neighbour, final, away, along, side] in metres (null for along and side: the agent stands).
   std::map<int, nlohmann::json> effects_at;
-  if (o.effects) {
+  // Every edge's own effect (the modes table's effect_m), one pass of `effects` over the scene.
+  OwnEffects own;
+  const bool measured = model && HasEdgeEffects(*model);
+  if (measured) {
     EffectsOptions eo;
     ModeEffectsBuilder builder(modes, eo);
-    const std::vector<Scene> one = {scene};
-    ForEachEffectRow(*model, one, eo, [&](const EffectRow& r) {
+    ForEachEffectRowOfScene(*model, scene, eo, [&](const EffectRow& r) {
+      own.Add(r.step, r.agent, r.neighbor, r.effect[modes].final_m);
+      if (!o.effects) return;
       builder.Add(r);
       const EffectParts& e = r.effect.back();
       auto m = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(Fixed4(v)); };
@@ -163,11 +175,13 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
           {r.agent, r.neighbor, m(e.final_m), m(e.away_m), m(e.along_m), m(e.side_m)});
     });
     const ModeEffects summary = builder.Finish();
-    if (summary.edges > 0) {
+    if (o.effects && summary.edges > 0) {
       for (int g = 0; g < modes; ++g) names[g] += " (by effect: " + summary.labels[g] + ")";
       j["effect_label_rule"] = kEffectLabelRule;
     }
   }
+  j["effects_measured"] = measured;
+  j["min_effect_m"] = o.min_effect_m;
   j["mode_colors"] = colors;
   j["mode_names"] = names;
   j["scenarios"] = kScenarioNames;
@@ -175,6 +189,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
 
   // Every step with someone present: its pedestrians and its edges, as the modes table has them.
   std::map<int, nlohmann::json> edges_at;  // step -> edges
+  std::map<int, nlohmann::json> effect_at;  // step -> each edge's effect_m
   long edges = 0;
   // With other runs, each edge's consensus mode and (a ninth element) the share of runs that agree.
   std::vector<Predictor> loaded;
@@ -202,6 +217,11 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     if (runs) e.push_back(std::round(agreement[edge] * 1e4) / 1e4);
     ++edge;
     edges_at[r.step].push_back(e);
+    // Beside the edges, in their order: the effect as the modes table prints it, null without a window.
+    if (measured) {
+      const double m = own.At(r.step, r.agent, r.neighbor);
+      effect_at[r.step].push_back(std::isnan(m) ? nlohmann::json(nullptr) : nlohmann::json(Fixed5(m)));
+    }
     ++edges;
   });
   nlohmann::json frames = nlohmann::json::array();
@@ -218,6 +238,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     nlohmann::json f = {{"frame", frame}, {"step", step}, {"peds", peds}};
     f["edges"] = edges_at.count(step) ? edges_at[step] : nlohmann::json::array();
     if (effects_at.count(step)) f["effects"] = effects_at[step];
+    if (measured) f["effect_m"] = effect_at.count(step) ? effect_at[step] : nlohmann::json::array();
     f["fan"] = model ? FanOf(model, scene, frame, o) : nlohmann::json(nullptr);
     if (!predictions.empty()) {
       f["fans"] = nlohmann::json::array();

@@ -27,6 +27,10 @@ struct InspectorOptions {
   // What each edge does to its agent's forecast (analysis/mode_effects.h), at every window's last
   // observed step: a line of the edge's tooltip, and each mode's label by effect in the legend.
   bool effects = false;
+  // Each edge's own effect (the modes table's effect_m) is always written for a model with discrete
+  // modes; the page draws the edges under this many metres thin and grey ("does nothing") until the
+  // reader moves its slider or shows every edge. 0: every edge as its mode.
+  double min_effect_m = 0.05;
   // Other predictors' forecasts (predictions files, model/predictions/): a fan each beside the
   // model's, toggled by name on the page.
   std::vector<std::string> predictions;

@@ -28,6 +28,14 @@ const Color kBacking = Color{1, 1, 1, 0.85f};  // under text, so it reads on a p
 
 Vec2 V(const Eigen::Vector2d& p) { return p.cast<float>(); }
 
+// "5 cm", "0.25 m": a threshold as a legend says it.
+std::string EffectDistance(double m) {
+  char buf[32];
+  if (m < 1) std::snprintf(buf, sizeof buf, "%g cm", std::round(m * 1000) / 10);
+  else std::snprintf(buf, sizeof buf, "%g m", m);
+  return buf;
+}
+
 }  // namespace
 
 Color ModeColor(int mode) {
@@ -57,6 +65,7 @@ void ViewOptions::Check() const {
   CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
   CheckUser(scale >= 0.25f && scale <= 8, "--scale: expected 0.25 .. 8");
   CheckUser(!homography.empty() <= !background.empty(), "--homography: needs --background IMAGE");
+  CheckUser(min_effect_m >= 0 && std::isfinite(min_effect_m), "--min-effect: expected a distance in metres >= 0");
 }
 
 SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options)
@@ -222,7 +231,7 @@ void SceneViewer::DrawScaleBar(Canvas& c) {
   c.DrawText(label, text_at, size, kText);
 }
 
-void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
+void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan, const EdgeCounts& counts) {
   const float unit = o_.height / 40.0f, size = unit * 0.9f;
   // With every agent shown, all pedestrians are drawn alike (dark), none red.
   enum class Mark { kDisc, kLine, kThinLine, kDashed };
@@ -239,6 +248,15 @@ void SceneViewer::DrawLegend(Canvas& c, bool modes, bool fan) {
     for (int m = 0; m < model_->Options().modes; ++m) {
       const std::string name = m < static_cast<int>(o_.mode_names.size()) ? o_.mode_names[m] : "mode " + std::to_string(m + 1);
       items.push_back({name, ModeColor(m), Mark::kDisc});
+    }
+    if (counts.measured) {
+      char note[128];
+      std::snprintf(note, sizeof note, "does nothing, < %s (%d)", EffectDistance(o_.min_effect_m).c_str(), counts.nothing);
+      items.push_back({note, kOther, Mark::kThinLine});
+      if (counts.unknown > 0) {
+        std::snprintf(note, sizeof note, "effect unknown, no full window (%d)", counts.unknown);
+        items.push_back({note, kOther, Mark::kDashed});
+      }
     }
     if (runs_) {
       char note[96];
@@ -295,6 +313,7 @@ FrameContent SceneViewer::Compute(int frame, bool strict) const {
   r.strict = strict;
   r.runs = runs_;
   r.predictions = predictions_;
+  r.effects = r.edges && o_.min_effect_m > 0;
   return ComputeFrame(scene_, model_, frame, r);  // it refuses a fan with neither a model nor predictions
 }
 
@@ -332,6 +351,8 @@ void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
   }
 
   std::vector<int> neighbour_mode(fm.ped_ids.size(), -1);
+  EdgeCounts counts;
+  counts.measured = o_.min_effect_m > 0 && !content.effect_m.empty();
   if (modes) {
     c.BeginLayer("edges");
     for (size_t i = 0; i < fm.edges.size(); ++i) {
@@ -342,6 +363,23 @@ void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
       if (runs_ && i < content.agreement.size() && content.agreement[i] < runs_->min_agreement - 1e-9) {
         c.DrawPolyline({a, agent >= 0 ? b : 0.5f * (a + b)}, unit * 0.06f, kOther.WithAlpha(0.8f));
         continue;
+      }
+      const Vec2 end = agent >= 0 ? b : 0.5f * (a + b);
+      if (o_.min_effect_m > 0 && i < content.effect_m.size()) {
+        const double effect = content.effect_m[i];
+        // No window of the model's length to measure it: dashed, its mode's colour kept.
+        if (std::isnan(effect)) {
+          ++counts.unknown;
+          c.DrawDashedPolyline({a, end}, unit * 0.08f, unit * 0.35f, unit * 0.25f, ModeColor(e.mode).WithAlpha(0.7f));
+          if (agent >= 0) neighbour_mode[e.neighbor] = e.mode;
+          continue;
+        }
+        // An edge that moves the forecast by less than the threshold: thin and grey, its mode not claimed.
+        if (effect < o_.min_effect_m) {
+          ++counts.nothing;
+          c.DrawPolyline({a, end}, unit * 0.06f, kOther.WithAlpha(0.8f));
+          continue;
+        }
       }
       // Opacity from the mode's probability (the first run's; full with several runs); with every
       // agent drawn, each half-edge shows i's mode toward j.
@@ -399,7 +437,7 @@ void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
     const int h = fm.IndexOf(o_.highlight);
     if (h >= 0) c.StrokeDisc(camera_.ToPixel(V(fm.pos_m[h])), dot * 2.4f, std::max(1.5f, unit * 0.12f), kText);
   }
-  DrawLegend(c, modes, fan);
+  DrawLegend(c, modes, fan, counts);
   c.BeginLayer("");
 }
 

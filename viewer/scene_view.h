@@ -30,6 +30,10 @@ struct ViewOptions {
   int highlight = -1;          // pedestrian id ringed in dark ink (e.g. the neighbour of a gallery edge); -1: none
   std::string neighborhood;    // edges drawn: radius:R, all, voronoi, voronoi+radius:R; empty: the model's rule
   std::vector<std::string> mode_names = {"mode 1", "mode 2", "mode 3"};
+  // Edges whose own effect on the agent's forecast (analysis/mode_effects.h) is under this many
+  // metres are drawn thin and grey, "does nothing"; edges with no window to measure it, dashed.
+  // 0: every edge in its mode, nothing measured.
+  double min_effect_m = 0;
   // Camera image under the view: "scene" (the shipped camera of the data file) or an
   // image path with `homography`; empty: the plain top view with a 1 m grid.
   std::string background, homography;
@@ -82,7 +86,12 @@ class SceneViewer {
  private:
   void DrawBackground(Canvas& c, int frame);
   void DrawScaleBar(Canvas& c);
-  void DrawLegend(Canvas& c, bool modes, bool fan);
+  // Edges drawn as doing nothing and with no effect measured (--min-effect), for the legend.
+  struct EdgeCounts {
+    bool measured = false;  // the frame's effects were computed (a model with discrete modes)
+    int nothing = 0, unknown = 0;
+  };
+  void DrawLegend(Canvas& c, bool modes, bool fan, const EdgeCounts& counts);
   void DrawCells(Canvas& c, const std::vector<Eigen::Vector2d>& pos_m);
   // Image points of a world path, cut at the first point behind the camera.
   std::vector<Vec2> Path(const std::vector<Eigen::Vector2f>& world_m) const;

@@ -51,7 +51,17 @@
 
   // ---- state, and the URL that holds it ----
   const state = { fi: 0, selected: -1, modes: Array(G).fill(true), scenarios: Array(D.scenarios.length).fill(true),
-                  fans: Array(sources.length).fill(true), zoom: 1, tx: 0, ty: 0, playing: false };
+                  fans: Array(sources.length).fill(true), zoom: 1, tx: 0, ty: 0, playing: false,
+                  // Edges that matter (D.effects_measured): under minEffect metres drawn thin and grey, unless every edge is shown.
+                  minEffect: D.min_effect_m || 0, every: !(D.min_effect_m > 0) };
+  // Each edge's own effect (the modes table's effect_m, metres; null: no full window), beside it.
+  for (const f of frames) (f.edges || []).forEach((e, i) => { e.effect = f.effect_m ? f.effect_m[i] : undefined; });
+  // How an edge is drawn: in its mode, or (edges that matter shown) 'nothing' under the threshold, 'unknown' unmeasured.
+  function styleOf(e) {
+    if (!D.effects_measured || state.every || e.effect === undefined) return 'mode';
+    if (e.effect === null) return 'unknown';
+    return Number(e.effect) < state.minEffect - 1e-12 ? 'nothing' : 'mode';
+  }
   function readHash() {
     const h = new URLSearchParams(location.hash.slice(1));
     if (h.has('f') && frameIndexOf.has(Number(h.get('f')))) state.fi = frameIndexOf.get(Number(h.get('f')));
@@ -60,6 +70,8 @@
     mask('m', state.modes);
     mask('s', state.scenarios);
     mask('p', state.fans);
+    if (h.has('e')) state.minEffect = Math.max(0, Number(h.get('e')) / 100 || 0);
+    if (h.has('v')) state.every = h.get('v') === 'all';
     if (h.has('z')) state.zoom = Math.min(40, Math.max(0.2, Number(h.get('z')) || 1));
     if (h.has('x')) state.tx = Number(h.get('x')) || 0;
     if (h.has('y')) state.ty = Number(h.get('y')) || 0;
@@ -71,6 +83,8 @@
     if (state.modes.includes(false)) h.set('m', bits(state.modes));
     if (state.scenarios.includes(false)) h.set('s', bits(state.scenarios));
     if (state.fans.includes(false)) h.set('p', bits(state.fans));
+    if (D.effects_measured && Math.abs(state.minEffect - (D.min_effect_m || 0)) > 1e-9) h.set('e', Math.round(state.minEffect * 100));
+    if (D.effects_measured && state.every !== !(D.min_effect_m > 0)) h.set('v', state.every ? 'all' : 'matter');
     if (state.zoom !== 1 || state.tx || state.ty) {
       h.set('z', state.zoom.toFixed(3));
       h.set('x', state.tx.toFixed(1));
@@ -129,6 +143,46 @@
     sources.forEach((s, i) => fanBoxes.push(addFilter(list, 'fan-' + i, s.name + ' (K = ' + s.k + ')',
                                                       cssOf(s.color), state.fans, i)));
   }
+  // Edges that matter: a toggle between every edge and the edges that move the forecast, and the threshold.
+  let effectControls = null;
+  if (D.effects_measured) {
+    const section = document.createElement('section');
+    section.id = 'effect-section';
+    section.append(Object.assign(document.createElement('h2'), { textContent: 'Edges that matter' }));
+    const row = document.createElement('div');
+    row.className = 'row';
+    const radio = (id, text, every) => {
+      const label = document.createElement('label'), r = document.createElement('input');
+      r.type = 'radio';
+      r.name = 'edge-set';
+      r.id = id;
+      r.addEventListener('change', () => { if (r.checked) { state.every = every; changed(); } });
+      label.append(r, document.createTextNode(text));
+      row.append(label);
+      return r;
+    };
+    const every = radio('show-every', 'every edge', true), matter = radio('show-matter', 'edges that matter', false);
+    const slider = Object.assign(document.createElement('input'),
+                                 { id: 'min-effect', type: 'range', min: 0, max: 50, step: 1 });
+    slider.setAttribute('aria-label', 'threshold in centimetres');
+    const label = Object.assign(document.createElement('div'), { id: 'min-effect-label' });
+    const counts = Object.assign(document.createElement('div'), { id: 'effect-counts', className: 'hint' });
+    slider.addEventListener('input', () => { state.minEffect = Number(slider.value) / 100; changed(); });
+    section.append(row, slider, label, counts, Object.assign(document.createElement('p'), {
+      className: 'hint',
+      textContent: 'An edge\'s effect: how far it moves its agent\'s forecast final position, the edge as the model ' +
+                   'has it against the neighbour left out (the modes table\'s effect_m).' }));
+    document.getElementById('legend').before(section);
+    effectControls = { every, matter, slider, label, counts };
+  }
+  function syncEffectControls() {
+    if (!effectControls) return;
+    effectControls.every.checked = state.every;
+    effectControls.matter.checked = !state.every;
+    effectControls.slider.value = Math.round(state.minEffect * 100);
+    effectControls.slider.disabled = state.every;
+    effectControls.label.textContent = 'does nothing: under ' + Math.round(state.minEffect * 100) + ' cm';
+  }
   const legend = document.getElementById('legend');
   legend.append(Object.assign(document.createElement('h2'), { textContent: 'Legend' }));
   D.mode_names.forEach((n, g) => {
@@ -141,6 +195,14 @@
     row.append(swatch('rgb(160,160,160)'), document.createTextNode(D.min_agreement >= 1 ? 'the ' + D.runs + ' runs disagree'
       : 'fewer than ' + Math.round(100 * D.min_agreement) + ' % of ' + D.runs + ' runs agree'));
     legend.append(row);
+  }
+  if (D.effects_measured) {
+    for (const [c, n] of [['rgb(160,160,160)', 'does nothing (edges that matter shown)'],
+                          ['rgb(200,200,200)', 'effect unknown, no full window (dashed)']]) {
+      const row = document.createElement('div');
+      row.append(swatch(c), document.createTextNode(n));
+      legend.append(row);
+    }
   }
   const modelRows = D.model ? [['rgba(40,90,200,0.6)', D.k + ' sampled futures'], ['rgb(40,90,200)', 'single forecast']] : [];
   [['rgb(220,30,30)', 'selected pedestrian']].concat(modelRows, [[kText, 'ground truth (dashed)']],
@@ -244,8 +306,31 @@
         line([d.a, d.b], unit * 0.06, rgba(kOther, 0.8));
         continue;
       }
+      // Edges that matter shown: one that moves the forecast less than the threshold is thin and grey, an unmeasured one dashed.
+      const style = styleOf(e);
+      if (style === 'nothing') {
+        line([d.a, d.b], unit * 0.06, rgba(kOther, 0.8));
+        continue;
+      }
+      if (style === 'unknown') {
+        line([d.a, d.b], unit * 0.08, hexAlpha(D.mode_colors[e[2] - 1], 0.7), [unit * 0.35, unit * 0.25]);
+        if (sel >= 0) neighbourMode.set(e[1], e[2] - 1);
+        continue;
+      }
       line([d.a, d.b], unit * (sel >= 0 ? 0.18 : 0.14), hexAlpha(D.mode_colors[e[2] - 1], D.runs ? 1 : 0.25 + 0.75 * p));
       if (sel >= 0) neighbourMode.set(e[1], e[2] - 1);
+    }
+    if (effectControls) {
+      const n = { mode: 0, nothing: 0, unknown: 0 };
+      for (const d of drawnEdges()) {
+        const e = d.e;
+        if (e.effect === undefined) continue;
+        if (e.effect === null) ++n.unknown;
+        else if (Number(e.effect) < state.minEffect - 1e-12) ++n.nothing;
+        else ++n.mode;
+      }
+      effectControls.counts.textContent = 'at this frame: ' + n.mode + ' edges matter, ' + n.nothing + ' do nothing, ' +
+                                          n.unknown + ' unmeasured';
     }
     // The selected agent's window: each shown source's K futures and single forecast, the ground truth once.
     fansDrawn = [];
@@ -313,7 +398,14 @@
            'distance ' + e[4] + ' m\n' +
            'relative speed ' + e[5] + ' m/s\n' +
            'scenario ' + D.scenarios[e[6]] + '\n' +
-           'interaction ' + (e[7] >= 0 ? D.interaction_types[e[7]] : '- (no full window)') + effectText(e);
+           'interaction ' + (e[7] >= 0 ? D.interaction_types[e[7]] : '- (no full window)') + ownEffectText(e) + effectText(e);
+  }
+  // The edge's effect_m: what the slider compares.
+  function ownEffectText(e) {
+    if (!D.effects_measured || e.effect === undefined) return '';
+    if (e.effect === null) return '\neffect - (no full window to measure it)';
+    return '\neffect ' + e.effect + ' m (' + (Number(e.effect) < state.minEffect - 1e-12 ? 'does nothing' : 'matters') +
+           ' at ' + Math.round(state.minEffect * 100) + ' cm)';
   }
 
   // The edge's effect on its agent's forecast (inspect --effects), at a window's last observed step.
@@ -353,6 +445,7 @@
     return best;
   }
   function changed() {
+    syncEffectControls();
     draw();
     writeHash();
   }
@@ -413,7 +506,7 @@
   });
   timeline.addEventListener('input', () => goTo(Number(timeline.value)));
   window.addEventListener('keydown', ev => {
-    if (ev.target.tagName === 'SELECT') return;
+    if (ev.target.tagName === 'SELECT' || ev.target.id === 'min-effect') return;  // their own keys
     if (ev.key === 'ArrowRight') { goTo(state.fi + 1); ev.preventDefault(); }
     else if (ev.key === 'ArrowLeft') { goTo(state.fi - 1); ev.preventDefault(); }
     else if (ev.key === ' ') { togglePlay(); ev.preventDefault(); }
@@ -444,6 +537,7 @@
     readHash();
     modeBoxes.forEach((b, g) => { b.checked = state.modes[g]; });
     scenarioBoxes.forEach((b, s) => { b.checked = state.scenarios[s]; });
+    syncEffectControls();
     draw();
   });
 
@@ -453,6 +547,8 @@
     frameIndex: () => state.fi,
     drawCount: () => drawCount,
     drawnEdges: () => drawnEdges().map(d => d.e),
+    // Per drawn edge: [agent, neighbour, its effect_m (a string, null, or undefined without effects), its style].
+    drawnStyles: () => drawnEdges().map(d => [d.e[0], d.e[1], d.e.effect === undefined ? 'none' : d.e.effect, styleOf(d.e)]),
     drawnFans: () => fansDrawn.map(s => sources[s].name),
     viewToScreen: p => viewToScreen(p),
     worldToView,
@@ -478,6 +574,7 @@
   readHash();
   modeBoxes.forEach((b, g) => { b.checked = state.modes[g]; });
   scenarioBoxes.forEach((b, s) => { b.checked = state.scenarios[s]; });
+  syncEffectControls();
   draw();
   writeHash();
 })();

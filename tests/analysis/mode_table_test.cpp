@@ -1,9 +1,15 @@
 // The per-edge modes table: one row per edge of each neighbourhood rule.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <map>
 #include <set>
+#include <tuple>
 
+#include "analysis/mode_effects.h"
 #include "analysis/mode_table.h"
 #include "analysis/neighborhood.h"
+#include "tests/test_util.h"
 
 using namespace modescope;
 
@@ -43,4 +49,62 @@ TEST_CASE("Modes table: one row per edge of the rule, probabilities sum to 1", "
     CHECK(rows == expected);
     CHECK(rows > 0);
   }
+}
+
+TEST_CASE("Modes table: effect_m is the edge's own effect of `effects`, and by hand the neighbour moved out of the "
+          "rule; blank where no window of the model's length ends", "[analysis]") {
+  // Two walkers meeting head-on over 26 steps: windows (8 + 12 steps) end their observation at
+  // steps 7 to 13.
+  std::string text;
+  for (int s = 0; s < 26; ++s) {
+    const std::string f = std::to_string(s * 10) + " ";
+    text += f + "1 " + std::to_string(0.4 * s) + " 0\n" + f + "2 " + std::to_string(9 - 0.4 * s) + " 0.4\n";
+  }
+  test::TempDir dir;
+  const std::string data = dir.Path("walk.txt"), ckpt = dir.Path("m.pt");
+  { std::ofstream(data) << text; }
+  ModelOptions o;
+  Predictor(o, 4).Save(ckpt);
+  const Predictor model = Predictor::Load(ckpt);
+  const Scene scene = LoadScene(data, SceneOptions{});
+  ModeSource source;
+  source.model_path = ckpt;
+  std::vector<ModeRow> rows;
+  StreamModeRows(data, source, RelationOptions{}, SceneOptions{}, [](int) {}, [&](const ModeRow& r) { rows.push_back(r); });
+  std::map<std::tuple<int, int, int>, double> own;
+  ForEachEffectRowOfScene(model, scene, EffectsOptions{},
+                          [&](const EffectRow& r) { own[{r.step, r.agent, r.neighbor}] = r.effect[o.modes].final_m; });
+  REQUIRE(!own.empty());
+  long with_effect = 0;
+  for (const ModeRow& r : rows) {
+    INFO("step " << r.step << ", " << r.agent << " -> " << r.neighbor);
+    const auto it = own.find({r.step, r.agent, r.neighbor});
+    if (it == own.end()) {
+      CHECK(std::isnan(r.effect_m));
+      CHECK((r.step < o.window.obs_steps - 1 || r.step > 25 - o.window.pred_steps));
+      continue;
+    }
+    ++with_effect;
+    CHECK(r.effect_m == it->second);
+    // By hand: the agent's single forecast with the neighbour, and with the neighbour 100 m away.
+    const Window w = WindowEndingObservationAt(scene, r.frame, o.window);
+    Window apart = w;
+    const int n = w.ped_ids[0] == r.neighbor ? 0 : 1, a = 1 - n;
+    for (int t = 0; t < w.num_steps; ++t) apart.pos_m[(n * w.num_steps + t) * 2] += 100;
+    const Futures near = model.Sample({&w}, 1, 1)[0], far = model.Sample({&apart}, 1, 1)[0];
+    const int last = o.window.pred_steps - 1;
+    const double dx = near.MostLikely(a, last, 0) - far.MostLikely(a, last, 0);
+    const double dy = near.MostLikely(a, last, 1) - far.MostLikely(a, last, 1);
+    CHECK(r.effect_m == Approx(std::hypot(dx, dy)).margin(1e-5));
+    // The CSV round trip keeps it to its five digits.
+    const std::string line = ToCsv(r);
+    CHECK(ParseModeCsv(line.substr(0, line.size() - 1), o.modes, "x").effect_m == Approx(r.effect_m).margin(5e-6));
+  }
+  CHECK(with_effect == static_cast<long>(own.size()));
+  CHECK(with_effect >= 8);
+  // Asked not to, the table leaves the column blank.
+  source.effects = false;
+  StreamModeRows(data, source, RelationOptions{}, SceneOptions{}, [](int) {}, [&](const ModeRow& r) {
+    CHECK(std::isnan(r.effect_m));
+  });
 }

@@ -168,6 +168,36 @@ def main():
             legend = d.find_element(By.ID, "legend").text
             check("by effect:" in legend, "the legend names each mode by its effect")
 
+            # Edges that matter: each drawn edge's effect is the modes table's effect_m; at the default 5 cm the
+            # weaker ones are drawn as doing nothing, the unmeasured ones dashed.
+            table = {(int(r["agent"]), int(r["neighbor"])): r["effect_m"] for r in here}
+            styles = d.execute_script("return inspector.drawnStyles();")
+            check(styles and all((e is None and table[(a, n)] == "") or e == table[(a, n)] for a, n, e, _ in styles),
+                  "every drawn edge's effect is the modes table's effect_m (%d edges)" % len(styles))
+            want = lambda e, cut: "unknown" if e is None else ("nothing" if float(e) < cut else "mode")
+            check(all(s == want(e, 0.05) for _, _, e, s in styles), "edges under 5 cm are drawn as doing nothing")
+            check(("effect %s m" % row["effect_m"]) in text or (row["effect_m"] == "" and "effect - (no full window" in text),
+                  "the tooltip's effect is the table's effect_m (%s)" % row["effect_m"])
+            slider = d.find_element(By.ID, "min-effect")
+            slider.send_keys(Keys.END)  # 50 cm
+            styles = d.execute_script("return inspector.drawnStyles();")
+            check(all(s == want(e, 0.5) for _, _, e, s in styles), "the slider at 50 cm moves the threshold")
+            check("e=50" in d.current_url, "the threshold is kept in the URL")
+            slider.send_keys(Keys.HOME)  # 0 cm: every measured edge matters
+            styles = d.execute_script("return inspector.drawnStyles();")
+            check(not [s for _, _, _, s in styles if s == "nothing"], "at 0 cm no edge is drawn as doing nothing")
+            slider.send_keys(Keys.END)
+            d.find_element(By.ID, "show-every").click()
+            styles = d.execute_script("return inspector.drawnStyles();")
+            check(all(s == "mode" for _, _, _, s in styles), "'every edge' draws every edge in its mode")
+            check(d.find_element(By.ID, "min-effect").get_attribute("disabled") is not None, "the slider rests meanwhile")
+            d.find_element(By.ID, "show-matter").click()
+            slider.send_keys(Keys.HOME)
+            for _ in range(5):
+                slider.send_keys(Keys.ARROW_RIGHT)  # back to 5 cm
+            check(d.execute_script("return inspector.state.minEffect;") == 0.05 and "e=" not in d.current_url,
+                  "five steps right make 5 cm again, the default, which the URL leaves out")
+
             # --predictions: the file's fan beside the model's, each toggled by name.
             fans = d.execute_script("return inspector.drawnFans();")
             check(fans == ["model", "other.csv"], "both fans are drawn for the selected agent (%s)" % fans)

@@ -67,7 +67,7 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   std::ifstream modes_in(csv);
   std::string header;
   std::getline(modes_in, header);
-  CHECK(header == "scene,step,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction");
+  CHECK(header == "scene,step,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,approach,scenario,interaction,effect_m");
   REQUIRE(Modescope("stats --modes " + csv + " --out " + dir.Path("stats"), dir).code == 0);
   for (const char* f : {"stats.md", "scenario_modes.csv", "transitions.csv", "shifts.csv", "timeline.csv",
                         "scenario_modes.png", "timeline.png"}) {

@@ -4,6 +4,7 @@
 
 #include "base/user_error.h"
 #include "model/edge_effects.h"
+#include "model/evaluate.h"
 #include "model/internal/predictor_impl.h"
 #include "model/scene.h"
 #include "tests/test_util.h"
@@ -130,4 +131,41 @@ TEST_CASE("Effects: a window with one agent has no edges; far agents none; no mo
   ModelOptions attention;
   attention.variant = "v4";
   CHECK_THROWS_WITH(EdgeEffects(Predictor(attention, 1), {&one}), Catch::Contains("discrete modes"));
+}
+
+TEST_CASE("Alone (eval --alone): every neighbour left out is each edge's left-out counterfactual; a model whose "
+          "edges add nothing forecasts the same alone", "[model]") {
+  const Window w = MakeWalkWindow({{0, 0}, {3, 0.5f}, {1, 2}}, {{0.4f, 0}, {-0.4f, 0.05f}, {0.1f, -0.3f}});
+  const Window pair = Meeting();
+  ModelOptions o;
+  Predictor model(o, 5);
+  // Two agents: the agent alone is its one edge's left-out forecast, on the same single-forecast path.
+  const auto effects = EdgeEffects(model, {&pair})[0];
+  const auto alone = SampleWindows(model, {pair}, 1, 1, 64, kDefaultSingleForecast, NoEdges());
+  REQUIRE(effects.size() == 2);
+  for (const EdgeEffect& e : effects)
+    CheckClose(AgentForecast(alone[0], e.agent), e.forecast_m[LeftOutIndex(o.modes)], 1e-5);
+  // The neighbours matter to this model ...
+  const auto with = SampleWindows(model, {w}, 4, 3), without = SampleWindows(model, {w}, 4, 3, 64,
+                                                                             kDefaultSingleForecast, NoEdges());
+  double moved = 0;
+  for (size_t i = 0; i < with[0].pos_m.size(); ++i)
+    moved = std::max(moved, std::abs(double(with[0].pos_m[i]) - without[0].pos_m[i]));
+  CHECK(moved > 1e-4);
+  // ... and not at all once every mode's pattern is zero: every sample and the single forecast alone
+  // are as modelled (the draws are the same).
+  {
+    torch::NoGradGuard no_grad;
+    auto params = model.impl().net->named_parameters();
+    auto weight = params["pattern_embed.weight"], bias = params["pattern_embed.bias"];
+    for (int g = 0; g < o.modes; ++g) weight.select(1, g).copy_(-bias);
+  }
+  const auto silent = SampleWindows(model, {w}, 4, 3), silent_alone = SampleWindows(model, {w}, 4, 3, 64,
+                                                                                   kDefaultSingleForecast, NoEdges());
+  CheckClose(silent[0].pos_m, silent_alone[0].pos_m, 1e-5);
+  CheckClose(silent[0].most_likely_m, silent_alone[0].most_likely_m, 1e-5);
+  const auto silent_effects = EdgeEffects(model, {&w});
+  REQUIRE(!silent_effects[0].empty());
+  for (const EdgeEffect& e : silent_effects[0])
+    CheckClose(e.forecast_m[AsModelledIndex(o.modes)], e.forecast_m[LeftOutIndex(o.modes)], 1e-5);
 }

@@ -93,6 +93,10 @@ def test_modes_equal_the_cli_csv_to_its_digits(scene, model, tmp_path):
             assert f"{cols[f'p{g}'][i]:.5f}" == r[f"p{g}"]
         assert f"{cols['distance_m'][i]:.4f}" == r["distance_m"]
     assert [int(m) for m in cols["mode"]] == [int(r["mode"]) for r in rows]
+    # effect_m: blank (NaN) without a full window, else to its digits; many edges have one here.
+    effects = [(r["effect_m"], e) for r, e in zip(rows, cols["effect_m"])]
+    assert all((v == "" and np.isnan(e)) or f"{e:.5f}" == v for v, e in effects)
+    assert sum(v != "" for v, _ in effects) > len(rows) // 5
 
 
 def test_evaluate_equals_cli_eval(scene, model, tmp_path):

@@ -59,6 +59,20 @@ TEST_CASE("Canvas: translucent fill blends; polylines and dashes cover their pat
   CHECK(At(img, 25, 95)[1] > 225);  // inside the first gap (20..30)
 }
 
+TEST_CASE("Canvas: dashes whose float ends round onto a dash's end still end (no endless loop)", "[renderer]") {
+  // 3.15 + 2.25: at 8.55 px the float remainder is just short of the dash's end and, in float, the
+  // step to it added nothing; the loop never ended and took all memory (a 640x360 view's legend).
+  RasterCanvas canvas(100, 20);
+  canvas.Clear(kWhite);
+  const float unit = 360 / 40.0f;
+  canvas.DrawDashedPolyline({{2.0f, 10.5f}, {98.0f, 10.5f}}, 1.0f, unit * 0.35f, unit * 0.25f, kRed);
+  const Image img = canvas.Finish();
+  CHECK(At(img, 3, 10)[1] < 160);   // the first dash (2 .. 5.15), a pixel wide
+  CHECK(At(img, 6, 10)[1] > 200);   // the first gap (5.15 .. 7.4)
+  CHECK(At(img, 9, 10)[1] < 160);   // the second dash (7.4 .. 10.55), over the old loop's stall at 8.55 + 2
+  CHECK(At(img, 96, 10)[1] < 160);  // dashes all the way
+}
+
 TEST_CASE("Canvas: text puts dark pixels inside its box and none outside", "[renderer]") {
   RasterCanvas canvas(300, 80);
   canvas.Clear(kWhite);
