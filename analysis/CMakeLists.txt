@@ -9,6 +9,7 @@ modescope_add_library(modescope_analysis
   html.cpp
   accuracy_table.cpp
   social_share.cpp
+  edges_that_matter.cpp
   agreement_table.cpp
   neighborhood_compare.cpp
   rule_accuracy.cpp

@@ -19,10 +19,11 @@ std::string MapText(const Relabelling& r) {
 }  // namespace
 
 AgreementTable CompareLabellings(const SharedEdgeModes& shared, const std::vector<std::string>& names,
-                                 const std::vector<int>& counts) {
+                                 const std::vector<int>& counts, double min_effect_m) {
   AgreementTable t;
   t.edges = shared.edges;
   t.names = names;
+  t.min_effect_m = shared.effect_m.empty() ? 0 : min_effect_m;
   for (size_t a = 0; a < names.size(); ++a) {
     for (size_t b = a + 1; b < names.size(); ++b) {
       PairAgreement p;
@@ -32,6 +33,22 @@ AgreementTable CompareLabellings(const SharedEdgeModes& shared, const std::vecto
       p.ari = AdjustedRandIndex(p.confusion);
       p.nmi = NormalizedMutualInformation(p.confusion);
       p.relabelling = BestRelabelling(p.confusion);
+      if (t.min_effect_m > 0 && b < shared.effect_m.size()) {
+        // The edges that move the forecast by min_effect_m or more under both runs (NaN: never).
+        std::vector<int> first, second;
+        for (size_t e = 0; e < shared.modes[a].size(); ++e)
+          if (shared.effect_m[a][e] >= t.min_effect_m && shared.effect_m[b][e] >= t.min_effect_m) {
+            first.push_back(shared.modes[a][e]);
+            second.push_back(shared.modes[b][e]);
+          }
+        p.matter_edges = static_cast<long>(first.size());
+        if (!first.empty()) {
+          const Contingency c = CrossTabulate(first, counts[a], second, counts[b]);
+          p.matter_ari = AdjustedRandIndex(c);
+          p.matter_nmi = NormalizedMutualInformation(c);
+          p.matter_agreement = BestRelabelling(c).agreement;
+        }
+      }
       t.pairs.push_back(std::move(p));
     }
   }
@@ -48,6 +65,11 @@ std::string ToMarkdown(const AgreementTable& t) {
                   100 * p.relabelling.agreement, MapText(p.relabelling).c_str());
     text << buf;
     const size_t gb = p.relabelling.second_to_first.size();
+    if (p.matter_edges >= 0) {
+      std::snprintf(buf, sizeof buf, "| | on the %ld edges that matter in both | %.3f | %.3f | %.1f%% | |\n",
+                    p.matter_edges, p.matter_ari, p.matter_nmi, 100 * p.matter_agreement);
+      text << buf;
+    }
     confusions << "\nConfusion, rows: modes of A = " << t.names[p.a] << ", columns: modes of B = " << t.names[p.b]
                << "\n\n| A \\ B |";
     for (size_t m = 0; m < gb; ++m) confusions << " " << m + 1 << " |";
@@ -60,6 +82,10 @@ std::string ToMarkdown(const AgreementTable& t) {
       confusions << "\n";
     }
   }
+  if (t.min_effect_m > 0)
+    text << "\nAn edge matters in a run when its own effect on the agent's forecast under that run (the modes table's "
+            "effect_m) is at least "
+         << t.min_effect_m * 100 << " cm; edges without a full window are in no such row.\n";
   text << "\nLabellings:\n";
   for (size_t i = 0; i < t.names.size(); ++i) text << "  " << i + 1 << ": " << t.names[i] << "\n";
   return text.str() + confusions.str();
@@ -73,9 +99,13 @@ std::string ToJson(const AgreementTable& t) {
     pairs.push_back({{"a", t.names[p.a]}, {"b", t.names[p.b]}, {"ari", p.ari}, {"nmi", p.nmi},
                      {"agreement_after_relabelling", p.relabelling.agreement}, {"one_to_one", p.relabelling.one_to_one},
                      {"b_mode_to_a_mode", map_1based}, {"confusion", p.confusion}});
+    if (p.matter_edges >= 0)
+      pairs.back()["edges_that_matter"] = {{"edges", p.matter_edges}, {"ari", p.matter_ari}, {"nmi", p.matter_nmi},
+                                           {"agreement_after_relabelling", p.matter_agreement}};
   }
-  const nlohmann::json j = {{"data", t.data}, {"edges", t.edges}, {"models", t.names}, {"pairs", pairs},
-                            {"neighborhood", t.neighborhood}};
+  nlohmann::json j = {{"data", t.data}, {"edges", t.edges}, {"models", t.names}, {"pairs", pairs},
+                      {"neighborhood", t.neighborhood}};
+  if (t.min_effect_m > 0) j["min_effect_m"] = t.min_effect_m;
   return j.dump(2) + "\n";
 }
 

@@ -37,6 +37,9 @@ int RunAgree(int argc, char** argv) {
        cxxopts::value(reference_seeds))
       ("reference-frame", "the reference's descriptors: world ([dp, dv]) or agent (distance, bearing, relative "
        "heading, closing speed)", cxxopts::value<std::string>()->default_value("world"))
+      ("min-effect", "also compare each pair of models on the edges that move the forecast by at least METRES under "
+                     "both (each edge's own effect, the modes table's effect_m); 0: all edges only",
+       cxxopts::value<double>()->default_value("0.05"))
       ("json", "print JSON")
       ("out", "also write the output to FILE", cxxopts::value(out))
       ("h,help", "show this help");
@@ -49,6 +52,8 @@ int RunAgree(int argc, char** argv) {
             "agree: expected two or more --model checkpoints (or one with --reference), got " +
                 std::to_string(model_paths.size()) + " (modescope agree --help)");
   CheckUser(!data.empty(), "agree: --data FILE|FOLDER is required");
+  const double min_effect = args["min-effect"].as<double>();
+  CheckUser(min_effect >= 0, "--min-effect: expected a distance in metres >= 0");
   SetComputeThreads(1);
   std::vector<Predictor> models;
   for (const std::string& p : model_paths) models.push_back(Predictor::Load(p));
@@ -76,9 +81,9 @@ int RunAgree(int argc, char** argv) {
   const SharedEdgeModes shared = ModesOnSharedEdges(
       ptrs, model_paths, scenes, rule.get(),
       [](const std::string& name, long n) { std::fprintf(stderr, "agree: %s: %ld edges\n", name.c_str(), n); },
-      references);
+      references, min_effect > 0);
   CheckUser(shared.edges > 0, data + ": no edges (fewer than two pedestrians at every step?)");
-  AgreementTable table = CompareLabellings(shared, names, counts);
+  AgreementTable table = CompareLabellings(shared, names, counts, min_effect);
   table.data = data;
   table.scenes = scenes.size();
   table.neighborhood = rule ? rule->ToString() : models[0].Options().neighborhood.ToString();

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "analysis/edges_that_matter.h"
 #include "analysis/mode_consensus.h"
 #include "analysis/mode_effects.h"
 #include "analysis/mode_outcomes.h"
@@ -18,6 +19,7 @@
 #include "analysis/reference_partition.h"
 #include "base/atomic_file.h"
 #include "base/output_folder.h"
+#include "base/read_file.h"
 #include "base/user_error.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
@@ -172,6 +174,9 @@ int RunStats(int argc, char** argv) {
        cxxopts::value(source.neighborhood))
       ("out", "output folder", cxxopts::value(out))
       ("format", "charts as png, svg or pdf (vector graphics, text as text)", cxxopts::value(format)->default_value("png"))
+      ("min-effect", "every table also on the edges that matter, those whose effect_m (the edge's own effect on the "
+                     "forecast) is at least METRES: matter/ and a side-by-side section of stats.md; 0: all edges only",
+       cxxopts::value<double>()->default_value("0.05"))
       ("h,help", "show this help");
   AddRelationFlags(opts, rel);
   auto args = opts.parse(argc, argv);
@@ -185,9 +190,13 @@ int RunStats(int argc, char** argv) {
   rel.Check();
   so.Check();
   CheckUser(min_agreement > 0 && min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
+  EdgeEffectCounts effect_counts;
+  effect_counts.min_effect_m = args["min-effect"].as<double>();
+  CheckUser(effect_counts.min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
+  const bool by_effect = effect_counts.min_effect_m > 0;
   // One builder for all edges; with a consensus, each edge counts in its consensus mode and a second
   // builder takes the agreed edges only.
-  std::unique_ptr<ModeStatsBuilder> all, agreed;
+  std::unique_ptr<ModeStatsBuilder> all, agreed, matter;
   // With the data at hand, what follows each mode in it (analysis/mode_outcomes.h).
   std::unique_ptr<ModeOutcomesBuilder> outcomes;
   std::vector<Scene> scenes;
@@ -199,6 +208,7 @@ int RunStats(int argc, char** argv) {
   auto start = [&](int modes) {
     all = std::make_unique<ModeStatsBuilder>(modes, so);
     agreed = std::make_unique<ModeStatsBuilder>(modes, so);
+    matter = std::make_unique<ModeStatsBuilder>(modes, so);
     if (!scenes.empty()) outcomes = std::make_unique<ModeOutcomesBuilder>(modes, so.bootstrap, rel.standing_mps);
   };
   auto add = [&](const ModeRow& r) {
@@ -210,6 +220,10 @@ int RunStats(int argc, char** argv) {
       if (r.agreement >= min_agreement - 1e-9) agreed->Add(c);
     }
     all->Add(c);
+    if (by_effect) {
+      effect_counts.Add(c.effect_m);
+      if (effect_counts.Matters(c.effect_m)) matter->Add(c);
+    }
     if (outcomes) outcomes->Add(*scene_named.at(c.scene), c);
   };
   if (!modes_csv.empty()) {
@@ -244,17 +258,43 @@ int RunStats(int argc, char** argv) {
       EffectsOptions eo;
       eo.relation = rel;
       eo.bootstrap = so.bootstrap;
-      const ModeEffects e = MeasureModeEffects(model, scenes, eo);
+      // Every edge's effects, and (--min-effect) those of the edges that matter apart.
+      ModeEffectsBuilder every(model.Options().modes, eo), mattering(model.Options().modes, eo);
+      const int g_own = model.Options().modes;
+      ForEachEffectRow(model, scenes, eo, [&](const EffectRow& row) {
+        every.Add(row);
+        if (by_effect && row.effect[g_own].final_m >= effect_counts.min_effect_m) mattering.Add(row);
+      });
+      const ModeEffects e = every.Finish();
       if (e.edges > 0) {
         WriteFileAtomically(folder.File("effects.json"), ToJson(e));
         WriteFileAtomically(folder.File("effects.md"), ToMarkdown(e));
-        all_md += "\n## Labels by scenario and by effect\n\n| mode | by scenario | by effect |\n|---|---|---|\n";
+        all_md += "\n## Labels by scenario and by effect\n\n| mode | by scenario | by effect | held in every mode "
+                  "(a second view) |\n|---|---|---|---|\n";
         for (int g = 0; g < e.modes; ++g)
-          all_md += "| " + std::to_string(g + 1) + " | " + stats.labels[g] + " | " + e.labels[g] + " |\n";
+          all_md += "| " + std::to_string(g + 1) + " | " + stats.labels[g] + " | " + e.labels[g] + " | " +
+                    e.held_labels[g] + " |\n";
         all_md += "\nBy effect: " + std::string(kEffectLabelRule) + " (effects.md).\n";
+      }
+      if (by_effect && e.edges > 0) {
+        const ModeEffects em = mattering.Finish();
+        std::filesystem::create_directories(folder.path() + "/matter");
+        WriteFileAtomically(folder.File("matter/effects.json"), ToJson(em));
+        WriteFileAtomically(folder.File("matter/effects.md"), ToMarkdown(em));
       }
     }
     WriteFileAtomically(folder.File("stats.md"), all_md);
+  }
+  if (by_effect && effect_counts.matter + effect_counts.nothing > 0) {
+    const ModeStats on_matter = matter->Finish();
+    const std::string sub = folder.path() + "/matter";
+    std::filesystem::create_directories(sub);
+    WriteModeStats(on_matter, sub);
+    WriteStatsCharts(on_matter, sub, format);
+    const std::string side = SideBySideMarkdown(stats, on_matter, effect_counts);
+    WriteFileAtomically(folder.File("stats.md"), ReadTextFile(folder.File("stats.md"), "stats.md") + "\n" + side);
+    std::fprintf(stderr, "stats: %ld of %ld edges matter (effect >= %.3f m), %ld unmeasured -> %s/matter/stats.md\n",
+                 effect_counts.matter, stats.edges, effect_counts.min_effect_m, effect_counts.unknown, out.c_str());
   }
   if (consensus) {
     const ModeStats on_agreed = agreed->Finish();

@@ -23,6 +23,9 @@ int RunReport(int argc, char** argv) {
       ("data-root", "folder holding the sets", cxxopts::value(data_root))
       ("background", "scene: views, gallery and video on the set's shipped camera image", cxxopts::value(o.background))
       ("dim", "how much the photo is faded toward white, 0 .. 1", cxxopts::value(o.dim)->default_value("0.3"))
+      ("min-effect", "edges that move the agent's forecast by less than METRES: thin and grey in the views, left out "
+                     "of the gallery, and the statistics also on the edges that matter beside all edges; 0: every edge alike",
+       cxxopts::value(o.min_effect_m)->default_value("0.05"))
       ("consensus-model", "a run of one recipe for the section \"What the seeds agree on\" (give two or more, "
                           "e.g. assets/models/study/zara1-cv-rollout-single-s{1,2,3}.pt)", cxxopts::value(o.consensus_models))
       ("predictions", "another predictor's forecasts on the set's test split, a predictions CSV or TrajNet++ ndjson "

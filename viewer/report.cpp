@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analysis/audit.h"
+#include "analysis/edges_that_matter.h"
 #include "analysis/html.h"
 #include "analysis/mode_consensus.h"
 #include "analysis/mode_effects.h"
@@ -16,6 +17,7 @@
 #include "analysis/neighborhood_compare.h"
 #include "analysis/rate_reduction_check.h"
 #include "analysis/rule_accuracy.h"
+#include "analysis/social_share.h"
 #include "base/atomic_file.h"
 #include "base/output_folder.h"
 #include "base/user_error.h"
@@ -98,7 +100,6 @@ void AuditSection(Report& r) {
 Metrics AccuracySection(Report& r) {
   std::cerr << "report: accuracy\n";
   const int k = r.o.k;
-  const Metrics m = Evaluate(r.model, r.windows, k, r.o.seed);
   const WindowOptions& wo = r.model.Options().window;
   std::vector<const Window*> ptrs;
   std::vector<Futures> cv, kf;
@@ -107,41 +108,83 @@ Metrics AccuracySection(Report& r) {
     cv.push_back(PredictConstantVelocity(w, wo.obs_steps, wo.pred_steps));
     kf.push_back(PredictKalman(w, wo.obs_steps, wo.pred_steps));
   }
+  // Evaluate's own draws (the same numbers), kept for the collisions; and the same with every
+  // neighbour left out (eval --alone).
+  const std::vector<Futures> drawn = SampleWindows(r.model, r.windows, k, r.o.seed);
+  const std::vector<Futures> alone = SampleWindows(r.model, r.windows, k, r.o.seed, 64, kDefaultSingleForecast, NoEdges());
+  const Metrics m = ScoreFutures(ptrs, drawn, wo.obs_steps);
+  const std::vector<Futures> cvs = PredictSampledConstantVelocity(r.windows, wo.obs_steps, wo.pred_steps, k,
+                                                                  kHeadingSigmaDeg, r.o.seed);
   const Metrics mcv = ScoreFutures(ptrs, cv, wo.obs_steps), mkf = ScoreFutures(ptrs, kf, wo.obs_steps);
-  const Metrics mcvs = ScoreFutures(
-      ptrs, PredictSampledConstantVelocity(r.windows, wo.obs_steps, wo.pred_steps, k, kHeadingSigmaDeg, r.o.seed), wo.obs_steps);
+  const Metrics mcvs = ScoreFutures(ptrs, cvs, wo.obs_steps), ma = ScoreFutures(ptrs, alone, wo.obs_steps);
+  auto col_of = [&](const std::vector<const Window*>& on, const std::vector<Futures>& f, bool over_k) {
+    const CollisionRates c = ScoreCollisions(on, f, wo.obs_steps);
+    return Percent1(100 * (over_k ? c.col1_k : c.col1)) + " / " + Percent1(100 * (over_k ? c.col2_k : c.col2));
+  };
+  auto col = [&](const std::vector<Futures>& f, bool over_k) { return col_of(ptrs, f, over_k); };
   const std::string K = std::to_string(k);
   r.html << "<h2>Accuracy (ADE / FDE in metres, " << m.windows << " windows, " << m.agents << " agents)</h2>\n<table>"
          << "<tr><th>method</th><th>best-of-" << K << " per pedestrian</th><th>best-of-" << K
-         << " joint per window</th><th>K = 1 (the model's: " << Name(kDefaultSingleForecast) << ")</th></tr>\n"
+         << " joint per window</th><th>K = 1 (the model's: " << Name(kDefaultSingleForecast)
+         << ")</th><th>Col-I / Col-II, K = 1 (%)</th><th>Col-I / Col-II over the " << K << " samples (%)</th></tr>\n"
          << "<tr><td>model</td><td>" << Pair(m.ade_ped, m.fde_ped) << "</td><td>" << Pair(m.ade_joint, m.fde_joint)
-         << "</td><td>" << Pair(m.ade_k1, m.fde_k1) << "</td></tr>\n"
+         << "</td><td>" << Pair(m.ade_k1, m.fde_k1) << "</td><td>" << col(drawn, false) << "</td><td>" << col(drawn, true)
+         << "</td></tr>\n"
+         << "<tr><td>the model, every neighbour left out</td><td>" << Pair(ma.ade_ped, ma.fde_ped) << "</td><td>"
+         << Pair(ma.ade_joint, ma.fde_joint) << "</td><td>" << Pair(ma.ade_k1, ma.fde_k1) << "</td><td>"
+         << col(alone, false) << "</td><td>" << col(alone, true) << "</td></tr>\n"
          << "<tr><td>sampled constant velocity (heading &sigma; " << kHeadingSigmaDeg
          << "&deg;, Sch&ouml;ller et al. 2020)</td><td>" << Pair(mcvs.ade_ped, mcvs.fde_ped) << "</td><td>"
-         << Pair(mcvs.ade_joint, mcvs.fde_joint) << "</td><td>" << Pair(mcvs.ade_k1, mcvs.fde_k1) << "</td></tr>\n"
-         << "<tr><td>constant velocity</td><td colspan=3>" << Pair(mcv.ade_ped, mcv.fde_ped) << "</td></tr>\n"
-         << "<tr><td>Kalman filter</td><td colspan=3>" << Pair(mkf.ade_ped, mkf.fde_ped) << "</td></tr>\n";
+         << Pair(mcvs.ade_joint, mcvs.fde_joint) << "</td><td>" << Pair(mcvs.ade_k1, mcvs.fde_k1) << "</td><td>"
+         << col(cvs, false) << "</td><td>" << col(cvs, true) << "</td></tr>\n"
+         << "<tr><td>constant velocity</td><td colspan=3>" << Pair(mcv.ade_ped, mcv.fde_ped) << "</td><td colspan=2>"
+         << col(cv, false) << "</td></tr>\n"
+         << "<tr><td>Kalman filter</td><td colspan=3>" << Pair(mkf.ade_ped, mkf.fde_ped) << "</td><td colspan=2>"
+         << col(kf, false) << "</td></tr>\n";
   // Other predictors' samples on the same windows, K = 1 their sample 0.
   for (const std::string& path : r.o.predictions) {
     const MatchedPredictions mp = MatchPredictions(ReadPredictions(path), r.windows, wo.obs_steps, wo.pred_steps, false);
     const Metrics pm = ScoreFutures(mp.windows, mp.futures, wo.obs_steps);
     r.html << "<tr><td>" << EscapeHtml(std::filesystem::path(path).filename().string()) << " (predictions, K = " << pm.k
            << ")</td><td>" << Pair(pm.ade_ped, pm.fde_ped) << "</td><td>" << Pair(pm.ade_joint, pm.fde_joint) << "</td><td>"
-           << Pair(pm.ade_k1, pm.fde_k1) << "</td></tr>\n";
+           << Pair(pm.ade_k1, pm.fde_k1) << "</td><td>" << col_of(mp.windows, mp.futures, false) << "</td><td>" << col_of(mp.windows, mp.futures, true)
+           << "</td></tr>\n";
   }
-  r.html << "</table>\n";
+  const SocialShare share = MeasureSocialShare(ptrs, drawn, alone, wo.obs_steps);
+  const CollisionRates truth = ScoreCollisions(ptrs, drawn, wo.obs_steps);
+  char diff[160];
+  std::snprintf(diff, sizeof diff, "%+.3f m [%+.3f, %+.3f] per pedestrian best-of-%d, %+.3f m [%+.3f, %+.3f] for K = 1",
+                share.min_ade.diff, share.min_ade.ci.lo, share.min_ade.ci.hi, k, share.ade_k1.diff, share.ade_k1.ci.lo,
+                share.ade_k1.ci.hi);
+  r.html << "</table>\n<p>How much the neighbours matter: with every neighbour left out of every agent's edges (the "
+            "model's own counterfactual, on the same draws) the ADE changes by "
+         << diff << " (95 % intervals over " << share.blocks
+         << " blocks of windows; <code>eval --alone</code>). Collisions as the TrajNet++ evaluator counts them: two "
+            "forecasts (Col-I) or a forecast and another agent's true future (Col-II) within 0.2 m (two radii of 0.1 m) "
+            "at a step or half-way between steps; the true futures collide with each other in "
+         << Percent1(100 * truth.truth) << " % of agent-windows.</p>\n";
   return m;
 }
 
 // Fig. 5 and the rest of `stats`, its charts, and the frames ranked by their edge count.
 ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
   std::cerr << "report: mode statistics\n";
-  ModeStatsBuilder builder(r.model.Options().modes);
+  ModeStatsBuilder builder(r.model.Options().modes), matter(r.model.Options().modes);
   ModeOutcomesBuilder outcomes(r.model.Options().modes, BootstrapOptions{}, RelationOptions{}.standing_mps);
+  EdgeEffectCounts counts;
+  counts.min_effect_m = r.o.min_effect_m;
+  const bool by_effect = r.o.min_effect_m > 0 && HasEdgeEffects(r.model);
   for (size_t si = 0; si < r.scenes.size(); ++si) {
     int frame = -1;
     long edges = 0;
-    ForEachModeRow(r.model, r.scenes[si], nullptr, RelationOptions{}, [&](const ModeRow& row) {
+    const OwnEffects own = by_effect ? OwnEffectsOfScene(r.model, r.scenes[si]) : OwnEffects{};
+    ForEachModeRow(r.model, r.scenes[si], nullptr, RelationOptions{}, [&](const ModeRow& modelled) {
+      ModeRow row = modelled;
+      if (by_effect) {
+        row.effect_m = own.At(row.step, row.agent, row.neighbor);
+        counts.Add(row.effect_m);
+        if (counts.Matters(row.effect_m)) matter.Add(row);
+      }
       if (row.frame != frame) {
         if (frame >= 0) busy->push_back({edges, si, frame});
         frame = row.frame;
@@ -155,7 +198,13 @@ ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
   }
   const ModeStats stats = builder.Finish();
   const ModeOutcomes followed = outcomes.Finish();
-  const std::string md = WriteModeStats(stats, r.dir) + "\n" + ToMarkdown(followed);
+  std::string md = WriteModeStats(stats, r.dir) + "\n" + ToMarkdown(followed);
+  if (by_effect) {
+    const ModeStats on_matter = matter.Finish();
+    std::filesystem::create_directories(r.dir + "/matter");
+    WriteModeStats(on_matter, r.dir + "/matter");
+    md += "\n" + SideBySideMarkdown(stats, on_matter, counts);
+  }
   WriteFileAtomically(r.dir + "/outcomes.json", ToJson(followed));
   WriteStatsCharts(stats, r.dir);
   r.html << "<h2>What the modes mean and when they shift</h2>\n"
@@ -214,8 +263,13 @@ void GallerySection(Report& r) {
   so.cols = 3;
   so.background = r.o.background;
   so.dim = r.o.dim;
+  so.min_effect_m = r.o.min_effect_m;
   const auto sheets = WriteGallery(r.model, r.scenes, r.dir + "/gallery", go, so);
-  r.html << "<h2>Mode gallery</h2>\n<p>For each mode, the " << go.per_mode << " edges the model is most sure of (at least "
+  r.html << "<h2>Mode gallery</h2>\n<p>For each mode, the " << go.per_mode << " edges the model is most sure of "
+         << (so.min_effect_m > 0 ? "among those that move the forecast by " + std::to_string(std::lround(so.min_effect_m * 100)) +
+                                       " cm or more "
+                                 : "")
+         << "(at least "
          << go.min_gap_steps
          << " steps apart within a scene), agent-centred: the agent red, the edge's neighbour ringed "
             "(<a href=\"gallery/gallery.json\">gallery.json</a> lists them).</p>\n";
@@ -362,6 +416,7 @@ void InspectorSection(Report& r) {
   io.dim = r.o.dim;
   io.k = r.o.k;
   io.seed = r.o.seed;
+  io.min_effect_m = r.o.min_effect_m;
   io.page_dir = r.o.inspector_page_dir;
   io.out = r.dir + "/inspect";
   WriteInspector(io);
@@ -380,6 +435,7 @@ void ReportOptions::Check() const {
   CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
   CheckUser(k >= 1, "--k: expected at least 1 sample");
   CheckUser(views >= 0, "--views: expected 0 or more frames");
+  CheckUser(min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
 }
 
 void WriteReport(const ReportOptions& o) {
@@ -405,6 +461,7 @@ void WriteReport(const ReportOptions& o) {
   vo.background = o.background;
   vo.dim = o.dim;
   vo.size_from_image = !o.background.empty();
+  vo.min_effect_m = o.min_effect_m;
   vo.mode_names.clear();
   for (int g = 0; g < model.Options().modes; ++g)
     vo.mode_names.push_back("mode " + std::to_string(g + 1) + " (" + stats.labels[g] +

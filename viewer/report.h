@@ -26,6 +26,10 @@ struct ReportOptions {
   // Other predictors' forecasts (predictions files, model/predictions/): a row each in the accuracy
   // table, scored on the same windows as the model.
   std::vector<std::string> predictions;
+  // Edges whose own effect on the forecast (the modes table's effect_m) is under this many metres:
+  // thin and grey in every view, left out of the gallery, and the statistics also on the edges that
+  // matter beside all edges. 0: every edge alike.
+  double min_effect_m = 0.05;
   void Check() const;      // throws UserError naming the option at fault
 };
 

@@ -78,3 +78,66 @@ TEST_CASE("CLI: effects writes its tables and figures; the summary's means are t
   CHECK(r.err.find("--resamples") != std::string::npos);
   CHECK(!std::filesystem::exists(dir.Path("bad")));
 }
+
+TEST_CASE("CLI: --min-effect: stats and agree on the edges that matter, the gallery among them; 0 as before",
+          "[modes]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  // The edges that matter, counted here from the modes table's effect_m.
+  REQUIRE(Modescope("modes --data " + data + " --model " + model + " --out " + dir.Path("m.csv"), dir).code == 0);
+  std::ifstream csv(dir.Path("m.csv"));
+  std::string line;
+  std::getline(csv, line);
+  REQUIRE(line.size() > 9);
+  REQUIRE(line.substr(line.size() - 9) == ",effect_m");
+  long rows = 0, matter = 0, unknown = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    const std::string last = line.substr(line.rfind(',') + 1);
+    if (last.empty()) ++unknown;
+    else if (std::stod(last) >= 0.05) ++matter;
+  }
+  REQUIRE(matter > 20);
+  REQUIRE(unknown > 0);
+  REQUIRE(matter + unknown < rows);
+
+  const std::string flags = " --data " + data + " --model " + model + " --resamples 20 --permutations 0 --out ";
+  Run r = Modescope("stats" + flags + dir.Path("s"), dir);
+  REQUIRE(r.code == 0);
+  CHECK(std::filesystem::exists(dir.Path("s/matter/stats.md")));
+  CHECK(std::filesystem::exists(dir.Path("s/matter/effects.md")));
+  const std::string md = test::Slurp(dir.Path("s/stats.md"));
+  CHECK(md.find("## All edges and the edges that matter, side by side") != std::string::npos);
+  CHECK(md.find("Of " + std::to_string(rows) + " edges, " + std::to_string(matter) + " matter") != std::string::npos);
+  CHECK(md.find(std::to_string(unknown) + " have no window") != std::string::npos);
+  CHECK(test::Slurp(dir.Path("s/matter/stats.md")).find(std::to_string(matter) + " edges in") != std::string::npos);
+  // --min-effect 0: all edges only, the tables as before.
+  REQUIRE(Modescope("stats --min-effect 0" + flags + dir.Path("s0"), dir).code == 0);
+  CHECK(!std::filesystem::exists(dir.Path("s0/matter")));
+  CHECK(test::Slurp(dir.Path("s0/stats.md")).find("edges that matter") == std::string::npos);
+  CHECK(test::Slurp(dir.Path("s0/scenario_modes.csv")) == test::Slurp(dir.Path("s/scenario_modes.csv")));
+
+  // The gallery's examples all matter.
+  REQUIRE(Modescope("gallery --model " + model + " --data " + data + " --per-mode 3 --size 120x80 --out " + dir.Path("g"), dir)
+              .code == 0);
+  const auto g = nlohmann::json::parse(test::Slurp(dir.Path("g/gallery.json")));
+  REQUIRE(!g.empty());
+  for (const auto& e : g) CHECK(e["effect_m"].get<double>() >= 0.05);
+
+  // agree: a model with itself agrees on every edge, and on the edges that matter, which are as many as counted.
+  r = Modescope("agree --model " + model + " --model " + model + " --data " + data + " --json", dir);
+  REQUIRE(r.code == 0);
+  const auto a = nlohmann::json::parse(r.out);
+  CHECK(a["pairs"][0]["edges_that_matter"]["edges"].get<long>() == matter);
+  CHECK(a["pairs"][0]["edges_that_matter"]["ari"].get<double>() == Approx(1.0));
+
+  // A bad threshold is one clear line.
+  for (const std::string& cmd : {"stats --data " + data, "agree --model " + model + " --data " + data, "render --frame 800 --data " + data,
+                                 "gallery --data " + data, "inspect --data " + data, std::string("report --set zara1")}) {
+    r = Modescope(cmd + " --min-effect -1 --model " + model + " --out " + dir.Path("x"), dir);
+    INFO(cmd << ": " << r.err);
+    CHECK(r.code == 1);
+    CHECK(r.err.find("--min-effect") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir.Path("x")));
+  }
+}
