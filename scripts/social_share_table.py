@@ -90,7 +90,7 @@ def collision_table(folder):
 
 
 def matter_table(folder):
-    print("| set | seed | edges | own effect (cm) | matter (≥ 5 cm), all edges | A | B | C | D | none | "
+    print("| set | seed | measured edges | own effect (cm) | matter (≥ 5 cm), every measured edge | A | B | C | D | none | "
           "static | linear | leader-follower | collision avoidance | group | other |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in SETS:

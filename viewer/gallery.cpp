@@ -20,14 +20,15 @@ namespace modescope {
 
 std::string GalleryCaption(const GalleryEdge& e) {
   char buf[200];
+  // With the effect the line has one more field: the words that only repeat the units go.
+  if (!std::isnan(e.row.effect_m)) {
+    std::snprintf(buf, sizeof buf, "scenario %s, %.2f m, %.2f m/s, p %.3f, effect %.0f cm", Name(e.row.rel.scenario),
+                  e.row.rel.distance_m, e.row.rel.rel_speed_mps, e.confidence, 100 * e.row.effect_m);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "scenario %s  %.2f m  rel. %.2f m/s  p = %.3f", Name(e.row.rel.scenario),
                 e.row.rel.distance_m, e.row.rel.rel_speed_mps, e.confidence);
-  std::string text = buf;
-  if (!std::isnan(e.row.effect_m)) {
-    std::snprintf(buf, sizeof buf, "  effect %.0f cm", 100 * e.row.effect_m);
-    text += buf;
-  }
-  return text;
+  return buf;
 }
 
 std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
