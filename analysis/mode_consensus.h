@@ -17,6 +17,10 @@ struct ModeConsensus {
   std::vector<int> mode;             // per edge: the consensus mode, in the first run's numbering
   std::vector<double> agreement;     // per edge: the share of runs whose relabelled mode it is
   double mean_agreement = 0;         // over the edges
+  // Over the edges that matter in every run (each run's own effect, ModeRow::effect_m, at least a
+  // threshold; StreamConsensusModeRows with effects): their count (-1: not measured) and mean agreement.
+  long matter_edges = -1;
+  double matter_mean_agreement = 0;
 };
 
 // runs[m][e]: run m's mode (0-based, below `modes`) of edge e; every run labels the same edges.

@@ -112,13 +112,18 @@ void StreamConsensus(const EachScene& scenes, const std::vector<ModeSource>& sou
   };
   std::vector<Key> keys;
   std::vector<std::vector<int>> runs(sources.size());
+  // With effects: every run's effect_m of each edge (whether it matters there), and the first run's
+  // values for the rows written.
+  const bool effects = sources[0].effects;
+  std::vector<std::vector<bool>> matters(sources.size());
+  std::vector<double> first_effect;
   int modes = 0;
   for (size_t m = 0; m < sources.size(); ++m) {
     int scene = -1;
     size_t e = 0;
     std::string last_scene;
-    ModeSource modes_only = sources[m];  // the effects only in the last pass, the rows written
-    modes_only.effects = false;
+    ModeSource modes_only = sources[m];
+    modes_only.effects = effects;
     StreamRows(
         scenes, modes_only, relation, scene_options,
         [&](int g) {
@@ -135,19 +140,39 @@ void StreamConsensus(const EachScene& scenes, const std::vector<ModeSource>& sou
                       sources[m].model_path + ": its edges differ from the first model's (another neighbourhood rule? "
                                               "--neighborhood gives every model one)");
           runs[m].push_back(r.mode);
+          if (effects) {
+            matters[m].push_back(r.effect_m >= sources[0].min_effect_m);
+            if (m == 0) first_effect.push_back(r.effect_m);
+          }
           ++e;
         },
         on_scene);
     CheckUser(runs[m].size() == keys.size(), sources[m].model_path + ": its edges differ from the first model's");
   }
-  const ModeConsensus c = ConsensusOf(runs, modes);
+  ModeConsensus c = ConsensusOf(runs, modes);
+  if (effects) {
+    // The agreement over the edges that matter in every run.
+    double sum = 0;
+    c.matter_edges = 0;
+    for (size_t e = 0; e < keys.size(); ++e) {
+      bool all = true;
+      for (const auto& run : matters) all = all && run[e];
+      if (!all) continue;
+      ++c.matter_edges;
+      sum += c.agreement[e];
+    }
+    c.matter_mean_agreement = c.matter_edges > 0 ? sum / c.matter_edges : 0;
+  }
   on_modes(modes);
   if (on_runs) on_runs(c);
   size_t e = 0;
-  StreamRows(scenes, sources[0], relation, scene_options, [](int) {}, [&](const ModeRow& r) {
+  ModeSource first = sources[0];
+  first.effects = false;  // the first pass's effects, kept
+  StreamRows(scenes, first, relation, scene_options, [](int) {}, [&](const ModeRow& r) {
     ModeRow out = r;
     out.consensus = c.mode[e];
     out.agreement = c.agreement[e];
+    if (effects) out.effect_m = first_effect[e];
     ++e;
     row(out);
   }, {});

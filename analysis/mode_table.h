@@ -54,6 +54,9 @@ struct ModeSource {
   ReferenceFrame reference_frame = ReferenceFrame::kWorld;  // the descriptors' frame (model/edge_descriptor.h)
   std::string neighborhood;   // a rule's text; empty: the model's own (radius:4 for the reference)
   bool effects = true;        // fill ModeRow::effect_m (a model's; about the cost of `effects` on the data)
+  // With several runs and effects: an edge matters in a run when its effect_m there is at least this;
+  // the consensus also gives the agreement over the edges that matter in every run.
+  double min_effect_m = 0.05;
 };
 
 // Every edge of every scene under `data` (a file or folder), scene by scene in order:

@@ -45,8 +45,8 @@ modescope_add_test(test_renderer
 
 modescope_add_test(test_viewer
   TAGS viewer
-  SOURCES viewer/scene_view_test.cpp viewer/scene_camera_test.cpp viewer/figure_test.cpp
-  LIBS modescope_viewer)
+  SOURCES viewer/scene_view_test.cpp viewer/scene_camera_test.cpp viewer/figure_test.cpp viewer/edge_effect_view_test.cpp
+  LIBS modescope_viewer torch)
 
 modescope_add_test(test_cli
   TAGS cli modes predictions reliability distributed assets numerics

@@ -63,6 +63,9 @@ std::vector<ModeSource> SourcesOf(const ModeSource& source, const std::vector<st
 // How the runs were matched to the first: "modes: consensus of 3 runs ...".
 void PrintConsensus(const ModeConsensus& c, const std::vector<std::string>& models) {
   std::fprintf(stderr, "modes: consensus of %zu runs, mean agreement %.3f\n", models.size(), c.mean_agreement);
+  if (c.matter_edges >= 0)
+    std::fprintf(stderr, "  on the %ld edges that matter in every run: mean agreement %.3f\n", c.matter_edges,
+                 c.matter_mean_agreement);
   for (size_t m = 1; m < models.size(); ++m) {
     std::string map;
     for (size_t g = 0; g < c.relabel[m].second_to_first.size(); ++g)
@@ -102,6 +105,8 @@ int RunModes(int argc, char** argv) {
        cxxopts::value(source.neighborhood))
       ("format", "csv or jsonl", cxxopts::value(format)->default_value("csv"))
       ("no-effect", "leave the effect_m column blank (it costs about what `effects` costs on the same data)")
+      ("min-effect", "with several models: also the mean agreement over the edges whose effect_m is at least METRES "
+                     "in every run", cxxopts::value(source.min_effect_m)->default_value("0.05"))
       ("out", "output file", cxxopts::value(out))
       ("h,help", "show this help");
   AddRelationFlags(opts, rel);
@@ -194,6 +199,7 @@ int RunStats(int argc, char** argv) {
   effect_counts.min_effect_m = args["min-effect"].as<double>();
   CheckUser(effect_counts.min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
   const bool by_effect = effect_counts.min_effect_m > 0;
+  source.min_effect_m = effect_counts.min_effect_m;
   // One builder for all edges; with a consensus, each edge counts in its consensus mode and a second
   // builder takes the agreed edges only.
   std::unique_ptr<ModeStatsBuilder> all, agreed, matter;

@@ -131,6 +131,27 @@ TEST_CASE("CLI: --min-effect: stats and agree on the edges that matter, the gall
   CHECK(a["pairs"][0]["edges_that_matter"]["edges"].get<long>() == matter);
   CHECK(a["pairs"][0]["edges_that_matter"]["ari"].get<double>() == Approx(1.0));
 
+  // A consensus of the model with itself: its effect_m is the model's own table's, and every edge that
+  // matters matters in both runs.
+  r = Modescope("modes --data " + data + " --model " + model + " --model " + model + " --out " + dir.Path("c.csv"), dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("on the " + std::to_string(matter) + " edges that matter in every run: mean agreement 1.000") !=
+        std::string::npos);
+  {
+    std::ifstream single(dir.Path("m.csv")), both(dir.Path("c.csv"));
+    std::string one, two;
+    std::getline(single, one);
+    std::getline(both, two);
+    long same = 0, rows_both = 0;
+    while (std::getline(single, one) && std::getline(both, two)) {
+      ++rows_both;
+      // The single table's line is the consensus line without its last two columns.
+      same += two.rfind(one + ",", 0) == 0;
+    }
+    CHECK(rows_both == rows);
+    CHECK(same == rows);
+  }
+
   // A bad threshold is one clear line.
   for (const std::string& cmd : {"stats --data " + data, "agree --model " + model + " --data " + data, "render --frame 800 --data " + data,
                                  "gallery --data " + data, "inspect --data " + data, std::string("report --set zara1")}) {
