@@ -272,18 +272,20 @@ int RunStats(int argc, char** argv) {
         if (by_effect && row.effect[g_own].final_m >= effect_counts.min_effect_m) mattering.Add(row);
       });
       const ModeEffects e = every.Finish();
+      const ModeEffects em = mattering.Finish();
+      const bool matter_labels = by_effect && em.edges > 0;
       if (e.edges > 0) {
         WriteFileAtomically(folder.File("effects.json"), ToJson(e));
         WriteFileAtomically(folder.File("effects.md"), ToMarkdown(e));
-        all_md += "\n## Labels by scenario and by effect\n\n| mode | by scenario | by effect | held in every mode "
-                  "(a second view) |\n|---|---|---|---|\n";
+        all_md += std::string("\n## Labels by scenario and by effect\n\n| mode | by scenario | by effect |") +
+                  (matter_labels ? " by effect, on the edges that matter |" : "") +
+                  " held in every mode (a second view) |\n|---|---|---|" + (matter_labels ? "---|" : "") + "---|\n";
         for (int g = 0; g < e.modes; ++g)
           all_md += "| " + std::to_string(g + 1) + " | " + stats.labels[g] + " | " + e.labels[g] + " | " +
-                    e.held_labels[g] + " |\n";
+                    (matter_labels ? em.labels[g] + " | " : "") + e.held_labels[g] + " |\n";
         all_md += "\nBy effect: " + std::string(kEffectLabelRule) + " (effects.md).\n";
       }
       if (by_effect && e.edges > 0) {
-        const ModeEffects em = mattering.Finish();
         std::filesystem::create_directories(folder.path() + "/matter");
         WriteFileAtomically(folder.File("matter/effects.json"), ToJson(em));
         WriteFileAtomically(folder.File("matter/effects.md"), ToMarkdown(em));

@@ -274,3 +274,32 @@ TEST_CASE("CLI: convert --help documents the predictions formats with an example
   CHECK(r.err.find("the window of crowds_zara01.txt ending at frame 800 has no predictions for pedestrian") !=
         std::string::npos);
 }
+
+TEST_CASE("CLI: eval --predictions counts planted collisions as Col-I, and none against truths far away", "[predictions]") {
+  test::TempDir dir;
+  // Three walkers 3 m apart in y, one window of 20 steps (its observation ends at frame 70).
+  std::string scene, preds = "scene,obs_frame,agent,sample,frame,x,y\n";
+  for (int t = 0; t < 20; ++t)
+    for (int a = 1; a <= 3; ++a)
+      scene += std::to_string(10 * t) + " " + std::to_string(a) + " " + std::to_string(0.4 * t) + " " +
+               std::to_string(3.0 * (a - 1)) + "\n";
+  // Sample 0: agents 1 and 2 on one path at y = 20 (a collision), agent 3 at y = 30; sample 1: all apart.
+  const double y[2][3] = {{20, 20, 30}, {20, 25, 30}};
+  for (int s = 0; s < 2; ++s)
+    for (int a = 1; a <= 3; ++a)
+      for (int t = 8; t < 20; ++t)
+        preds += "walk.txt,70," + std::to_string(a) + "," + std::to_string(s) + "," + std::to_string(10 * t) + "," +
+                 std::to_string(0.4 * t) + "," + std::to_string(y[s][a - 1]) + "\n";
+  test::WriteText(dir.Path("walk.txt"), scene);
+  test::WriteText(dir.Path("p.csv"), preds);
+  const Run r = Modescope("eval --predictions " + dir.Path("p.csv") + " --test " + dir.Path("walk.txt") + " --json", dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto row = nlohmann::json::parse(r.out)["sets"][0];
+  CHECK(row["agents"] == 3);
+  CHECK(row["col1"].get<double>() == Approx(2.0 / 3));    // K = 1 is sample 0: agents 1 and 2
+  CHECK(row["col1_k"].get<double>() == Approx(1.0 / 3));  // each of them in one sample of two
+  CHECK(row["col2"].get<double>() == 0);                   // no forecast near another's truth
+  CHECK(row["col2_k"].get<double>() == 0);
+  CHECK(row["col_truth"].get<double>() == 0);              // the truths are 3 m apart
+}
