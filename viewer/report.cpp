@@ -291,9 +291,14 @@ void ConsensusSection(Report& r, const std::vector<BusyFrame>& busy) {
   const Predictor& first = loaded[0];
   ModeStatsBuilder all(first.Options().modes), agreed(first.Options().modes);
   std::vector<SceneRuns> runs;
-  long edges = 0, unanimous = 0;
+  long edges = 0, unanimous = 0, matter = 0, matter_unanimous = 0;
+  const bool by_effect = r.o.min_effect_m > 0;
   for (const Scene& scene : r.scenes) {
     runs.push_back(MatchRuns(scene, first, others, nullptr, 1.0));
+    // Each run's own effects: an edge matters when it does in every run.
+    std::vector<OwnEffects> own;
+    if (by_effect)
+      for (const Predictor& run : loaded) own.push_back(OwnEffectsOfScene(run, scene));
     std::vector<double> agreement;
     size_t e = 0;
     auto modes_at = [&](int step) {
@@ -303,10 +308,15 @@ void ConsensusSection(Report& r, const std::vector<BusyFrame>& busy) {
     ForEachModeRow(scene, modes_at, RelationOptions{}, [&](const ModeRow& row) {
       ++edges;
       all.Add(row);
-      if (agreement[e++] >= 1 - 1e-9) {
+      const bool same = agreement[e++] >= 1 - 1e-9;
+      if (same) {
         ++unanimous;
         agreed.Add(row);
       }
+      bool matters = by_effect;
+      for (const OwnEffects& o : own) matters = matters && o.At(row.step, row.agent, row.neighbor) >= r.o.min_effect_m;
+      matter += matters;
+      matter_unanimous += matters && same;
     });
   }
   const std::string sub = r.dir + "/consensus";
@@ -321,7 +331,13 @@ void ConsensusSection(Report& r, const std::vector<BusyFrame>& busy) {
   r.html << "), each run's modes relabelled to the first's by <code>agree</code>'s best matching. They give the same "
             "mode to "
          << unanimous << " of " << edges << " test edges (" << Percent1(edges ? 100.0 * unanimous / edges : 0)
-         << " %). A mode's colour means something a reader can check only on those edges: the view draws the "
+         << " %)"
+         << (by_effect ? "; of the " + std::to_string(matter) + " edges that move the forecast by " +
+                             std::to_string(std::lround(r.o.min_effect_m * 100)) + " cm or more in every run, " +
+                             std::to_string(matter_unanimous) + " (" +
+                             Percent1(matter ? 100.0 * matter_unanimous / matter : 0) + " %)"
+                       : std::string())
+         << ". A mode's colour means something a reader can check only on those edges: the view draws the "
             "others thin and grey, and the statistics below are of the unanimous edges in their consensus mode "
             "(<a href=\"consensus/stats.md\">all edges</a>, <a href=\"consensus/agreed/stats.md\">agreed</a>).</p>\n"
          << "<img src=\"consensus/agreed/scenario_modes.png\" alt=\"consensus modes per scenario, agreed edges\">\n";

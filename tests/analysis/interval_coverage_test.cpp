@@ -50,6 +50,23 @@ double ClusterCoverage(double level, double* naive = nullptr) {
   return static_cast<double>(covered) / kRepetitions;
 }
 
+// The share of kRepetitions track bootstraps at `level` whose interval holds `truth`: repetition r
+// resamples (seed r + 1) the tracks `draw` makes and reads its interval with `pick`.
+template <class Draw, class Pick>
+double TrackCoverage(double level, double truth, Draw draw, Pick pick) {
+  int covered = 0;
+  BootstrapOptions o;
+  o.resamples = 400;
+  o.level = level;
+  for (int rep = 0; rep < kRepetitions; ++rep) {
+    const std::vector<EdgeTrack> tracks = draw();
+    o.seed = rep + 1;
+    const Interval iv = pick(BootstrapTracks(tracks, 2, 1, o));
+    covered += iv.valid && iv.lo <= truth && truth <= iv.hi;
+  }
+  return static_cast<double>(covered) / kRepetitions;
+}
+
 // BootstrapTracks' share P(mode 1 | category 0) (`stats`, Fig. 5): 200 tracks of 10 steps, each
 // in one mode, mode 1 with probability p: the true share is p (off the 1/200 grid of the estimates,
 // where a discrete estimate would sit on the interval's ends and over-cover).
@@ -57,21 +74,15 @@ double ShareCoverage(double level) {
   const double p = 0.313;
   std::mt19937_64 rng(7);
   std::bernoulli_distribution coin(p);
-  int covered = 0;
-  BootstrapOptions o;
-  o.resamples = 400;
-  o.level = level;
-  for (int rep = 0; rep < kRepetitions; ++rep) {
+  auto draw = [&] {
     std::vector<EdgeTrack> tracks(200);
     for (EdgeTrack& t : tracks) {
       t.modes.assign(10, coin(rng) ? 1 : 0);
       t.categories.assign(10, 0);
     }
-    o.seed = rep + 1;
-    const Interval iv = BootstrapTracks(tracks, 2, 1, o).share[1][0];
-    covered += iv.valid && iv.lo <= p && p <= iv.hi;
-  }
-  return static_cast<double>(covered) / kRepetitions;
+    return tracks;
+  };
+  return TrackCoverage(level, p, draw, [](const TrackBootstrap& b) { return b.share[1][0]; });
 }
 
 // BootstrapTracks' mean change of distance at a shift 0 -> 1 (`stats`, Fig. 7): 80 tracks with one
@@ -79,22 +90,16 @@ double ShareCoverage(double level) {
 double ShiftCoverage(double level) {
   std::mt19937_64 rng(9);
   std::normal_distribution<double> change(0.4, 0.3);
-  int covered = 0;
-  BootstrapOptions o;
-  o.resamples = 400;
-  o.level = level;
-  for (int rep = 0; rep < kRepetitions; ++rep) {
+  auto draw = [&] {
     std::vector<EdgeTrack> tracks(80);
     for (EdgeTrack& t : tracks) {
       t.modes = {0, 1};
       t.categories = {0, 0};
       t.shifts.push_back({0, 1, change(rng), 0});
     }
-    o.seed = rep + 1;
-    const Interval iv = BootstrapTracks(tracks, 2, 1, o).d_distance[0][1];
-    covered += iv.valid && iv.lo <= 0.4 && 0.4 <= iv.hi;
-  }
-  return static_cast<double>(covered) / kRepetitions;
+    return tracks;
+  };
+  return TrackCoverage(level, 0.4, draw, [](const TrackBootstrap& b) { return b.d_distance[0][1]; });
 }
 
 }  // namespace
