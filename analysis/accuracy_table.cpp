@@ -201,12 +201,15 @@ std::string ToJson(const AccuracyTable& t) {
     }
     rows.back()["single_forecasts"] = singles;
   }
-  nlohmann::json j = {{"model", r.label}, {"seed", r.seed}, {"sets", rows}};
+  // Another predictor's forecasts have no model and no sampling seed of ours: the file names them.
+  nlohmann::json j = {{"sets", rows}};
   if (!r.predictions.empty()) {
     j["predictions"] = r.predictions;
     j["single"] = r.single == SingleForecast::kSampleMean ? "mean" : "sample 0";
-  } else if (r.baseline.empty()) {
-    j["single"] = r.all_singles ? "all" : Name(r.single);
+  } else {
+    j["model"] = r.label;
+    j["seed"] = r.seed;
+    if (r.baseline.empty()) j["single"] = r.all_singles ? "all" : Name(r.single);
   }
   if (r.baseline == "cv-sampled") j["heading_sigma_deg"] = r.heading_sigma_deg;
   j["collision_radius_m"] = r.collisions.person_radius_m;

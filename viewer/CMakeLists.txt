@@ -29,6 +29,7 @@ modescope_add_library(modescope_viewer
   command_gallery.cpp
   gallery.cpp
   interrupt.cpp
+  progress.cpp
   command_convert.cpp
   command_calibrate_camera.cpp
   command_info.cpp

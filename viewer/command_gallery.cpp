@@ -83,6 +83,7 @@ int RunGallery(int argc, char** argv) {
   OutputFolder folder(out);  // the sheets and their index land together or not at all
   WriteGallery(model, scenes, folder.path(), go, so, others, min_agreement);
   folder.Commit();
+  std::fprintf(stderr, "gallery: -> %s\n", out.c_str());
   return 0;
 }
 

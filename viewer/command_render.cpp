@@ -19,6 +19,7 @@
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 #include "viewer/interrupt.h"
+#include "viewer/progress.h"
 #include "viewer/model_flags.h"
 #include "viewer/scene_flags.h"
 #include "viewer/scene_view.h"
@@ -143,10 +144,10 @@ Prepared Prepare(ViewArgs& a, const cxxopts::ParseResult& args) {
   return p;
 }
 
-// A progress bar on a terminal; on a log file, a line at every quarter.
+// A progress bar on a terminal; on a log file, a line per item up to 12 items, else at every quarter.
 void ProgressBar(const char* what, int done, int total) {
   if (!isatty(fileno(stderr))) {
-    if (done == total || (done * 4 / total) != ((done - 1) * 4 / total)) std::fprintf(stderr, "%s %d/%d\n", what, done, total);
+    if (ShowsProgress(done, total)) std::fprintf(stderr, "%s %d/%d\n", what, done, total);
     return;
   }
   const int width = 30, filled = total > 0 ? width * done / total : width;

@@ -137,7 +137,8 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
     }
     WriteImage(path, sheet);
     written.push_back(path);
-    std::fprintf(stderr, "gallery: mode %d: %d edges -> %s\n", m + 1, n, path.c_str());
+    // The sheet's own name: `dir` may be a staging folder that is renamed once everything is written.
+    std::fprintf(stderr, "gallery: mode %d: %d edges -> mode%d.png\n", m + 1, n, m + 1);
   }
   WriteFileAtomically(dir + "/gallery.json", index.dump(2) + "\n");
   return written;

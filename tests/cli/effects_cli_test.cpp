@@ -118,8 +118,11 @@ TEST_CASE("CLI: --min-effect: stats and agree on the edges that matter, the gall
   CHECK(test::Slurp(dir.Path("s0/scenario_modes.csv")) == test::Slurp(dir.Path("s/scenario_modes.csv")));
 
   // The gallery's examples all matter.
-  REQUIRE(Modescope("gallery --model " + model + " --data " + data + " --per-mode 3 --size 120x80 --out " + dir.Path("g"), dir)
-              .code == 0);
+  r = Modescope("gallery --model " + model + " --data " + data + " --per-mode 3 --size 120x80 --out " + dir.Path("g"), dir);
+  REQUIRE(r.code == 0);
+  // It names what it wrote where it is, not the staging folder it wrote it in.
+  CHECK(r.err.find(".tmp-") == std::string::npos);
+  CHECK(r.err.find("gallery: -> " + dir.Path("g")) != std::string::npos);
   const auto g = nlohmann::json::parse(test::Slurp(dir.Path("g/gallery.json")));
   REQUIRE(!g.empty());
   for (const auto& e : g) CHECK(e["effect_m"].get<double>() >= 0.05);

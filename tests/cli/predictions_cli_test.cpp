@@ -295,7 +295,12 @@ TEST_CASE("CLI: eval --predictions counts planted collisions as Col-I, and none 
   const Run r = Modescope("eval --predictions " + dir.Path("p.csv") + " --test " + dir.Path("walk.txt") + " --json", dir);
   INFO(r.err);
   REQUIRE(r.code == 0);
-  const auto row = nlohmann::json::parse(r.out)["sets"][0];
+  const auto doc = nlohmann::json::parse(r.out);
+  // No model and no sampling seed of ours scored these: the JSON names the file instead.
+  CHECK(!doc.contains("model"));
+  CHECK(!doc.contains("seed"));
+  CHECK(doc["predictions"] == dir.Path("p.csv"));
+  const auto row = doc["sets"][0];
   CHECK(row["agents"] == 3);
   CHECK(row["col1"].get<double>() == Approx(2.0 / 3));    // K = 1 is sample 0: agents 1 and 2
   CHECK(row["col1_k"].get<double>() == Approx(1.0 / 3));  // each of them in one sample of two

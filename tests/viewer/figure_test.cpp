@@ -9,6 +9,7 @@
 #include "renderer/image_sink.h"
 #include "tests/test_util.h"
 #include "tests/viewer/synthetic_scene.h"
+#include "viewer/progress.h"
 #include "viewer/scene_view.h"
 
 using namespace modescope;
@@ -158,4 +159,19 @@ TEST_CASE("Figures: on a camera image the photo shows through, faded by --dim, a
   SceneViewer sized(scene, model, o);
   CHECK(sized.options().width == 1440);
   CHECK(sized.Render(100).width == 1440);
+}
+
+TEST_CASE("Progress on a log: every item of a short run, else evenly at the quarters", "[viewer]") {
+  std::vector<int> lines;
+  for (int d = 1; d <= 6; ++d)
+    if (ShowsProgress(d, 6)) lines.push_back(d);
+  CHECK(lines == std::vector<int>{1, 2, 3, 4, 5, 6});  // a contact sheet of six tiles: not 2, 3, 5, 6
+  lines.clear();
+  for (int d = 1; d <= 201; ++d)
+    if (ShowsProgress(d, 201)) lines.push_back(d);
+  CHECK(lines == std::vector<int>{51, 101, 151, 201});  // the main job's video
+  lines.clear();
+  for (int d = 1; d <= 13; ++d)
+    if (ShowsProgress(d, 13)) lines.push_back(d);
+  CHECK(lines == std::vector<int>{4, 7, 10, 13});
 }
