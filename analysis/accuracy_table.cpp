@@ -75,6 +75,8 @@ AccuracyRow ScorePredictions(const AccuracyRequest& r, const AccuracyTarget& t) 
   row.metrics = ScoreFutures(m.windows, m.futures, w.obs_steps);
   row.collisions = ScoreCollisions(m.windows, m.futures, w.obs_steps, r.collisions);
   row.left_out = m.left_out;
+  row.far_starts = m.far_starts;
+  row.starts = m.starts;
   return row;
 }
 
@@ -161,6 +163,18 @@ std::string ToText(const AccuracyRow& row, bool all_singles) {
   return text;
 }
 
+std::string FarStartWarning(const AccuracyRow& row, const std::string& predictions) {
+  // A few far starts are real (a track's jump, a slip of the annotation); a tenth is not.
+  if (row.starts == 0 || row.far_starts * 10 < row.starts) return "";
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "warning: %s: %.0f %% of the forecasts (sample 0, %ld of %ld agent-windows) start more than %.0f m from "
+                "the pedestrian's last observed position; a pedestrian walks about 0.5 m in a step. Swapped x and y, "
+                "another coordinate frame or another unit?\n",
+                predictions.c_str(), 100.0 * row.far_starts / row.starts, row.far_starts, row.starts, kFarStartM);
+  return buf;
+}
+
 std::string TextAverage(const AccuracyTable& t) {
   if (!t.request.average || t.rows.empty()) return "";
   const auto a = AverageColumns(t);
@@ -185,7 +199,10 @@ std::string ToJson(const AccuracyTable& t) {
                     {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}, {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1},
                     {"col1", row.collisions.col1}, {"col2", row.collisions.col2}, {"col1_k", row.collisions.col1_k},
                     {"col2_k", row.collisions.col2_k}, {"col_truth", row.collisions.truth}});
-    if (!r.predictions.empty()) rows.back()["left_out_windows"] = row.left_out;
+    if (!r.predictions.empty()) {
+      rows.back()["left_out_windows"] = row.left_out;
+      rows.back()["far_start_share"] = row.starts ? static_cast<double>(row.far_starts) / row.starts : 0.0;
+    }
     if (row.alone) {
       nlohmann::json alone = ToJson(*row.alone);
       const CollisionRates& c = row.alone_collisions;

@@ -53,6 +53,9 @@ struct AccuracyRow {
   Metrics metrics;
   std::vector<PointMetrics> singles;  // per kSingleForecasts entry, with all_singles
   long left_out = 0;                  // predictions: the data's windows without any (partial)
+  // predictions: agent-windows whose forecast starts implausibly far from the last observed position
+  // (MatchedPredictions::far_starts), and of how many.
+  long far_starts = 0, starts = 0;
   CollisionRates collisions;          // of the futures scored (K = 1 and over the K samples)
   std::optional<SocialShare> alone;   // with request.alone
   CollisionRates alone_collisions;    // of the forecasts alone
@@ -69,6 +72,9 @@ AccuracyTable EvaluateAccuracy(const AccuracyRequest& request, const std::functi
 std::string TextHeader();
 std::string ToText(const AccuracyRow& row, bool all_singles);
 std::string TextAverage(const AccuracyTable& table);  // empty without request.average
+// A warning line for a predictions row whose forecasts mostly start far from the last observed
+// positions (swapped x and y, another frame or unit); empty otherwise.
+std::string FarStartWarning(const AccuracyRow& row, const std::string& predictions);
 std::string ToJson(const AccuracyTable& table);
 
 }  // namespace modescope

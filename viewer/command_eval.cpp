@@ -116,6 +116,7 @@ int RunEval(int argc, char** argv) {
   if (text) std::cout << TextHeader() << std::flush;
   const AccuracyTable table = EvaluateAccuracy(r, [&](const AccuracyRow& row) {
     if (text) std::cout << ToText(row, r.all_singles) << std::flush;
+    if (!r.predictions.empty()) std::cerr << FarStartWarning(row, r.predictions);
   });
   const std::string json = ToJson(table);
   if (text) std::cout << TextAverage(table);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "base/read_file.h"
@@ -30,20 +31,36 @@ void AddPrediction(Predictions& p, const PredictionRow& r, int line, const std::
 
 void FinishPredictions(Predictions& p) {
   CheckUser(!p.windows.empty(), p.path + ": no predictions");
-  // Every agent has samples 0..K-1, the same K everywhere.
-  p.k = 0;
+  // Every agent has samples 0..K-1, the same K everywhere: K is the file's most common count of
+  // samples (so an agent short of one is the one named, whichever comes first).
+  std::map<int, long> agents_with;  // sample count -> agents
   for (const auto& [key, w] : p.windows)
     for (const auto& [agent, a] : w.agents) {
       std::set<int> samples;
       for (const auto& [sf, xy] : a.at) samples.insert(sf.first);
-      const int k = *samples.rbegin() + 1;
+      ++agents_with[static_cast<int>(samples.size())];
+    }
+  p.k = 0;
+  long most = 0;
+  for (const auto& [k, n] : agents_with)
+    if (n > most) p.k = k, most = n;
+  auto samples_text = [](int n) { return std::to_string(n) + (n == 1 ? " sample" : " samples"); };
+  for (const auto& [key, w] : p.windows)
+    for (const auto& [agent, a] : w.agents) {
+      std::set<int> samples;
+      for (const auto& [sf, xy] : a.at) samples.insert(sf.first);
       const std::string where = formats::Where(p.path, a.line) + "scene " + formats::Shorten(key.first) + ", obs_frame " +
                                 std::to_string(key.second) + ", agent " + std::to_string(agent) + ": ";
-      CheckUser(static_cast<int>(samples.size()) == k,
-                where + "samples 0.." + std::to_string(k - 1) + " expected, " + std::to_string(samples.size()) + " given");
-      if (p.k == 0) p.k = k;
-      CheckUser(k == p.k, where + std::to_string(k) + " samples, but " + std::to_string(p.k) +
-                              " for the agents before it (mixed K)");
+      std::string missing, extra;
+      for (int s = 0; s < p.k; ++s)
+        if (!samples.count(s)) missing += (missing.empty() ? "" : ", ") + std::to_string(s);
+      for (int s : samples)
+        if (s >= p.k) extra += (extra.empty() ? "" : ", ") + std::to_string(s);
+      CheckUser(missing.empty() && extra.empty(),
+                where + "has " + samples_text(static_cast<int>(samples.size())) + ", but most agents of the file have " +
+                    samples_text(p.k) + " (0.." + std::to_string(p.k - 1) + "):" +
+                    (missing.empty() ? "" : " missing sample " + missing + (extra.empty() ? "" : ";")) +
+                    (extra.empty() ? "" : " sample " + extra + " beyond them"));
     }
 }
 
@@ -111,9 +128,21 @@ std::optional<Futures> PredictionsOfWindow(const Predictions& p, const Window& w
       for (int t = 0; t < pred_steps; ++t) {
         const int frame = w.FrameOfStep(obs_steps + t);
         const auto at = ag.at.find({s, frame});
-        CheckUser(at != ag.at.end(), where + "sample " + std::to_string(s) + " has no frame " + std::to_string(frame) +
-                                         " (the predicted frames are " + std::to_string(w.FrameOfStep(obs_steps)) +
-                                         ".." + std::to_string(w.FrameOfStep(obs_steps + pred_steps - 1)) + ")");
+        if (at == ag.at.end()) {
+          // Say which frames the file has, and what obs_frame means: an obs_frame one step off reads as
+          // "no frame F" for a frame the file may well hold under another window.
+          int lo = -1, hi = -1;
+          for (const auto& [sf, xy] : ag.at)
+            if (sf.first == s) {
+              if (lo < 0 || sf.second < lo) lo = sf.second;
+              hi = std::max(hi, sf.second);
+            }
+          throw UserError(where + "sample " + std::to_string(s) + " has frames " + std::to_string(lo) + ".." +
+                          std::to_string(hi) + ", but the data's window ending its observation at obs_frame " +
+                          std::to_string(obs_frame) + " predicts frames " + std::to_string(w.FrameOfStep(obs_steps)) +
+                          ".." + std::to_string(w.FrameOfStep(obs_steps + pred_steps - 1)) +
+                          " (obs_frame is the last observed frame; the first predicted frame is one step after it)");
+        }
         const size_t i = ((static_cast<size_t>(s) * f.agents + a) * pred_steps + t) * 2;
         f.pos_m[i] = at->second.first;
         f.pos_m[i + 1] = at->second.second;
@@ -134,6 +163,25 @@ std::optional<Futures> PredictionsOfWindow(const Predictions& p, const Window& w
 MatchedPredictions MatchPredictions(const Predictions& p, const std::vector<Window>& windows, int obs_steps,
                                     int pred_steps, bool partial, bool sample_mean) {
   MatchedPredictions m;
+  // Scenes the file and the data share: none at all is a naming slip (the stem for the file name,
+  // say), worth naming both for.
+  std::set<std::string> data_scenes, file_scenes;
+  for (const Window& w : windows) data_scenes.insert(KeyOf(p, w, obs_steps).first);
+  for (const auto& [key, wp] : p.windows) file_scenes.insert(key.first);
+  bool shared = false;
+  for (const std::string& s : file_scenes) shared = shared || data_scenes.count(s) > 0;
+  auto list = [](const std::set<std::string>& names) {
+    std::string text;
+    int n = 0;
+    for (const std::string& name : names) {
+      if (n++ == 4) return text + ", ...";
+      text += (text.empty() ? "" : ", ") + formats::Shorten(name);
+    }
+    return text;
+  };
+  CheckUser(shared || windows.empty(), p.path + ": its scene column names " + list(file_scenes) +
+                                           ", none of the data's scenes (" + list(data_scenes) +
+                                           "): the scene is the data file's name as the data has it");
   std::set<std::pair<std::string, int>> used;
   for (const Window& w : windows) {
     const int obs_frame = w.FrameOfStep(obs_steps - 1);
@@ -145,6 +193,13 @@ MatchedPredictions MatchPredictions(const Predictions& p, const std::vector<Wind
       continue;
     }
     used.insert(KeyOf(p, w, obs_steps));
+    // Sample 0's first predicted position against the last observed one (x and y swapped, another
+    // frame or unit: every start is far).
+    for (int a = 0; a < f->agents; ++a) {
+      ++m.starts;
+      const double dx = f->At(0, a, 0, 0) - w.Pos(a, obs_steps - 1, 0), dy = f->At(0, a, 0, 1) - w.Pos(a, obs_steps - 1, 1);
+      m.far_starts += std::sqrt(dx * dx + dy * dy) > kFarStartM;
+    }
     m.windows.push_back(&w);
     m.futures.push_back(std::move(*f));
   }

@@ -97,7 +97,12 @@ struct MatchedPredictions {
   std::vector<const Window*> windows;
   std::vector<Futures> futures;
   long left_out = 0;  // windows of the data without predictions (partial)
+  // Agent-windows, and those whose sample 0 starts more than kFarStartM from the agent's last
+  // observed position: a pedestrian walks at most about 1 m in one 0.4 s step, so many far starts
+  // mean swapped x and y, another coordinate frame or unit (eval warns).
+  long starts = 0, far_starts = 0;
 };
+constexpr double kFarStartM = 2.0;
 MatchedPredictions MatchPredictions(const Predictions& p, const std::vector<Window>& windows, int obs_steps,
                                     int pred_steps, bool partial, bool sample_mean = false);
 

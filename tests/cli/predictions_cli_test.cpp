@@ -121,7 +121,8 @@ TEST_CASE("CLI: TrajNet++ ndjson predictions score exactly as the CSV's; bad rec
   test::WriteText(other, text);
   r = Modescope("eval --predictions " + other + " --test " + data, dir);
   CHECK(r.code != 0);
-  CHECK(r.err.find(other + ": no predictions for the window of crowds_zara01.txt") != std::string::npos);
+  CHECK(r.err.find(other + ": its scene column names crowds_zara02, none of the data's scenes (crowds_zara01)") !=
+        std::string::npos);
   // One line naming file and line.
   auto refused = [&](const std::string& content, const std::string& expect) {
     CheckRefused(dir, data, dir.Path("bad/crowds_zara01.ndjson"), content, expect);
@@ -130,7 +131,7 @@ TEST_CASE("CLI: TrajNet++ ndjson predictions score exactly as the CSV's; bad rec
   const std::string track = text.substr(first_track, text.find('\n', first_track) + 1 - first_track);
   refused(text + track, "duplicate row");
   refused(text + "not json\n", "expected one JSON object per line");
-  refused(Replace(text, "\"prediction_number\":1,", "\"prediction_number\":7,"), "samples 0..");
+  refused(Replace(text, "\"prediction_number\":1,", "\"prediction_number\":7,"), "missing sample 1; sample 7 beyond them");
   refused(Replace(text, "\"x\":", "\"x\":null,\"z\":"), "track \"x\": expected a number");
 }
 
@@ -307,4 +308,64 @@ TEST_CASE("CLI: eval --predictions counts planted collisions as Col-I, and none 
   CHECK(row["col2"].get<double>() == 0);                   // no forecast near another's truth
   CHECK(row["col2_k"].get<double>() == 0);
   CHECK(row["col_truth"].get<double>() == 0);              // the truths are 3 m apart
+}
+
+TEST_CASE("CLI: what another predictor's author trips on is named plainly (issue 46)", "[predictions]") {
+  test::TempDir dir;
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  const std::string one = dir.Path("one.csv");
+  REQUIRE(Modescope("sample --model " + model + " --data " + data + " --frame 800 --format csv --k 3 --out " + one, dir).code == 0);
+  const std::string text = ReadAll(one), header = text.substr(0, text.find('\n') + 1);
+  std::vector<std::string> rows;
+  for (size_t at = header.size(); at < text.size();) {
+    const size_t end = text.find('\n', at);
+    rows.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  auto fields = [](const std::string& row) {
+    std::vector<std::string> f;
+    std::stringstream ss(row);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    return f;
+  };
+  auto eval = [&](const std::string& content) {
+    test::WriteText(dir.Path("t.csv"), content);
+    return Modescope("eval --predictions " + dir.Path("t.csv") + " --test " + data + " --partial", dir);
+  };
+  // The scene named by its stem: both names given, not "no predictions for the window".
+  Run r = eval(header + Replace(text.substr(header.size()), "crowds_zara01.txt,", "crowds_zara01,"));
+  CHECK(r.code == 1);
+  CHECK(r.err.find("its scene column names crowds_zara01, none of the data's scenes (crowds_zara01.txt)") !=
+        std::string::npos);
+  CHECK(Lines(r.err) == 1);
+  // The first agent without its last sample: it is the one named, with its count and what is missing.
+  const std::string first_agent = fields(rows[0])[2];
+  std::string short_one = header;
+  for (const std::string& row : rows)
+    if (!(fields(row)[2] == first_agent && fields(row)[3] == "2")) short_one += row + "\n";
+  r = eval(short_one);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("agent " + first_agent + ": has 2 samples, but most agents of the file have 3 samples (0..2): "
+                   "missing sample 2") != std::string::npos);
+  CHECK(r.err.find("mixed K") == std::string::npos);
+  // obs_frame one step early: the frames the file has, the frames the window predicts, what obs_frame is.
+  r = eval(header + Replace(text.substr(header.size()), "crowds_zara01.txt,800,", "crowds_zara01.txt,790,"));
+  CHECK(r.code == 1);
+  CHECK(r.err.find("has frames 810..920, but the data's window ending its observation at obs_frame 790 predicts frames "
+                   "800..910 (obs_frame is the last observed frame") != std::string::npos);
+  // x and y swapped: scored, with a warning that names the rule.
+  std::string swapped = header;
+  for (const std::string& row : rows) {
+    auto f = fields(row);
+    std::swap(f[5], f[6]);
+    swapped += f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5] + "," + f[6] + "\n";
+  }
+  r = eval(swapped);
+  CHECK(r.code == 0);
+  CHECK(r.err.find("start more than 2 m from the pedestrian's last observed position") != std::string::npos);
+  CHECK(r.err.find("Swapped x and y") != std::string::npos);
+  // As written, no warning.
+  r = eval(text);
+  CHECK(r.code == 0);
+  CHECK(r.err.find("warning") == std::string::npos);
 }
