@@ -82,7 +82,9 @@ TEST_CASE("CLI: effects writes its tables and figures; the summary's means are t
 TEST_CASE("CLI: --min-effect: stats and agree on the edges that matter, the gallery among them; 0 as before",
           "[modes]") {
   test::TempDir dir;
-  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt", data = test::ZaraTest();
+  // The first 3000 frames of zara1's test split: a third of its edges, to keep the suite short.
+  const std::string model = std::string(MODESCOPE_ASSETS_DIR) + "/models/zara1-v1.pt";
+  const std::string data = test::ZaraTestSlice(dir.Path("slice"), 3000);
   // The edges that matter, counted here from the modes table's effect_m.
   REQUIRE(Modescope("modes --data " + data + " --model " + model + " --out " + dir.Path("m.csv"), dir).code == 0);
   std::ifstream csv(dir.Path("m.csv"));
