@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out}"
-./scripts/build.sh
+./scripts/build.sh --no-browser  # the main job opens no browser: the browser test's packages are the test's
 export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 mkdir -p "$out"
 ms=build/viewer/modescope

@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian packages modescope builds and runs with, only those missing.
 # Idempotent: a second run installs nothing and takes well under a second.
+#   --no-browser  not the browser test's packages (the main job opens no browser)
+#   --list        print the packages this run would see to, one per line, and install nothing
 set -euo pipefail
+with_browser=1
+list=0
+for arg in "$@"; do
+  case "$arg" in
+    --no-browser) with_browser=0 ;;
+    --list) list=1 ;;
+    *) echo "setup: unknown option $arg (expected --no-browser or --list)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config
@@ -18,6 +29,11 @@ packages=(
 # The inspector's browser test (tests/browser/inspect_test.py): a real headless browser. Where these
 # cannot be installed the build goes on and that one test says it is skipped.
 browser=(chromium chromium-driver python3-selenium)
+if [ "$with_browser" -eq 0 ]; then browser=(); fi
+if [ "$list" -eq 1 ]; then
+  printf '%s\n' "${packages[@]}" "${browser[@]}"
+  exit 0
+fi
 
 missing_of() {
   local p
@@ -26,7 +42,7 @@ missing_of() {
   done
 }
 mapfile -t missing < <(missing_of "${packages[@]}")
-mapfile -t missing_browser < <(missing_of "${browser[@]}")
+mapfile -t missing_browser < <(missing_of ${browser[@]+"${browser[@]}"})
 
 if [ ${#missing[@]} -eq 0 ] && [ ${#missing_browser[@]} -eq 0 ]; then
   exit 0
