@@ -68,8 +68,21 @@ AccuracyRow ScorePredictions(const AccuracyRequest& r, const AccuracyTarget& t) 
   Predictions read;
   if (!r.given_predictions) read = ReadPredictions(r.predictions);
   const Predictions& p = r.given_predictions ? *r.given_predictions : read;
-  const MatchedPredictions m = MatchPredictions(p, windows, w.obs_steps, w.pred_steps, r.partial,
-                                                r.single == SingleForecast::kSampleMean);
+  MatchedPredictions m = MatchPredictions(p, windows, w.obs_steps, w.pred_steps, r.partial,
+                                          r.single == SingleForecast::kSampleMean);
+  if (r.given_singles) {
+    CheckUser(r.given_singles->size() == windows.size(),
+              "singles: " + std::to_string(r.given_singles->size()) + " arrays for " + std::to_string(windows.size()) +
+                  " windows (one per window, in order)");
+    for (size_t i = 0; i < m.windows.size(); ++i) {
+      const size_t wi = static_cast<size_t>(m.windows[i] - windows.data());
+      const std::vector<float>& single = (*r.given_singles)[wi];
+      CheckUser(single.size() == m.futures[i].most_likely_m.size(),
+                "singles[" + std::to_string(wi) + "]: expected shape (" + std::to_string(m.futures[i].agents) + ", " +
+                    std::to_string(w.pred_steps) + ", 2)");
+      m.futures[i].most_likely_m = single;
+    }
+  }
   AccuracyRow row;
   row.target = t;
   row.metrics = ScoreFutures(m.windows, m.futures, w.obs_steps);
@@ -199,6 +212,8 @@ std::string ToJson(const AccuracyTable& t) {
                     {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}, {"ade_k1", m.ade_k1}, {"fde_k1", m.fde_k1},
                     {"col1", row.collisions.col1}, {"col2", row.collisions.col2}, {"col1_k", row.collisions.col1_k},
                     {"col2_k", row.collisions.col2_k}, {"col_truth", row.collisions.truth}});
+    if (r.no_single)
+      for (const char* key : {"ade_k1", "fde_k1", "col1", "col2"}) rows.back()[key] = nullptr;
     if (!r.predictions.empty()) {
       rows.back()["left_out_windows"] = row.left_out;
       rows.back()["far_start_share"] = row.starts ? static_cast<double>(row.far_starts) / row.starts : 0.0;
@@ -222,7 +237,10 @@ std::string ToJson(const AccuracyTable& t) {
   nlohmann::json j = {{"sets", rows}};
   if (!r.predictions.empty()) {
     j["predictions"] = r.predictions;
-    j["single"] = r.single == SingleForecast::kSampleMean ? "mean" : "sample 0";
+    j["single"] = r.no_single                               ? "none: arrays without singles="
+                  : r.given_singles                           ? "singles="
+                  : r.single == SingleForecast::kSampleMean ? "mean"
+                                                              : "sample 0";
   } else {
     j["model"] = r.label;
     j["seed"] = r.seed;

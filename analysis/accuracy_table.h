@@ -34,6 +34,11 @@ struct AccuracyRequest {
   // The same already in memory (the Python module's arrays): scored instead of reading the file;
   // `predictions` then only names them.
   std::shared_ptr<const Predictions> given_predictions;
+  // With given predictions (the Python module's arrays): each window's single forecast, [agent][step][xy]
+  // per window of the target in eval's order, for the K = 1 columns. Without them and with no_single,
+  // arrays carry no single forecast and the K = 1 columns are left empty (null) rather than sample 0's.
+  std::shared_ptr<const std::vector<std::vector<float>>> given_singles;
+  bool no_single = false;
   bool partial = false;
   double heading_sigma_deg = 25;            // cv-sampled
   int k = 20;

@@ -86,7 +86,8 @@ namespace {
 
 py::object Evaluate(const py::object& predictions, const std::string& model, const std::string& baseline,
                     const std::string& set, const std::string& split, const std::string& test, int k, uint64_t seed,
-                    bool partial, const std::string& single, bool alone, double collision_radius) {
+                    bool partial, const std::string& single, bool alone, double collision_radius,
+                    const py::object& singles) {
   const bool given = !predictions.is_none();
   CheckUser((given ? 1 : 0) + (model.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) == 1,
             "evaluate: give exactly one of predictions, model= or baseline=");
@@ -113,6 +114,21 @@ py::object Evaluate(const py::object& predictions, const std::string& model, con
     const bool arrays = py::isinstance<py::list>(predictions) || py::isinstance<py::tuple>(predictions);
     r.given_predictions = PredictionsOf(
         predictions, arrays ? WindowsOf(test, test.empty() ? set : "", split) : std::vector<Window>{}, r.predictions);
+    CheckUser(singles.is_none() || arrays, "singles: only with predictions given as arrays");
+    CheckUser(singles.is_none() || single.empty(), "singles: give singles= or single=, not both");
+    // Arrays of samples carry no single forecast: the K = 1 columns need singles=, not sample 0.
+    r.no_single = arrays && singles.is_none() && single.empty();
+    if (!singles.is_none()) {
+      auto forecasts = std::make_shared<std::vector<std::vector<float>>>();
+      for (const py::handle& h : py::list(singles)) {
+        const auto a = py::array_t<float, py::array::forcecast>(py::reinterpret_borrow<py::object>(h));
+        CheckUser(a.ndim() == 3 && a.shape(2) == 2, "singles: expected one (agents, 12, 2) array per window");
+        forecasts->emplace_back(a.data(), a.data() + a.size());
+      }
+      r.given_singles = forecasts;
+    }
+  } else {
+    CheckUser(singles.is_none(), "singles: only with predictions given as arrays");
   }
   r.label = given ? r.predictions : baseline.empty() ? model : baseline;
   AccuracyTable table;
@@ -129,7 +145,7 @@ void BindAnalysis(py::module_& m) {
   m.def("evaluate", &Evaluate, py::arg("predictions") = py::none(), py::arg("model") = "", py::arg("baseline") = "",
         py::arg("set") = "zara1", py::arg("split") = "test", py::arg("test") = "", py::arg("k") = 20,
         py::arg("seed") = 1, py::arg("partial") = false, py::arg("single") = "", py::arg("alone") = false,
-        py::arg("collision_radius") = 0.1,
+        py::arg("collision_radius") = 0.1, py::arg("singles") = py::none(),
         "ADE/FDE best-of-K in both conventions and K = 1 and the collision rates, as `modescope eval --json` gives "
         "them (alone=True: also with every neighbour left out, as --alone), of: predictions (a "
         "predictions CSV path; columns scene, obs_frame, agent, sample, frame, x, y as a dict or DataFrame; or one "

@@ -168,7 +168,24 @@ void BindModel(py::module_& m) {
           },
           py::arg("windows"), py::arg("k") = 20, py::arg("seed") = 1,
           "eval's draws of every window, in order: one (agents, K, 12, 2) array per window; evaluate() of them gives "
-          "`modescope eval --model`'s numbers.")
+          "`modescope eval --model`'s best-of-K numbers (its K = 1 columns need singles=single_windows(...)).")
+      .def(
+          "single_windows",
+          [](const Model& self, const std::vector<Window>& windows, int k, uint64_t seed) {
+            CheckUser(k >= 1, "k: expected at least 1 sample, got " + std::to_string(k));
+            std::vector<Futures> futures;
+            {
+              py::gil_scoped_release free;
+              futures = SampleWindows(self.predictor, windows, k, seed);
+            }
+            py::list out;
+            for (const Futures& f : futures) out.append(FloatArray(f.most_likely_m, {f.agents, f.pred_steps, 2}));
+            return out;
+          },
+          py::arg("windows"), py::arg("k") = 20, py::arg("seed") = 1,
+          "The model's single forecast of every window, in order, as eval makes it beside the same draws: one "
+          "(agents, 12, 2) array per window; evaluate(sample_windows(ws), singles=single_windows(ws)) gives every "
+          "number of `modescope eval --model`.")
       .def(
           "modes", [](const Model& self, const std::string& data, const std::string& neighborhood) {
             return ModeColumns(self.path, data, neighborhood);

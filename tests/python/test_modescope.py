@@ -108,6 +108,13 @@ def test_evaluate_equals_cli_eval(scene, model, tmp_path):
     scored = ms.evaluate(arrays, test=scene)["sets"][0]
     for key in ("windows", "agents", "k", "ade_per_pedestrian", "fde_per_pedestrian", "ade_joint", "fde_joint"):
         assert scored[key] == want["sets"][0][key], key
+    # Samples alone carry no single forecast: K = 1 is left empty, not sample 0's (issue 46) ...
+    assert scored["ade_k1"] is None and scored["fde_k1"] is None
+    # ... and with the model's own single forecasts beside them, every number is eval's.
+    singles = model.single_windows(ms.windows(scene), k=5, seed=1)
+    with_singles = ms.evaluate(arrays, singles=singles, test=scene)["sets"][0]
+    for key in ("ade_per_pedestrian", "fde_per_pedestrian", "ade_k1", "fde_k1", "col1", "col2", "col1_k", "col2_k"):
+        assert with_singles[key] == want["sets"][0][key], key
     # The same through a predictions CSV the CLI wrote, and as columns.
     csv_path = tmp_path / "preds.csv"
     cli("sample", "--model", MODEL, "--data", scene, "--format", "csv", "--k", "5", "--out", str(csv_path))
