@@ -189,19 +189,31 @@ std::vector<double> EdgeEffectsAtFrame(const Predictor& model, const Scene& scen
   return out;
 }
 
+void OwnEffects::Add(const EffectRow& row) { Add(row.step, row.agent, row.neighbor, row.effect.back().final_m); }
+
 OwnEffects OwnEffectsOfScene(const Predictor& model, const Scene& scene) {
   OwnEffects own;
   if (!HasEdgeEffects(model)) return own;
-  const int g = model.Options().modes;
-  ForEachEffectRowOfScene(model, scene, EffectsOptions{},
-                          [&](const EffectRow& r) { own.Add(r.step, r.agent, r.neighbor, r.effect[g].final_m); });
+  ForEachEffectRowOfScene(model, scene, EffectsOptions{}, [&](const EffectRow& r) { own.Add(r); });
   return own;
 }
 
 ModeEffects MeasureModeEffects(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
-                               const std::function<void(size_t, size_t, const std::string&, long)>& on_scene) {
+                               const std::function<void(size_t, size_t, const std::string&, long)>& on_scene,
+                               std::vector<OwnEffects>* own) {
   ModeEffectsBuilder builder(model.Options().modes, o);
-  ForEachEffectRow(model, scenes, o, [&](const EffectRow& row) { builder.Add(row); }, on_scene);
+  if (own) own->assign(1, OwnEffects{});  // the scene's rows come before its on_scene
+  ForEachEffectRow(
+      model, scenes, o,
+      [&](const EffectRow& row) {
+        builder.Add(row);
+        if (own) own->back().Add(row);
+      },
+      [&](size_t i, size_t n, const std::string& name, long edges) {
+        if (own && i + 1 < n) own->emplace_back();
+        if (on_scene) on_scene(i, n, name, edges);
+      });
+  if (own) own->resize(scenes.size());
   return builder.Finish();
 }
 

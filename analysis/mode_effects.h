@@ -76,6 +76,7 @@ long ForEachEffectRowOfScene(const Predictor& model, const Scene& scene, const E
 class OwnEffects {
  public:
   void Add(int step, int agent, int neighbor, double final_m);
+  void Add(const EffectRow& row);  // its last counterfactual's final effect: the edge as the model has it
   double At(int step, int agent, int neighbor) const;  // NaN: no window of the model's length there
   size_t Size() const { return effect_.size(); }
 
@@ -140,8 +141,10 @@ class ModeEffectsBuilder {
 };
 
 // Every edge's effects of the scenes (ForEachEffectRow) summarised per mode, with the labels.
+// With `own`, also every edge's own effect, one OwnEffects per scene in order, from the same pass.
 ModeEffects MeasureModeEffects(const Predictor& model, const std::vector<Scene>& scenes, const EffectsOptions& o,
-                               const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
+                               const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {},
+                               std::vector<OwnEffects>* own = nullptr);
 
 // The rule of the labels, as printed with them.
 extern const char* const kEffectLabelRule;

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "analysis/edges_that_matter.h"
@@ -209,6 +210,40 @@ int RunStats(int argc, char** argv) {
   std::map<std::string, const Scene*> scene_named;
   if (!data.empty()) scenes = LoadScenes(data, SceneOptionsOf(scene));
   for (const Scene& sc : scenes) scene_named[sc.name] = &sc;
+  // One model with the data: every edge's effects in one pass, before the rows, which take their
+  // effect_m from it (the effects tables and the rows' effect_m would otherwise be two passes).
+  const bool one_model = !scenes.empty() && models.size() == 1;
+  std::optional<Predictor> effects_model;
+  std::optional<ModeEffects> effects, effects_matter;
+  std::vector<OwnEffects> own;
+  std::map<std::string, size_t> scene_index;
+  for (size_t i = 0; i < scenes.size(); ++i) scene_index[scenes[i].name] = i;
+  if (!scenes.empty()) SetComputeThreads(1);  // once, before any LibTorch work
+  if (one_model) {
+    effects_model = Predictor::Load(models[0]);
+    {
+      std::fprintf(stderr, "stats: effects of every edge (modescope effects)\n");
+      EffectsOptions eo;
+      eo.relation = rel;
+      eo.bootstrap = so.bootstrap;
+      // Every edge's effects, and (--min-effect) those of the edges that matter apart.
+      ModeEffectsBuilder every(effects_model->Options().modes, eo), mattering(effects_model->Options().modes, eo);
+      own.assign(1, OwnEffects{});
+      ForEachEffectRow(
+          *effects_model, scenes, eo,
+          [&](const EffectRow& row) {
+            every.Add(row);
+            own.back().Add(row);
+            if (by_effect && row.effect.back().final_m >= effect_counts.min_effect_m) mattering.Add(row);
+          },
+          [&](size_t i, size_t n, const std::string&, long) {
+            if (i + 1 < n) own.emplace_back();
+          });
+      own.resize(scenes.size());
+      effects = every.Finish();
+      effects_matter = mattering.Finish();
+    }
+  }
   bool consensus = false;
   long edges = 0;
   auto start = [&](int modes) {
@@ -220,6 +255,7 @@ int RunStats(int argc, char** argv) {
   auto add = [&](const ModeRow& r) {
     ++edges;
     ModeRow c = r;
+    if (!own.empty()) c.effect_m = own[scene_index.at(r.scene)].At(r.step, r.agent, r.neighbor);
     if (r.consensus >= 0) {
       consensus = true;
       c.mode = r.consensus;
@@ -238,9 +274,9 @@ int RunStats(int argc, char** argv) {
     ReadModeCsv(modes_csv, start, add);
   } else {
     CheckUser(!models.empty(), "stats: --data needs --model");
-    SetComputeThreads(1);
     if (models.size() == 1) {
       source.model_path = models[0];
+      source.effects = false;  // effect_m from the effects pass above
       StreamModeRows(scenes, source, rel, SceneOptionsOf(scene), start, add, ScenesProgress);
     } else {
       StreamConsensusModeRows(scenes, SourcesOf(source, models), rel, SceneOptionsOf(scene), start,
@@ -257,22 +293,10 @@ int RunStats(int argc, char** argv) {
     std::string all_md = md + "\n" + ToMarkdown(o);
     WriteFileAtomically(folder.File("outcomes.json"), ToJson(o));
     WriteFileAtomically(folder.File("outcomes.md"), ToMarkdown(o));
-    if (models.size() == 1) {
+    if (effects) {
       // One model: what each mode does to its forecast, and the labels by effect beside the scenarios'.
-      std::fprintf(stderr, "stats: effects of every edge (modescope effects)\n");
-      const Predictor model = Predictor::Load(models[0]);
-      EffectsOptions eo;
-      eo.relation = rel;
-      eo.bootstrap = so.bootstrap;
-      // Every edge's effects, and (--min-effect) those of the edges that matter apart.
-      ModeEffectsBuilder every(model.Options().modes, eo), mattering(model.Options().modes, eo);
-      const int g_own = model.Options().modes;
-      ForEachEffectRow(model, scenes, eo, [&](const EffectRow& row) {
-        every.Add(row);
-        if (by_effect && row.effect[g_own].final_m >= effect_counts.min_effect_m) mattering.Add(row);
-      });
-      const ModeEffects e = every.Finish();
-      const ModeEffects em = mattering.Finish();
+      const ModeEffects& e = *effects;
+      const ModeEffects& em = *effects_matter;
       const bool matter_labels = by_effect && em.edges > 0;
       if (e.edges > 0) {
         WriteFileAtomically(folder.File("effects.json"), ToJson(e));
