@@ -74,14 +74,15 @@ int RunGallery(int argc, char** argv) {
   std::vector<const Predictor*> others;
   for (const Predictor& p : loaded) others.push_back(&p);
   const std::vector<Scene> scenes = LoadScenes(data);
+  std::vector<OwnEffects> own;  // with --effects, from the same pass, for the gallery's --min-effect
   if (args.count("effects")) {
     std::fprintf(stderr, "gallery: effects of every edge (modescope effects)\n");
-    const ModeEffects e = MeasureModeEffects(model, scenes, EffectsOptions{});
+    const ModeEffects e = MeasureModeEffects(model, scenes, EffectsOptions{}, {}, &own);
     CheckUser(e.edges > 0, "--effects: no edge of the data is in a full window");
     so.effect_labels = e.labels;
   }
   OutputFolder folder(out);  // the sheets and their index land together or not at all
-  WriteGallery(model, scenes, folder.path(), go, so, others, min_agreement);
+  WriteGallery(model, scenes, folder.path(), go, so, others, min_agreement, own.empty() ? nullptr : &own);
   folder.Commit();
   std::fprintf(stderr, "gallery: -> %s\n", out.c_str());
   return 0;

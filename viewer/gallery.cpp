@@ -33,16 +33,20 @@ std::string GalleryCaption(const GalleryEdge& e) {
 
 std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
                                       const GalleryOptions& go, const GallerySheetOptions& so,
-                                      const std::vector<const Predictor*>& others, double min_agreement) {
+                                      const std::vector<const Predictor*>& others, double min_agreement,
+                                      const std::vector<OwnEffects>* given_own) {
   CheckUser(model.Options().UsesModes(), "gallery: variant " + model.Options().variant + " has no modes");
   const int g = model.Options().modes;
   std::vector<GalleryEdge> candidates;
   std::map<std::string, SceneRuns> runs;  // per scene name, with several runs
   const bool by_effect = so.min_effect_m > 0 && HasEdgeEffects(model);
   long weak = 0;
-  for (const Scene& scene : scenes) {
+  CheckUser(!given_own || given_own->size() == scenes.size(), "gallery: one set of own effects per scene expected");
+  for (size_t si = 0; si < scenes.size(); ++si) {
+    const Scene& scene = scenes[si];
     // With --min-effect, each edge's own effect, and only the edges that matter are candidates.
-    const OwnEffects own = by_effect ? OwnEffectsOfScene(model, scene) : OwnEffects{};
+    const OwnEffects measured = by_effect && !given_own ? OwnEffectsOfScene(model, scene) : OwnEffects{};
+    const OwnEffects& own = given_own ? (*given_own)[si] : measured;
     auto add = [&](const ModeRow& r) {
       ModeRow row = r;
       if (by_effect) {

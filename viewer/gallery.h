@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/mode_effects.h"
 #include "analysis/mode_gallery.h"
 #include "model/predictor.h"
 #include "model/scene.h"
@@ -29,8 +30,10 @@ std::string GalleryCaption(const GalleryEdge& e);
 // Writes DIR/modeN.png for every mode with edges and DIR/gallery.json; returns the sheets' paths.
 // With `others` (runs of the model's recipe, analysis/mode_consensus.h), each edge is in its
 // consensus mode and only the edges at least `min_agreement` of the runs agree on are candidates.
+// `own`: each scene's own effects, already measured (MeasureModeEffects), in scene order; null: measured here.
 std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<Scene>& scenes, const std::string& dir,
                                       const GalleryOptions& go, const GallerySheetOptions& so,
-                                      const std::vector<const Predictor*>& others = {}, double min_agreement = 1);
+                                      const std::vector<const Predictor*>& others = {}, double min_agreement = 1,
+                                      const std::vector<OwnEffects>* own = nullptr);
 
 }  // namespace modescope

@@ -45,6 +45,10 @@ struct Report {
   const std::vector<Window>& windows;
   std::string dir;  // the staging folder
   std::ostringstream html;
+  // Every edge's effects, measured once (EffectsPass) for the statistics, the effects section and
+  // the gallery: the summary, and each scene's own effects in scene order.
+  ModeEffects effects;
+  std::vector<OwnEffects> own;
 };
 
 // A busy frame: how many edges it has, and where it is (scene index, frame id).
@@ -117,41 +121,43 @@ Metrics AccuracySection(Report& r) {
                                                                   kHeadingSigmaDeg, r.o.seed);
   const Metrics mcv = ScoreFutures(ptrs, cv, wo.obs_steps), mkf = ScoreFutures(ptrs, kf, wo.obs_steps);
   const Metrics mcvs = ScoreFutures(ptrs, cvs, wo.obs_steps), ma = ScoreFutures(ptrs, alone, wo.obs_steps);
-  auto col_of = [&](const std::vector<const Window*>& on, const std::vector<Futures>& f, bool over_k) {
-    const CollisionRates c = ScoreCollisions(on, f, wo.obs_steps);
+  // Each forecast set's collisions, counted once: "Col-I / Col-II" of its single forecast or its samples.
+  auto col = [](const CollisionRates& c, bool over_k) {
     return Percent1(100 * (over_k ? c.col1_k : c.col1)) + " / " + Percent1(100 * (over_k ? c.col2_k : c.col2));
   };
-  auto col = [&](const std::vector<Futures>& f, bool over_k) { return col_of(ptrs, f, over_k); };
+  const CollisionRates c_drawn = ScoreCollisions(ptrs, drawn, wo.obs_steps), c_alone = ScoreCollisions(ptrs, alone, wo.obs_steps);
+  const CollisionRates c_cvs = ScoreCollisions(ptrs, cvs, wo.obs_steps), c_cv = ScoreCollisions(ptrs, cv, wo.obs_steps);
+  const CollisionRates c_kf = ScoreCollisions(ptrs, kf, wo.obs_steps);
   const std::string K = std::to_string(k);
   r.html << "<h2>Accuracy (ADE / FDE in metres, " << m.windows << " windows, " << m.agents << " agents)</h2>\n<table>"
          << "<tr><th>method</th><th>best-of-" << K << " per pedestrian</th><th>best-of-" << K
          << " joint per window</th><th>K = 1 (the model's: " << Name(kDefaultSingleForecast)
          << ")</th><th>Col-I / Col-II, K = 1 (%)</th><th>Col-I / Col-II over the " << K << " samples (%)</th></tr>\n"
          << "<tr><td>model</td><td>" << Pair(m.ade_ped, m.fde_ped) << "</td><td>" << Pair(m.ade_joint, m.fde_joint)
-         << "</td><td>" << Pair(m.ade_k1, m.fde_k1) << "</td><td>" << col(drawn, false) << "</td><td>" << col(drawn, true)
+         << "</td><td>" << Pair(m.ade_k1, m.fde_k1) << "</td><td>" << col(c_drawn, false) << "</td><td>" << col(c_drawn, true)
          << "</td></tr>\n"
          << "<tr><td>the model, every neighbour left out</td><td>" << Pair(ma.ade_ped, ma.fde_ped) << "</td><td>"
          << Pair(ma.ade_joint, ma.fde_joint) << "</td><td>" << Pair(ma.ade_k1, ma.fde_k1) << "</td><td>"
-         << col(alone, false) << "</td><td>" << col(alone, true) << "</td></tr>\n"
+         << col(c_alone, false) << "</td><td>" << col(c_alone, true) << "</td></tr>\n"
          << "<tr><td>sampled constant velocity (heading &sigma; " << kHeadingSigmaDeg
          << "&deg;, Sch&ouml;ller et al. 2020)</td><td>" << Pair(mcvs.ade_ped, mcvs.fde_ped) << "</td><td>"
          << Pair(mcvs.ade_joint, mcvs.fde_joint) << "</td><td>" << Pair(mcvs.ade_k1, mcvs.fde_k1) << "</td><td>"
-         << col(cvs, false) << "</td><td>" << col(cvs, true) << "</td></tr>\n"
+         << col(c_cvs, false) << "</td><td>" << col(c_cvs, true) << "</td></tr>\n"
          << "<tr><td>constant velocity</td><td colspan=3>" << Pair(mcv.ade_ped, mcv.fde_ped) << "</td><td colspan=2>"
-         << col(cv, false) << "</td></tr>\n"
+         << col(c_cv, false) << "</td></tr>\n"
          << "<tr><td>Kalman filter</td><td colspan=3>" << Pair(mkf.ade_ped, mkf.fde_ped) << "</td><td colspan=2>"
-         << col(kf, false) << "</td></tr>\n";
+         << col(c_kf, false) << "</td></tr>\n";
   // Other predictors' samples on the same windows, K = 1 their sample 0.
   for (const std::string& path : r.o.predictions) {
     const MatchedPredictions mp = MatchPredictions(ReadPredictions(path), r.windows, wo.obs_steps, wo.pred_steps, false);
     const Metrics pm = ScoreFutures(mp.windows, mp.futures, wo.obs_steps);
+    const CollisionRates pc = ScoreCollisions(mp.windows, mp.futures, wo.obs_steps);
     r.html << "<tr><td>" << EscapeHtml(std::filesystem::path(path).filename().string()) << " (predictions, K = " << pm.k
            << ")</td><td>" << Pair(pm.ade_ped, pm.fde_ped) << "</td><td>" << Pair(pm.ade_joint, pm.fde_joint) << "</td><td>"
-           << Pair(pm.ade_k1, pm.fde_k1) << "</td><td>" << col_of(mp.windows, mp.futures, false) << "</td><td>" << col_of(mp.windows, mp.futures, true)
+           << Pair(pm.ade_k1, pm.fde_k1) << "</td><td>" << col(pc, false) << "</td><td>" << col(pc, true)
            << "</td></tr>\n";
   }
   const SocialShare share = MeasureSocialShare(ptrs, drawn, alone, wo.obs_steps);
-  const CollisionRates truth = ScoreCollisions(ptrs, drawn, wo.obs_steps);
   char diff[160];
   std::snprintf(diff, sizeof diff, "%+.3f m [%+.3f, %+.3f] per pedestrian best-of-%d, %+.3f m [%+.3f, %+.3f] for K = 1",
                 share.min_ade.diff, share.min_ade.ci.lo, share.min_ade.ci.hi, k, share.ade_k1.diff, share.ade_k1.ci.lo,
@@ -162,7 +168,7 @@ Metrics AccuracySection(Report& r) {
          << " blocks of windows; <code>eval --alone</code>). Collisions as the TrajNet++ evaluator counts them: two "
             "forecasts (Col-I) or a forecast and another agent's true future (Col-II) within 0.2 m (two radii of 0.1 m) "
             "at a step or half-way between steps; the true futures collide with each other in "
-         << Percent1(100 * truth.truth) << " % of agent-windows.</p>\n";
+         << Percent1(100 * c_drawn.truth) << " % of agent-windows.</p>\n";
   return m;
 }
 
@@ -177,11 +183,10 @@ ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
   for (size_t si = 0; si < r.scenes.size(); ++si) {
     int frame = -1;
     long edges = 0;
-    const OwnEffects own = by_effect ? OwnEffectsOfScene(r.model, r.scenes[si]) : OwnEffects{};
     ForEachModeRow(r.model, r.scenes[si], nullptr, RelationOptions{}, [&](const ModeRow& modelled) {
       ModeRow row = modelled;
       if (by_effect) {
-        row.effect_m = own.At(row.step, row.agent, row.neighbor);
+        row.effect_m = r.own[si].At(row.step, row.agent, row.neighbor);
         counts.Add(row.effect_m);
         if (counts.Matters(row.effect_m)) matter.Add(row);
       }
@@ -218,12 +223,17 @@ ModeStats StatsSection(Report& r, std::vector<BusyFrame>* busy) {
   return stats;
 }
 
-// What each mode does to the forecast (`effects`): the figure, the tables, the labels by effect.
-ModeEffects EffectsSection(Report& r) {
+// Every edge's effects, once: what the statistics, the effects section and the gallery read.
+void EffectsPass(Report& r) {
   std::cerr << "report: effects\n";
   EffectsOptions eo;
   eo.bootstrap.seed = r.o.seed;
-  const ModeEffects e = MeasureModeEffects(r.model, r.scenes, eo);
+  r.effects = MeasureModeEffects(r.model, r.scenes, eo, {}, &r.own);
+}
+
+// What each mode does to the forecast (`effects`): the figure, the tables, the labels by effect.
+ModeEffects EffectsSection(Report& r) {
+  const ModeEffects& e = r.effects;
   if (e.edges == 0) return e;
   WriteFileAtomically(r.dir + "/effects.json", ToJson(e));
   WriteFigure(r.dir + "/effects.png", 960, 600, 1.0f, [&](Canvas& c) { DrawEffectsFigure(c, e, "What each mode does"); });
@@ -264,7 +274,7 @@ void GallerySection(Report& r) {
   so.background = r.o.background;
   so.dim = r.o.dim;
   so.min_effect_m = r.o.min_effect_m;
-  const auto sheets = WriteGallery(r.model, r.scenes, r.dir + "/gallery", go, so);
+  const auto sheets = WriteGallery(r.model, r.scenes, r.dir + "/gallery", go, so, {}, 1, &r.own);
   r.html << "<h2>Mode gallery</h2>\n<p>For each mode, the " << go.per_mode << " edges the model is most sure of "
          << (so.min_effect_m > 0 ? "among those that move the forecast by " + std::to_string(std::lround(so.min_effect_m * 100)) +
                                        " cm or more "
@@ -460,10 +470,11 @@ void WriteReport(const ReportOptions& o) {
   const std::vector<Window> windows = BuildFolderWindows(o.test_dir, model.Options().window);
   const std::vector<Scene> scenes = LoadScenes(o.test_dir);
   OutputFolder folder(o.out);  // staged, published whole at the end: a failure leaves no half report
-  Report r{o, model, scenes, windows, folder.path(), {}};
+  Report r{o, model, scenes, windows, folder.path(), {}, {}, {}};
   Header(r);
   AuditSection(r);
   const Metrics own = AccuracySection(r);
+  EffectsPass(r);
   std::vector<BusyFrame> busy;
   const ModeStats stats = StatsSection(r, &busy);
   const ModeEffects effects = EffectsSection(r);
