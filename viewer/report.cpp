@@ -243,7 +243,7 @@ ModeEffects EffectsSection(Report& r) {
          << "<img src=\"effects.png\" alt=\"each mode's mean effect in the agent's frame\">\n"
          << [&] {
               const std::string md = ToMarkdown(e);
-              return MarkdownToHtml(md.substr(md.find("## Every edge")));
+              return MarkdownToHtml(md.substr(md.find("## How many edges matter")));
             }();
   return e;
 }

@@ -115,6 +115,14 @@ TEST_CASE("CLI: train, resume, eval, sample, render and video on a tiny run", "[
   CHECK(html.find(" test edges (100.0 %)") != std::string::npos);
   // What the modes do and what made the model (the tiny run records its provenance).
   CHECK(html.find("<h2>What each mode does to the forecast</h2>") != std::string::npos);
+  // All of effects.md after its introduction: how many edges matter, the modes as modelled, then the held view.
+  const size_t matter_at = html.find("How many edges matter"), modelled_at = html.find("as it has them"),
+               held_at = html.find("Every edge held in each mode");
+  CHECK(matter_at != std::string::npos);
+  CHECK(modelled_at != std::string::npos);
+  CHECK(held_at != std::string::npos);
+  CHECK(matter_at < modelled_at);
+  CHECK(modelled_at < held_at);
   CHECK(html.find("What follows each mode in the data") != std::string::npos);
   CHECK(html.find("What made the model") != std::string::npos);
   CHECK(html.find("numerics: portable") != std::string::npos);
