@@ -130,6 +130,14 @@ struct Model {
   std::string path;
 };
 
+// eval's draws of every window (SampleWindows), the GIL released meanwhile: what sample_windows and
+// single_windows hand out.
+std::vector<Futures> EvalDraws(const Model& model, const std::vector<Window>& windows, int k, uint64_t seed) {
+  CheckUser(k >= 1, "k: expected at least 1 sample, got " + std::to_string(k));
+  py::gil_scoped_release free;
+  return SampleWindows(model.predictor, windows, k, seed);
+}
+
 }  // namespace
 
 void BindModel(py::module_& m) {
@@ -156,14 +164,8 @@ void BindModel(py::module_& m) {
       .def(
           "sample_windows",
           [](const Model& self, const std::vector<Window>& windows, int k, uint64_t seed) {
-            CheckUser(k >= 1, "k: expected at least 1 sample, got " + std::to_string(k));
-            std::vector<Futures> futures;
-            {
-              py::gil_scoped_release free;
-              futures = SampleWindows(self.predictor, windows, k, seed);
-            }
             py::list out;
-            for (const Futures& f : futures) out.append(AgentsFirst(f));
+            for (const Futures& f : EvalDraws(self, windows, k, seed)) out.append(AgentsFirst(f));
             return out;
           },
           py::arg("windows"), py::arg("k") = 20, py::arg("seed") = 1,
@@ -172,14 +174,9 @@ void BindModel(py::module_& m) {
       .def(
           "single_windows",
           [](const Model& self, const std::vector<Window>& windows, int k, uint64_t seed) {
-            CheckUser(k >= 1, "k: expected at least 1 sample, got " + std::to_string(k));
-            std::vector<Futures> futures;
-            {
-              py::gil_scoped_release free;
-              futures = SampleWindows(self.predictor, windows, k, seed);
-            }
             py::list out;
-            for (const Futures& f : futures) out.append(FloatArray(f.most_likely_m, {f.agents, f.pred_steps, 2}));
+            for (const Futures& f : EvalDraws(self, windows, k, seed))
+              out.append(FloatArray(f.most_likely_m, {f.agents, f.pred_steps, 2}));
             return out;
           },
           py::arg("windows"), py::arg("k") = 20, py::arg("seed") = 1,
