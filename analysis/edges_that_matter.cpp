@@ -7,8 +7,13 @@
 
 #include "analysis/interaction_types.h"
 #include "analysis/relation.h"
+#include "base/user_error.h"
 
 namespace modescope {
+
+void CheckMinEffect(double min_effect_m) {
+  CheckUser(min_effect_m >= 0 && std::isfinite(min_effect_m), "--min-effect: expected a distance in metres >= 0");
+}
 
 void EdgeEffectCounts::Add(double effect_m) {
   if (std::isnan(effect_m)) ++unknown;

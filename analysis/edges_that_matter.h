@@ -9,6 +9,10 @@
 
 namespace modescope {
 
+// Refuses a threshold that is not a distance (negative, NaN, infinite), naming --min-effect: the
+// one check of every command that takes it.
+void CheckMinEffect(double min_effect_m);
+
 struct EdgeEffectCounts {
   double min_effect_m = 0.05;
   long matter = 0, nothing = 0, unknown = 0;

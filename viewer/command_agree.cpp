@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "analysis/agreement_table.h"
+#include "analysis/edges_that_matter.h"
 #include "analysis/reference_partition.h"
 #include "analysis/shared_edges.h"
 #include "base/atomic_file.h"
@@ -53,7 +54,7 @@ int RunAgree(int argc, char** argv) {
                 std::to_string(model_paths.size()) + " (modescope agree --help)");
   CheckUser(!data.empty(), "agree: --data FILE|FOLDER is required");
   const double min_effect = args["min-effect"].as<double>();
-  CheckUser(min_effect >= 0, "--min-effect: expected a distance in metres >= 0");
+  CheckMinEffect(min_effect);
   SetComputeThreads(1);
   std::vector<Predictor> models;
   for (const std::string& p : model_paths) models.push_back(Predictor::Load(p));

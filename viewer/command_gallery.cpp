@@ -3,6 +3,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "analysis/edges_that_matter.h"
 #include "analysis/mode_effects.h"
 #include "base/output_folder.h"
 #include "base/user_error.h"
@@ -65,7 +66,7 @@ int RunGallery(int argc, char** argv) {
   so.tile_height = sized.height;
   CheckUser(so.cols >= 1 && so.cols <= 12, "--cols: expected 1 to 12 tiles per row");
   CheckUser(so.span_m > 0, "--span: expected a positive number of metres");
-  CheckUser(so.min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
+  CheckMinEffect(so.min_effect_m);
   go.Check();
   SetComputeThreads(1);
   const Predictor model = Predictor::Load(models[0]);

@@ -198,7 +198,7 @@ int RunStats(int argc, char** argv) {
   CheckUser(min_agreement > 0 && min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
   EdgeEffectCounts effect_counts;
   effect_counts.min_effect_m = args["min-effect"].as<double>();
-  CheckUser(effect_counts.min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
+  CheckMinEffect(effect_counts.min_effect_m);
   const bool by_effect = effect_counts.min_effect_m > 0;
   source.min_effect_m = effect_counts.min_effect_m;
   // One builder for all edges; with a consensus, each edge counts in its consensus mode and a second

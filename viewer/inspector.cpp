@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "analysis/edges_that_matter.h"
 #include "analysis/frame_content.h"
 #include "analysis/interaction_types.h"
 #include "analysis/frame_modes.h"
@@ -112,7 +113,8 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   CheckUser(!o.model_path.empty() || !o.effects, "--effects: what a mode does is a model's; give --model");
   CheckUser(std::filesystem::is_regular_file(o.data), "--data: " + o.data + " is not a trajectory file (one scene)");
   CheckUser(o.k >= 1 && o.k <= 100, "--k: expected 1 to 100 samples");
-  CheckUser(o.min_effect_m >= 0 && o.min_effect_m <= 10, "--min-effect: expected 0 to 10 metres");
+  CheckMinEffect(o.min_effect_m);
+  CheckUser(o.min_effect_m <= 10, "--min-effect: expected 0 to 10 metres (the page's slider goes to 0.5)");
   // Without a model: the pedestrians and the predictions' fans, no edges (their modes are a model's).
   std::optional<Predictor> loaded_model;
   if (!o.model_path.empty()) loaded_model = Predictor::Load(o.model_path);
@@ -166,7 +168,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
     EffectsOptions eo;
     ModeEffectsBuilder builder(modes, eo);
     ForEachEffectRowOfScene(*model, scene, eo, [&](const EffectRow& r) {
-      own.Add(r.step, r.agent, r.neighbor, r.effect[modes].final_m);
+      own.Add(r);
       if (!o.effects) return;
       builder.Add(r);
       const EffectParts& e = r.effect.back();

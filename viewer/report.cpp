@@ -461,7 +461,7 @@ void ReportOptions::Check() const {
   CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
   CheckUser(k >= 1, "--k: expected at least 1 sample");
   CheckUser(views >= 0, "--views: expected 0 or more frames");
-  CheckUser(min_effect_m >= 0, "--min-effect: expected a distance in metres >= 0");
+  CheckMinEffect(min_effect_m);
 }
 
 void WriteReport(const ReportOptions& o) {

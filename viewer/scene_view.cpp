@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/edges_that_matter.h"
 #include "analysis/frame_content.h"
 #include "analysis/frame_modes.h"
 #include "analysis/mode_consensus.h"
@@ -65,7 +66,7 @@ void ViewOptions::Check() const {
   CheckUser(dim >= 0 && dim <= 1, "--dim: expected 0 (the photo as is) .. 1 (white)");
   CheckUser(scale >= 0.25f && scale <= 8, "--scale: expected 0.25 .. 8");
   CheckUser(!homography.empty() <= !background.empty(), "--homography: needs --background IMAGE");
-  CheckUser(min_effect_m >= 0 && std::isfinite(min_effect_m), "--min-effect: expected a distance in metres >= 0");
+  CheckMinEffect(min_effect_m);
 }
 
 SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options)

@@ -115,6 +115,11 @@ def test_evaluate_equals_cli_eval(scene, model, tmp_path):
     with_singles = ms.evaluate(arrays, singles=singles, test=scene)["sets"][0]
     for key in ("ade_per_pedestrian", "fde_per_pedestrian", "ade_k1", "fde_k1", "col1", "col2", "col1_k", "col2_k"):
         assert with_singles[key] == want["sets"][0][key], key
+    # singles= that do not fit are refused in one line, and so is singles= without arrays.
+    with pytest.raises(ValueError, match="singles: .* arrays for .* windows"):
+        ms.evaluate(arrays, singles=singles[:-1], test=scene)
+    with pytest.raises(ValueError, match="singles: only with predictions given as arrays"):
+        ms.evaluate(model=MODEL, singles=singles, test=scene)
     # The same through a predictions CSV the CLI wrote, and as columns.
     csv_path = tmp_path / "preds.csv"
     cli("sample", "--model", MODEL, "--data", scene, "--format", "csv", "--k", "5", "--out", str(csv_path))
