@@ -102,6 +102,23 @@ TEST_CASE("Modes table: effect_m is the edge's own effect of `effects`, and by h
   }
   CHECK(with_effect == static_cast<long>(own.size()));
   CHECK(with_effect >= 8);
+  // A damaged effect_m is one clear line; a blank one is no effect.
+  const ModeRow some = rows.front();
+  std::string line = ToCsv(some);
+  line.pop_back();
+  const size_t interaction_end = line.rfind(',');
+  CHECK_THROWS_WITH(ParseModeCsv(line.substr(0, interaction_end) + ",abc", o.modes, "m.csv:2"),
+                    Catch::Contains("m.csv:2: expected a distance in metres or a blank in the effect_m column"));
+  CHECK_THROWS_WITH(ParseModeCsv(line.substr(0, interaction_end) + ",-0.1", o.modes, "m.csv:2"),
+                    Catch::Contains("effect_m"));
+  CHECK(std::isnan(ParseModeCsv(line.substr(0, interaction_end) + ",", o.modes, "m.csv:2").effect_m));
+  // Step and pedestrian ids beyond what the effect key holds are refused, not folded onto others.
+  OwnEffects keys;
+  CHECK_THROWS_WITH(keys.Add(1 << 21, 1, 2, 0.1), Catch::Contains("out of range"));
+  CHECK_THROWS_WITH(keys.Add(3, -1, 2, 0.1), Catch::Contains("out of range"));
+  keys.Add((1 << 21) - 1, (1 << 21) - 1, 0, 0.25);
+  CHECK(keys.At((1 << 21) - 1, (1 << 21) - 1, 0) == 0.25);
+  CHECK(std::isnan(keys.At(0, 0, 0)));
   // Asked not to, the table leaves the column blank.
   source.effects = false;
   StreamModeRows(data, source, RelationOptions{}, SceneOptions{}, [](int) {}, [&](const ModeRow& r) {

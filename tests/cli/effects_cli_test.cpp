@@ -128,6 +128,12 @@ TEST_CASE("CLI: --min-effect: stats and agree on the edges that matter, the gall
   const auto g = nlohmann::json::parse(test::Slurp(dir.Path("g/gallery.json")));
   REQUIRE(!g.empty());
   for (const auto& e : g) CHECK(e["effect_m"].get<double>() >= 0.05);
+  // A threshold no edge reaches leaves no candidates: said so, and nothing written.
+  r = Modescope("gallery --model " + model + " --data " + data + " --min-effect 100 --size 120x80 --out " + dir.Path("g100"),
+                dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("gallery: no edge moves the forecast by --min-effect (lower it)") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir.Path("g100")));
 
   // agree: a model with itself agrees on every edge, and on the edges that matter, which are as many as counted.
   r = Modescope("agree --model " + model + " --model " + model + " --data " + data + " --json", dir);

@@ -73,6 +73,9 @@ TEST_CASE("Collisions: centres at most two radii (0.2 m) apart collide, 0.21 m a
   CHECK_FALSE(PathsCollide(a.data(), b.data(), 12, small));
   small.person_radius_m = -1;
   CHECK_THROWS_WITH(small.Check(), Catch::Contains("--collision-radius"));
+  CollisionOptions no_parts;
+  no_parts.inter_parts = 0;
+  CHECK_THROWS_WITH(no_parts.Check(), Catch::Contains("inter_parts"));
 }
 
 TEST_CASE("Collisions: a forecast that meets only the other's true path counts in Col-II, not Col-I", "[model]") {

@@ -118,6 +118,8 @@ def test_evaluate_equals_cli_eval(scene, model, tmp_path):
     # singles= that do not fit are refused in one line, and so is singles= without arrays.
     with pytest.raises(ValueError, match="singles: .* arrays for .* windows"):
         ms.evaluate(arrays, singles=singles[:-1], test=scene)
+    with pytest.raises(ValueError, match=r"singles\[0\]: expected shape"):
+        ms.evaluate(arrays, singles=[s[:, :6] for s in singles], test=scene)
     with pytest.raises(ValueError, match="singles: only with predictions given as arrays"):
         ms.evaluate(model=MODEL, singles=singles, test=scene)
     # The same through a predictions CSV the CLI wrote, and as columns.
