@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "analysis/mode_effects.h"
+#include "model/edge_effects.h"
+
 namespace modescope {
 
 std::vector<int> CanonicalModeOrder(const std::vector<std::array<long, 5>>& scenario) {
@@ -40,6 +43,36 @@ std::vector<int> CanonicalModeOrder(const std::vector<std::array<long, 5>>& scen
   std::vector<int> order = rest;
   order.insert(order.end(), tail.rbegin(), tail.rend());
   return order;
+}
+
+std::vector<int> NullFirstModeOrder(int null_mode, const std::vector<double>& mean_effect_m,
+                                    const std::vector<long>& edges) {
+  const int g = static_cast<int>(mean_effect_m.size());
+  std::vector<int> rest;
+  for (int m = 0; m < g; ++m)
+    if (m != null_mode) rest.push_back(m);
+  std::stable_sort(rest.begin(), rest.end(), [&](int a, int b) {
+    if ((edges[a] > 0) != (edges[b] > 0)) return edges[a] == 0;
+    return edges[a] > 0 && mean_effect_m[a] < mean_effect_m[b];
+  });
+  std::vector<int> order{null_mode};
+  order.insert(order.end(), rest.begin(), rest.end());
+  return order;
+}
+
+void AddEffectsPerMode(const Predictor& model, const Scene& scene, int stride, std::vector<double>& sum_m,
+                       std::vector<long>& edges) {
+  const ModelOptions& mo = model.Options();
+  const std::vector<Window> windows = BuildWindows(scene, mo.window);
+  std::vector<const Window*> ptrs;
+  for (const Window& w : windows)
+    if (w.start_step % stride == 0) ptrs.push_back(&w);
+  for (const auto& window_effects : EdgeEffects(model, ptrs)) {
+    for (const EdgeEffect& e : window_effects) {
+      sum_m[e.mode] += FinalEffectOf(e.forecast_m[AsModelledIndex(mo.modes)], e.forecast_m[LeftOutIndex(mo.modes)]);
+      ++edges[e.mode];
+    }
+  }
 }
 
 std::vector<int> ComposeModeOrder(const std::vector<int>& stored, const std::vector<int>& new_to_old) {

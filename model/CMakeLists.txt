@@ -44,6 +44,7 @@ modescope_add_library(modescope_model
   internal/mode_choice.cpp
   internal/mode_network.cpp
   internal/social_term.cpp
+  internal/social_nce.cpp
   internal/social_over_ranks.cpp
 )
 target_link_libraries(modescope_model PUBLIC modescope_base Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)

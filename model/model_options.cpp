@@ -1,6 +1,7 @@
 #include "model/model_options.h"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "base/user_error.h"
@@ -62,6 +63,15 @@ void ModelOptions::Check() const {
   CheckUser(reference.Empty() || (reference.mean.size() == 4 && reference.scale.size() == 4 &&
                                   reference.centroids.size() % 4 == 0),
             "reference partition: expected 4 means, 4 scales and 4 numbers per centroid");
+  CheckUser(!null_mode || (UsesModes() && modes >= 2),
+            "--null-mode: needs discrete modes (--variant v1, v3 or v5) and --modes of at least 2");
+  CheckUser(social_nce >= 0 && std::isfinite(social_nce), "--social-nce: expected a non-negative weight");
+  CheckUser(nce_temperature > 0 && std::isfinite(nce_temperature), "--nce-temperature: expected a positive length (m)");
+  CheckUser(nce_horizon >= 1 && nce_horizon <= window.pred_steps,
+            "--nce-horizon: expected 1 to " + std::to_string(window.pred_steps) + " predicted steps, got " +
+                std::to_string(nce_horizon));
+  CheckUser(nce_radius >= 0 && std::isfinite(nce_radius), "--nce-radius: expected a non-negative distance (m)");
+  CheckUser(nce_noise >= 0 && std::isfinite(nce_noise), "--nce-noise: expected a non-negative spread (m)");
   window.Check();
 }
 
@@ -76,6 +86,10 @@ std::string ModelOptions::ToJson() const {
                       {"obs_steps", window.obs_steps}, {"pred_steps", window.pred_steps},
                       {"min_agents", window.min_agents}};
   if (!mode_order.empty()) j["mode_order"] = mode_order;
+  if (null_mode) j["null_mode"] = true;  // absent without one, so that older checkpoints' digests stay
+  if (UsesSocialNce())
+    j["social_nce"] = {{"weight", social_nce}, {"temperature", nce_temperature}, {"horizon", nce_horizon},
+                       {"radius", nce_radius}, {"noise", nce_noise}};
   if (offset_base != "zero") j["offset_base"] = offset_base;
   if (edge_frame != ReferenceFrame::kWorld) j["edge_frame"] = Name(edge_frame);  // absent for the paper's  // absent for the paper's: older digests stay
   if (!PaperSocialTerm()) {  // absent for the paper's term, so that older checkpoints' digests stay as they were
@@ -112,6 +126,15 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
     o.mode_order = j.value("mode_order", std::vector<int>{});  // absent before mode orders existed
     o.offset_base = j.value("offset_base", std::string("zero"));  // absent: the paper's
+    o.null_mode = j.value("null_mode", false);                     // absent: none
+    if (j.contains("social_nce")) {                                // absent: no contrastive term
+      const auto& n = j.at("social_nce");
+      o.social_nce = n.at("weight");
+      o.nce_temperature = n.at("temperature");
+      o.nce_horizon = n.at("horizon");
+      o.nce_radius = n.at("radius");
+      o.nce_noise = n.at("noise");
+    }
     o.edge_frame = ParseReferenceFrame(j.value("edge_frame", std::string("world")), source + ": edge frame");
     o.social_feature = j.value("social_feature", std::string("slice"));  // these four absent: the paper's term
     o.social_membership = j.value("social_membership", std::string("sampled"));

@@ -60,6 +60,17 @@ struct ModelOptions {
   // label of each edge of the social term's steps (0: none). Needs `reference`.
   double anchor = 0.0;
   ReferencePartition reference;
+  // The null mode (docs/MODEL.md, "The null mode"): network mode 0 adds exactly nothing to the agent's
+  // social state, as NRI's "no interaction" edge type; its R-slice of E_hat is zero by construction.
+  bool null_mode = false;
+  // The contrastive social term after Social-NCE (docs/MODEL.md, "A contrastive social term"): its weight
+  // in L_all (0: none) and, with the paper's defaults, its temperature (m), horizon (predicted steps), the
+  // radius (m) of the negatives around each neighbour's future position and the noise (m) on every sample.
+  double social_nce = 0.0;
+  double nce_temperature = 0.1;
+  int nce_horizon = 4;
+  double nce_radius = 0.2;
+  double nce_noise = 0.1;
   double log_sigma_min = -2.5;   // floor of log sigma, 0.08 m (SPEC pitfall: sigma keeps shrinking)
   // What the mixture is over (docs/MODEL.md, "Offsets as corrections of constant velocity"):
   // "zero", the next offset itself (the paper's); "cv", its deviation from the agent's last
@@ -87,6 +98,9 @@ struct ModelOptions {
            anchor == 0 && reference.Empty();
   }
   bool UsesEdges() const { return variant != "lstm"; }
+  bool UsesSocialNce() const { return social_nce > 0; }
+  // The network mode that adds nothing (-1: none).
+  int NullNetworkMode() const { return null_mode ? 0 : -1; }
   bool SoftModes() const { return variant == "v5"; }
   bool MseLoss() const { return variant == "v5"; }
   bool OffsetsFromCv() const { return offset_base == "cv"; }

@@ -291,7 +291,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     std::shuffle(order.begin(), order.end(), rng);
     const double free_share = o.free_run_max * std::min(1.0, (epoch - 1.0) / o.free_run_warmup);
     std::uniform_real_distribution<double> coin(0.0, 1.0);
-    double sum_mdn = 0, sum_social = 0, sum_norm = 0, sum_rollout = 0;
+    double sum_mdn = 0, sum_social = 0, sum_norm = 0, sum_rollout = 0, sum_nce = 0;
     int batches = 0;
     for (size_t i = 0; i < order.size(); i += o.batch) {
       std::vector<const Window*> chunk;
@@ -306,7 +306,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
         for (double& r : draws.radians) r = angle(rng);
       }
       draws.free_run = coin(rng) < free_share;
-      const internal::LossWeights weights{BetaAt(o, epoch), AnchorAt(o, epoch), o.rollout};
+      const internal::LossWeights weights{BetaAt(o, epoch), AnchorAt(o, epoch), o.rollout, o.model.social_nce};
       const internal::StepResult step = internal::TrainStep(net, optimizer, chunk, draws, weights, o.clip, ranks.get(),
                                                             o.stop_requested && o.stop_requested());
       CheckUser(!step.stopped, "train: interrupted in epoch " + std::to_string(epoch) + "; " + last_path + " holds epoch " +
@@ -315,6 +315,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
       sum_mdn += step.mdn;
       sum_social += step.social;
       sum_rollout += step.rollout;
+      sum_nce += step.nce;
       ++batches;
     }
     net->eval();
@@ -331,6 +332,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     report.val_single_ade = m.ade_k1;
     report.val_single_fde = m.fde_k1;
     report.rollout = sum_rollout / batches;
+    report.nce = sum_nce / batches;
     report.selection = SelectionScore(o.select_by, m.ade_ped, m.ade_k1);
     report.best = report.selection < best_ade;
     info.epoch = epoch;

@@ -65,6 +65,7 @@ struct EpochReport {
   double mdn = 0, social = 0, grad_norm = 0, val_ade = 0, val_fde = 0, seconds = 0, eta_s = 0;
   double val_single_ade = 0, val_single_fde = 0;  // the default single forecast's, same pass
   double rollout = 0;                             // the rollout term's mean (0 when it does not weigh)
+  double nce = 0;                                 // the contrastive social term's mean (0 when it does not weigh)
   double selection = 0;                           // what select_by compares
   bool best = false;
 };

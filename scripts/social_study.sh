@@ -37,7 +37,16 @@ flags_of() {
     # The same training kept at its best single-forecast epoch on val (cv-rollout's mix picked epoch 1
     # or 2 on seed 1, docs/RESULTS.md).
     cv-rollout-single) echo "--offset-base cv --rollout 1 --select-by single" ;;
-    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single)" >&2; exit 2 ;;
+    # Issue 45's screen (docs/MODES.md, "Modes that do something"), on top of cv-rollout-single: one mode
+    # that adds nothing; and with the contrastive social term after Social-NCE (its weight our choice, the
+    # rollout term's; its temperature, horizon, radius and noise the paper's defaults).
+    null) echo "--offset-base cv --rollout 1 --select-by single --null-mode" ;;
+    null-nce) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1" ;;
+    null-g2) echo "--offset-base cv --rollout 1 --select-by single --null-mode --modes 2" ;;
+    null-g4) echo "--offset-base cv --rollout 1 --select-by single --null-mode --modes 4" ;;
+    null-nce-g2) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1 --modes 2" ;;
+    null-nce-g4) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1 --modes 4" ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single, null, null-nce, null-g2, null-g4, null-nce-g2, null-nce-g4)" >&2; exit 2 ;;
   esac
 }
 
@@ -50,7 +59,9 @@ if [ "${1:-}" = train ]; then
   # shellcheck disable=SC2086  # flags are words
   $ms train --set "$set" --epochs 40 --seed "$seed" --rotate $flags --out "$dir" $resume 2> "$runs/$name.train.err"
   $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
-  $ms order-modes --model "$dir/calibrated.pt" --json --out "$dir/ordered.pt" > "$dir/order.json" 2> /dev/null
+  # A null mode's order reads each mode's effects: every 5th window of the training split is plenty.
+  stride=1; case "$setting" in null*) stride=5 ;; esac
+  $ms order-modes --model "$dir/calibrated.pt" --stride $stride --json --out "$dir/ordered.pt" > "$dir/order.json" 2> /dev/null
   echo "$name: trained"
   exit 0
 fi

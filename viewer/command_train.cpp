@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstring>
 #include <cxxopts.hpp>
 #include <iostream>
 
@@ -46,6 +47,15 @@ void AddTrainFlags(cxxopts::Options& opts, TrainOptions& o, int& nproc) {
        cxxopts::value(o.anchor_epochs)->default_value("0"))
       ("rollout", "weight of the rollout term: the mean distance (m) of the single forecast, fed back with its "
        "gradient, to the true positions (docs/MODEL.md; 0: none)", cxxopts::value(o.rollout)->default_value("0"))
+      ("null-mode", "one mode adds exactly nothing to the agent's social state (reported mode 1; docs/MODEL.md)")
+      ("social-nce", "weight of the contrastive social term after Social-NCE: the forecast pulled to the truth and "
+       "pushed out of the other agents' future zones (docs/MODEL.md; 0: none)", cxxopts::value<double>()->default_value("0"))
+      ("nce-temperature", "its temperature, a length (m): similarity is -distance / temperature",
+       cxxopts::value<double>()->default_value("0.1"))
+      ("nce-horizon", "its predicted steps, 1 to 12", cxxopts::value<int>()->default_value("4"))
+      ("nce-radius", "the distance (m) of its negatives from each other agent's future position",
+       cxxopts::value<double>()->default_value("0.2"))
+      ("nce-noise", "the spread (m) of the Gaussian noise on its keys", cxxopts::value<double>()->default_value("0.1"))
       ("select-by", "what picks best.pt on val: best-of-k (ADE of --val-k samples), single (the single forecast's "
        "ADE) or mix (their mean)", cxxopts::value<std::string>()->default_value("best-of-k"))
       ("reference-seed", "the k-means seed of the reference partition (default: --seed)", cxxopts::value<uint64_t>())
@@ -72,6 +82,15 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
   CheckUser(o.train_dir.empty() || args.count("set") == 0, "--set and --train: give one (a shipped set or your own split)");
   ApplyModelFlags(args, o.model);
   o.model.anchor = args["anchor"].as<double>();
+  o.model.null_mode = args.count("null-mode") > 0;
+  o.model.social_nce = args["social-nce"].as<double>();
+  for (const char* flag : {"nce-temperature", "nce-horizon", "nce-radius", "nce-noise"})
+    CheckUser(o.model.social_nce > 0 || args.count(flag) == 0, std::string("--") + flag + ": needs --social-nce WEIGHT");
+  o.model.nce_temperature = args["nce-temperature"].as<double>();
+  o.model.nce_horizon = args["nce-horizon"].as<int>();
+  o.model.nce_radius = args["nce-radius"].as<double>();
+  o.model.nce_noise = args["nce-noise"].as<double>();
+  o.model.Check();
   CheckUser(o.model.anchor >= 0, "--anchor: expected a non-negative weight");
   CheckUser(o.model.anchor > 0 || args.count("reference-seed") == 0, "--reference-seed: needs --anchor WEIGHT");
   CheckUser(o.model.anchor > 0 || args.count("reference-frame") == 0, "--reference-frame: needs --anchor WEIGHT");
@@ -93,8 +112,9 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
 }
 
 void PrintEpoch(const EpochReport& r) {  // rank 0's epochs only
-  char rollout[32] = "";
+  char rollout[64] = "";
   if (r.rollout > 0) std::snprintf(rollout, sizeof rollout, "  rollout %.3f", r.rollout);
+  if (r.nce > 0) std::snprintf(rollout + std::strlen(rollout), sizeof rollout - std::strlen(rollout), "  nce %.3f", r.nce);
   std::fprintf(stderr,
                "epoch %4d  mdn %8.4f  social %8.4f%s  |grad| %7.2f  val ADE %.3f FDE %.3f  single %.3f/%.3f  %5.1fs  ETA "
                "%s%s\n",

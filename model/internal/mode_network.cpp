@@ -6,6 +6,7 @@
 #include "model/internal/lstm_sequence.h"
 #include "model/internal/mode_choice.h"
 #include "model/internal/offset_path.h"
+#include "model/internal/social_nce.h"
 #include "model/internal/social_term.h"
 
 namespace modescope::internal {
@@ -25,6 +26,13 @@ ModeNetworkImpl::ModeNetworkImpl(const ModelOptions& o) : o_(o) {
   offset_embed_ = register_module("offset_embed", torch::nn::Linear(2, o.embed));
   lstm_ = register_module("lstm", torch::nn::LSTMCell(o.embed, o.hidden));
   head_ = register_module("head", torch::nn::Linear(o.hidden, o.components * 5));
+  if (o.null_mode) {
+    // The null mode's R-slice of E_hat = ReLU(FC(4 -> G*R)) is ReLU(0) = 0 for every edge, so its edges
+    // add exactly nothing to eta; ReLU's gradient at 0 is 0, so training never moves these weights.
+    torch::NoGradGuard no_grad;
+    edge_embed_->weight.narrow(0, o.NullNetworkMode() * r, r).zero_();
+    edge_embed_->bias.narrow(0, o.NullNetworkMode() * r, r).zero_();
+  }
 }
 
 namespace {
@@ -302,7 +310,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     }
     if (share && share->rows_ready) share->rows_ready(out);
   }
-  if (rollout) {
+  if (rollout || o_.UsesSocialNce()) {
     // The single forecast as Predictor::Sample makes it by default (the mixture's mean, fed back; each
     // predicted step's edges from the fed-back positions), with its gradient, scored by its distance to
     // the true positions: unlike scheduled sampling's NLL of correction targets, this cannot be lowered
@@ -321,7 +329,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     for (int64_t t = 0; t < early; ++t) lstm_cell(b.offset.select(1, t), eta_t[t], h, c);
     auto pos = b.pos.select(1, early);
     auto offset = b.offset.select(1, early);
-    std::vector<torch::Tensor> errors;
+    std::vector<torch::Tensor> errors, forecast;
     for (int64_t t = early; t < inputs; ++t) {
       // The last observed step's inputs are true ones: a teacher pass has its eta already.
       const bool known = t == early && !free_run && static_cast<int64_t>(eta_t.size()) > early;
@@ -332,9 +340,31 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
       pos = pos + offset;
       // + 1e-12 keeps the square root's gradient finite where a forecast is exact.
       errors.push_back(((pos - b.pos.select(1, t + 1)).pow(2).sum(-1) + 1e-12).sqrt());
+      if (static_cast<int64_t>(forecast.size()) < o_.nce_horizon) forecast.push_back(pos);
     }
     auto error = torch::stack(errors, 1);  // [N, pred]
-    out.rollout = share ? error.sum() / static_cast<double>(share->batch_agents * (inputs - early)) : error.mean();
+    if (rollout)
+      out.rollout = share ? error.sum() / static_cast<double>(share->batch_agents * (inputs - early)) : error.mean();
+    if (o_.UsesSocialNce()) {
+      const int64_t steps_h = o_.nce_horizon, p = b.pair_i.size(0);
+      // The keys' noise continues each window's stream after step 4's, as the rollout's draws do.
+      NceNoise noise;
+      if (o_.nce_noise > 0) {
+        noise.positive = torch::empty({n, steps_h, 2});
+        noise.negative = torch::empty({p, steps_h, 9, 2});
+        int64_t pair = 0;
+        for (int w = 0; w < b.num_windows; ++w) {
+          const int64_t lo = b.first_agent[w], a = b.first_agent[w + 1] - lo;
+          at::Generator& g = window_gen.empty() ? gen : window_gen[w];
+          noise.positive.narrow(0, lo, a).copy_(torch::randn({a, steps_h, 2}, g));
+          noise.negative.narrow(0, pair, a * (a - 1)).copy_(torch::randn({a * (a - 1), steps_h, 9, 2}, g));
+          pair += a * (a - 1);
+        }
+      }
+      auto loss = SocialNceLoss(torch::stack(forecast, 1), b.pos.narrow(1, early + 1, steps_h), b.pair_i, b.pair_j,
+                                o_.nce_temperature, o_.nce_radius, o_.nce_noise, noise);
+      out.nce = loss.sum() / static_cast<double>((share ? share->batch_agents : n) * steps_h);
+    }
   }
   auto mdn = torch::stack(losses, 1);
   // A share's part of the whole batch's mean: the ranks' parts sum to it.

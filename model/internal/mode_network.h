@@ -30,6 +30,9 @@ struct TeacherOutput {
   // mixture's mean, as Predictor::Sample makes it) to the true positions, over the batch's predicted
   // agent-steps (undefined unless asked for).
   torch::Tensor rollout;
+  // scalar, the contrastive social term (social_nce.h) of the same fed-back single forecast, summed over
+  // the batch's agents and the term's H steps over the batch's agents times H (undefined unless it weighs).
+  torch::Tensor nce;
   // With a BatchShare: step 5's inputs of each predicted step, this share's rows only
   // (possibly none): the rows Z [E_t, R] and memberships Pi [E_t, G] (social_term.h).
   std::vector<torch::Tensor> step_slices, step_modes;
@@ -68,7 +71,8 @@ class ModeNetworkImpl : public torch::nn::Module {
   // free_run the prediction steps feed back the model's own most likely offsets
   // (scheduled sampling against the K = 1 drift; docs/MODEL.md, "Scheduled sampling").
   // Step 4's noise comes from b.window_noise_seed's streams when b has them, else from gen.
-  // With rollout, also the rollout term (TeacherOutput::rollout; docs/MODEL.md, "A rollout term").
+  // With rollout, also the rollout term (TeacherOutput::rollout; docs/MODEL.md, "A rollout term"); with
+  // the options' social_nce, the contrastive term of the same forecast (TeacherOutput::nce).
   TeacherOutput ForwardTeacher(const Batch& b, at::Generator& gen, bool free_run = false,
                                const BatchShare* share = nullptr, bool rollout = false);
 

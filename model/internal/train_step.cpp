@@ -25,6 +25,7 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   auto loss = out.mdn + w.beta * out.social;
   if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
   if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
+  if (out.nce.defined()) loss = loss + w.nce * out.nce;
   optimizer.zero_grad();
   loss.backward();
   StepResult r;
@@ -33,6 +34,7 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   r.mdn = out.mdn.item<double>();
   r.social = out.social.item<double>();
   if (out.rollout.defined()) r.rollout = out.rollout.item<double>();
+  if (out.nce.defined()) r.nce = out.nce.item<double>();
   return r;
 }
 
@@ -85,9 +87,10 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   if (out.mdn.defined()) {
     // The MDN term and this rank's rows' share of beta * L_social's gradient.
     auto loss = out.mdn;
-    // Like the MDN term, the anchor and rollout terms are shares of the batch's.
+    // Like the MDN term, the anchor, rollout and contrastive terms are shares of the batch's.
     if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
     if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
+    if (out.nce.defined()) loss = loss + w.nce * out.nce;
     if (social.defined() && social.requires_grad()) loss = loss + w.beta * social;
     loss.backward();
   }
@@ -95,14 +98,16 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
   std::vector<torch::Tensor> params = net->parameters(), flat;
   for (auto& p : params) flat.push_back(p.grad().defined() ? p.grad().reshape(-1) : torch::zeros({p.numel()}));
   flat.push_back(torch::tensor({out.mdn.defined() ? out.mdn.item<float>() : 0.f, static_cast<float>(social_part),
-                                out.rollout.defined() ? out.rollout.item<float>() : 0.f, stop_requested ? 1.f : 0.f}));
+                                out.rollout.defined() ? out.rollout.item<float>() : 0.f,
+                                out.nce.defined() ? out.nce.item<float>() : 0.f, stop_requested ? 1.f : 0.f}));
   auto sum = torch::cat(flat);
   ranks.SumInPlace(sum);
   const int64_t k = sum.size(0);
   StepResult r;
-  r.mdn = sum[k - 4].item<double>();
-  r.social = sum[k - 3].item<double>();
-  r.rollout = sum[k - 2].item<double>();
+  r.mdn = sum[k - 5].item<double>();
+  r.social = sum[k - 4].item<double>();
+  r.rollout = sum[k - 3].item<double>();
+  r.nce = sum[k - 2].item<double>();
   r.stopped = sum[k - 1].item<double>() > 0;
   if (r.stopped) return r;
   int64_t at = 0;

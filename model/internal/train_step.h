@@ -22,14 +22,16 @@ struct BatchDraws {
   bool free_run = false;
 };
 
-// The weights of L_all's terms in a step: L_mdn + beta L_social + anchor (anchor term) + rollout (rollout term).
+// The weights of L_all's terms in a step: L_mdn + beta L_social + anchor (anchor term) + rollout (rollout
+// term) + nce (the contrastive social term, ModelOptions::social_nce).
 struct LossWeights {
-  double beta = 0, anchor = 0, rollout = 0;
+  double beta = 0, anchor = 0, rollout = 0, nce = 0;
 };
 
 struct StepResult {
   double mdn = 0, social = 0, grad_norm = 0;  // the whole batch's, on every rank
   double rollout = 0;                         // the rollout term's value (0 when it does not weigh)
+  double nce = 0;                             // the contrastive term's value (0 when it does not weigh)
   bool stopped = false;                       // some rank asked to stop: no step was taken
 };
 
