@@ -22,7 +22,7 @@ torch::Tensor SocialNceLoss(const torch::Tensor& forecast, const torch::Tensor& 
   auto positive = truth;
   if (noise > 0 && draws.positive.defined()) positive = positive + noise * draws.positive;
   const auto d_pos = distance(forecast - positive);  // [N, H]
-  if (pair_i.size(0) == 0) return torch::zeros({n}, forecast.options());
+  if (pair_i.size(0) == 0) return (0 * d_pos).sum(1);  // nothing to contrast; still a function of the forecast
   auto negative = truth.index_select(0, pair_j).unsqueeze(2) + NceZone(radius).to(truth.scalar_type()).view({1, 1, 9, 2});
   if (noise > 0 && draws.negative.defined()) negative = negative + noise * draws.negative;
   const auto d_neg = distance(forecast.index_select(0, pair_i).unsqueeze(2) - negative);  // [P, H, 9]

@@ -1,7 +1,10 @@
 // The stated mode order, on hand-made scenario tables.
 #include <catch2/catch.hpp>
 
+#include "analysis/mode_effects.h"
 #include "analysis/mode_order.h"
+#include "model/scene.h"
+#include "tests/test_util.h"
 
 using namespace modescope;
 
@@ -35,4 +38,34 @@ TEST_CASE("mode order: composing with a stored order", "[analysis]") {
   CHECK(ComposeModeOrder({}, {2, 0, 1}) == std::vector<int>{2, 0, 1});
   // Stored: reported k is network stored[k]; new k is reported new_to_old[k].
   CHECK(ComposeModeOrder({1, 2, 0}, {2, 0, 1}) == std::vector<int>{0, 1, 2});
+}
+
+TEST_CASE("mode order: a null mode first, the others by mean effect, smallest first", "[analysis]") {
+  // Reported modes 0..3, the null one reported 2; mode 1 has no measured edge and comes right after it.
+  CHECK(NullFirstModeOrder(2, {0.30, 0.0, 0.0, 0.10}, {5, 0, 7, 4}) == std::vector<int>{2, 1, 3, 0});
+  CHECK(NullFirstModeOrder(0, {0.0, 0.2, 0.1}, {3, 2, 2}) == std::vector<int>{0, 2, 1});
+  // On a model with a null mode: the sums are the own effects (the modes table's effect_m) of the edges of
+  // every 10th window, per mode at the last observed step, as `effects` has them. (An edge in the null mode
+  // there may be in another at other steps: its own effect need not be 0.)
+  ModelOptions o;
+  o.null_mode = true;
+  o.mode_dim = o.embed = 8;
+  o.hidden = 16;
+  const Predictor model(o, 7);
+  std::vector<double> sum(3, 0.0);
+  std::vector<long> edges(3, 0);
+  const Scene scene = LoadScene(test::ZaraTest());
+  AddEffectsPerMode(model, scene, 10, sum, edges);
+  std::vector<double> want_sum(3, 0.0);
+  std::vector<long> want_edges(3, 0);
+  ForEachEffectRowOfScene(model, scene, EffectsOptions{}, [&](const EffectRow& r) {
+    if ((r.step - 7) % 10 != 0) return;  // windows start 7 steps before their last observed one
+    want_sum[r.mode] += r.effect[3].final_m;
+    ++want_edges[r.mode];
+  });
+  INFO("edges per mode " << edges[0] << " " << edges[1] << " " << edges[2]);
+  CHECK(edges[1] + edges[2] > 0);
+  CHECK(edges == want_edges);
+  // Equal up to float rounding: the forecasts of a tenth of the windows are batched differently.
+  for (int m = 0; m < 3; ++m) CHECK(sum[m] == Approx(want_sum[m]).epsilon(1e-5));
 }

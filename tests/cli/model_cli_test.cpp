@@ -312,3 +312,45 @@ TEST_CASE("CLI: train --edge-frame agent stores the frame in the checkpoint; inf
   CHECK(r.err.find("--edge-frame") != std::string::npos);
   CHECK(Lines(r.err) == 1);
 }
+
+TEST_CASE("CLI: train --null-mode --social-nce, info names the null mode, order-modes keeps it first", "[cli]") {
+  test::TempDir dir;
+  const std::string run = dir.Path("run");
+  Run r = Modescope("train --set hotel --epochs 1 --max-windows 16 --val-k 2 --offset-base cv --rollout 1 --null-mode "
+                    "--social-nce 1 --out " + run, dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("  nce ") != std::string::npos);
+  const Predictor trained = Predictor::Load(run + "/best.pt");
+  CHECK(trained.Options().null_mode);
+  CHECK(trained.Options().social_nce == 1.0);
+  CHECK(trained.Options().nce_horizon == 4);  // the paper's defaults
+  CHECK(trained.Options().nce_temperature == 0.1);
+  r = Modescope("info " + run + "/best.pt", dir);
+  CHECK(r.out.find("3 modes, mode 1 the null mode") != std::string::npos);
+  r = Modescope("order-modes --model " + run + "/best.pt --data " + ZaraTest() + " --stride 20 --json --out " +
+                    dir.Path("ordered.pt"), dir);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["rule"] == "null mode first, the others by mean effect");
+  CHECK(j["new_mode_is_old_mode"][0] == 1);
+  CHECK(j["stored_network_order"][0] == 0);
+  // The other two in order of their mean effect, smallest first.
+  const auto effect = j["mean_effect_m_before"];
+  const int second = j["new_mode_is_old_mode"][1].get<int>() - 1, third = j["new_mode_is_old_mode"][2].get<int>() - 1;
+  CHECK(effect[second].get<double>() <= effect[third].get<double>());
+  // Bad values: one line naming the option, nothing written.
+  const std::pair<std::string, std::string> bad[] = {
+      {"--null-mode --variant v4", "--null-mode: needs discrete modes"},
+      {"--null-mode --modes 1", "--null-mode: needs discrete modes"},
+      {"--nce-radius 1", "--nce-radius: needs --social-nce WEIGHT"},
+      {"--social-nce 1 --nce-horizon 13", "--nce-horizon: expected 1 to 12"},
+      {"--social-nce -1", "--social-nce: expected a non-negative weight"},
+      {"--social-nce 1 --nce-temperature 0", "--nce-temperature: expected a positive length"}};
+  for (const auto& [flags, message] : bad) {
+    r = Modescope("train --set hotel --epochs 1 --max-windows 4 " + flags + " --out " + dir.Path("bad"), dir);
+    INFO(flags << ": " << r.err);
+    CHECK(r.code == 1);
+    CHECK(r.err.find(message) != std::string::npos);
+    CHECK(!std::filesystem::exists(dir.Path("bad")));
+  }
+}
