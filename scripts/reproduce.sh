@@ -4,7 +4,7 @@
 #   scripts/reproduce.sh -n SET [RUN_DIR]   only print the training command it would run
 # Builds if needed, then runs the training command the shipped checkpoint records (`modescope info`'s
 # training.command, its --out replaced by RUN_DIR: every flag and the seed as they made it), then
-# `calibrate` and `order-modes`, exactly as scripts/study_queue.sh made the study checkpoint of which
+# `calibrate` and `order-modes`, exactly as the study queue (now scripts/study.sh) made the study checkpoint of which
 # assets/models/SET-v1.pt is a copy (docs/RESULTS.md says which).
 # Compares, bit for bit: every row of the training log but its seconds column (the "# " provenance
 # lines name the machine and are left out), and the final checkpoint's weights' SHA-256, σ scale and

@@ -23,6 +23,7 @@ packages=(
   libcxxopts-dev catch2 nlohmann-json3-dev libssl-dev libcairo2-dev
   poppler-utils libxml2-utils
   ffmpeg
+  parallel  # GNU parallel: the study engine (scripts/study.sh) and its test
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
 

@@ -54,10 +54,12 @@ if [ "${1:-}" = train ]; then
   setting=$2 seed=$3 set=${4:-zara1}
   flags=$(flags_of "$setting")
   name=$set-$setting-s$seed dir=$runs/$set-$setting-s$seed
+  # Done already (a study run again, scripts/study.sh): nothing to do.
+  if [ -f "$dir/ordered.pt" ]; then echo "$name: trained already"; exit 0; fi
   mkdir -p "$runs"
-  resume=""; [ -f "$dir/last.pt" ] && resume=--resume
+  # --resume starts afresh where there is no checkpoint yet.
   # shellcheck disable=SC2086  # flags are words
-  $ms train --set "$set" --epochs 40 --seed "$seed" --rotate $flags --out "$dir" $resume 2> "$runs/$name.train.err"
+  $ms train --set "$set" --epochs 40 --seed "$seed" --rotate $flags --out "$dir" --resume 2>> "$runs/$name.train.err"
   $ms calibrate --model "$dir/best.pt" --set "$set" --out "$dir/calibrated.pt" --json > "$dir/calibrate.json"
   # A null mode's order reads each mode's effects: every 5th window of the training split is plenty.
   stride=1; case "$setting" in null*) stride=5 ;; esac

@@ -91,3 +91,7 @@ endif()
 # scripts/ship_best_seed.py's choice), on made-up measurements; Debian's pytest, no build needed.
 add_test(NAME scripts COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The study engines (scripts/study.sh on GNU parallel, scripts/study.slurm) running short trainings of the
+# built binary: a killed job resumes from its checkpoint.
+add_test(NAME study COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/study)
+set_tests_properties(study PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MODESCOPE=$<TARGET_FILE:modescope>")
