@@ -40,6 +40,7 @@ add_subdirectory(analysis)
 add_subdirectory(renderer)
 add_subdirectory(viewer)
 add_subdirectory(python)
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

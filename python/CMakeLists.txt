@@ -25,3 +25,6 @@ target_compile_definitions(modescope_python PRIVATE MODESCOPE_ASSETS_DIR="${MODE
 add_custom_command(TARGET modescope_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/modescope/__init__.py
           ${CMAKE_BINARY_DIR}/python/modescope/__init__.py)
+# Where cmake/install.cmake puts the package: Debian's python3 looks in lib/python3.X/dist-packages under
+# both /usr and /usr/local.
+set(MODESCOPE_PYTHON_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages/modescope PARENT_SCOPE)

@@ -91,6 +91,9 @@ endif()
 # scripts/ship_best_seed.py's choice), on made-up measurements; Debian's pytest, no build needed.
 add_test(NAME scripts COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The install layout and the .deb (cmake/install.cmake), run from a staged prefix outside the tree.
+add_test(NAME install COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install)
+set_tests_properties(install PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MODESCOPE_BUILD_DIR=${CMAKE_BINARY_DIR}")
 # The study engines (scripts/study.sh on GNU parallel, scripts/study.slurm) running short trainings of the
 # built binary: a killed job resumes from its checkpoint.
 add_test(NAME study COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/study)

@@ -33,7 +33,8 @@ int RunEval(int argc, char** argv) {
   uint64_t seed = 1;
   double heading_sigma = kHeadingSigmaDeg;
   opts.add_options()
-      ("model", "checkpoint; with --all, {set} in the name is replaced by each set", cxxopts::value(model_path))
+      ("model", "checkpoint; with --all, {set} in the name is replaced by each set (default, without --baseline or "
+                "--predictions: the shipped model of each set, models/SET-v1.pt of the assets)", cxxopts::value(model_path))
       ("baseline", "cv, kalman or cv-sampled (K headings around constant velocity) instead of a model",
        cxxopts::value(baseline))
       ("predictions", "instead of a model: another predictor's forecasts, a predictions CSV or TrajNet++ ndjson (.ndjson) "
@@ -71,6 +72,11 @@ int RunEval(int argc, char** argv) {
                      "modescope eval --model runs/mine/best.pt --test my-data/test",
                      "modescope eval --predictions my-model.csv --set zara1   (another predictor's samples)"}))
     return 0;
+  if (model_path.empty() && baseline.empty() && predictions.empty()) {
+    // The shipped models, found from any working directory; with --test, --set's (zara1 by default).
+    model_path = AssetsDir() + "/models/" + (test_dir.empty() ? std::string("{set}") : set) + "-v1.pt";
+    std::fprintf(stderr, "eval: no --model: the shipped model of the set, %s\n", model_path.c_str());
+  }
   CheckUser((model_path.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) + (predictions.empty() ? 0 : 1) == 1,
             "eval: give exactly one of --model FILE, --baseline cv|kalman|cv-sampled or --predictions FILE");
   CheckUser(!args.count("partial") || !predictions.empty(), "--partial: needs --predictions FILE");

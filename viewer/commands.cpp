@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <dlfcn.h>
+#include <filesystem>
+#include <string_view>
 
 #include "viewer/commands.h"
 
@@ -42,7 +45,23 @@ size_t CommandColumnWidth() {
 
 std::string AssetsDir() {
   if (const char* env = std::getenv("MODESCOPE_ASSETS"); env && *env) return env;
-  return MODESCOPE_ASSETS_DIR;
+  // Installed (cmake --install, the .deb): PREFIX/share/modescope, found from where this code was loaded
+  // from, so that a staged or relocated prefix works too: PREFIX/bin/modescope, or the Python module's
+  // PREFIX/lib/python3.X/dist-packages/modescope/_modescope.so.
+  Dl_info info{};
+  std::error_code ec;
+  std::filesystem::path self;
+  if (dladdr(reinterpret_cast<void*>(&AssetsDir), &info) && info.dli_fname &&
+      std::string_view(info.dli_fname).find(".so") != std::string_view::npos)
+    self = info.dli_fname;
+  else
+    self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const bool module = self.extension() == ".so";
+  std::filesystem::path prefix = self.parent_path().parent_path();
+  if (module) prefix = prefix.parent_path().parent_path().parent_path();
+  const std::filesystem::path installed = prefix / "share" / "modescope";
+  if (std::filesystem::is_directory(installed / "models", ec)) return installed.string();
+  return MODESCOPE_ASSETS_DIR;  // the source tree
 }
 
 }  // namespace modescope
