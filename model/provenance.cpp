@@ -12,13 +12,20 @@ namespace modescope {
 
 std::string LibTorchVersion() { return TORCH_VERSION; }
 
-Provenance CurrentProvenance(const std::string& command, const std::vector<std::string>& files) {
+Provenance CurrentProvenance(const std::string& command, const std::vector<std::string>& files,
+                             const std::string& root, const std::string& root_shown) {
   Provenance p;
+  if (!root.empty()) p.data_root = root_shown.empty() ? root : root_shown;
   p.build = ThisBuild();
   p.libtorch_version = LibTorchVersion();
   p.numerics = CurrentNumerics();
   p.command = command;
-  for (const std::string& f : files) p.data_files.emplace_back(f, ChecksumFiles({f}));
+  for (const std::string& f : files) {
+    std::string path = f;
+    if (!root.empty() && f.size() > root.size() && f.compare(0, root.size(), root) == 0 && f[root.size()] == '/')
+      path = f.substr(root.size() + 1);
+    p.data_files.emplace_back(path, ChecksumFiles({f}));
+  }
   return p;
 }
 
@@ -49,6 +56,7 @@ void ForEachField(P& p, F f) {
 std::string ToJson(const Provenance& p) {
   nlohmann::ordered_json j;
   ForEachField(p, [&](const char* key, const auto& value) { j[key] = value; });
+  if (!p.data_root.empty()) j["data_root"] = p.data_root;  // absent: paths as given
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
   for (const auto& [path, sha] : p.data_files) files.push_back({{"path", path}, {"sha256", sha}});
   j["data_files"] = files;
@@ -63,6 +71,7 @@ Provenance ProvenanceFromJson(const std::string& json, const std::string& where)
       if constexpr (std::is_same_v<std::decay_t<decltype(value)>, bool>) value = j.value(key, false);
       else value = j.contains(key) ? j.at(key).get<std::string>() : std::string("not recorded");
     });
+    p.data_root = j.value("data_root", std::string());
     if (j.contains("data_files"))
       for (const auto& f : j.at("data_files")) p.data_files.emplace_back(f.at("path").get<std::string>(), f.at("sha256").get<std::string>());
   } catch (const nlohmann::json::exception& e) {
@@ -86,7 +95,7 @@ std::string DescribeProvenance(const Provenance& p, bool with_files) {
   line("CPU", n.cpu);
   if (!p.command.empty()) line("command", p.command);
   if (with_files) {
-    line("data files", std::to_string(p.data_files.size()));
+    line("data files", std::to_string(p.data_files.size()) + (p.data_root.empty() ? "" : ", under " + p.data_root));
     for (const auto& [path, sha] : p.data_files) s += "    " + sha + "  " + path + "\n";
   }
   return s;

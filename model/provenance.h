@@ -16,11 +16,16 @@ struct Provenance {
   std::string libtorch_version;
   NumericsReport numerics;   // model/numerics.h
   std::string command;
+  // Where the data files' paths start: the data root as the user named it (empty: the paths are as
+  // given, e.g. --train DIR's). The paths under it are relative, so a record names no machine's folders.
+  std::string data_root;
   std::vector<std::pair<std::string, std::string>> data_files;  // (path, SHA-256 hex), in reading order
 };
 
-// This process's provenance for `command`, reading and hashing `files`.
-Provenance CurrentProvenance(const std::string& command, const std::vector<std::string>& files);
+// This process's provenance for `command`, reading and hashing `files`. With a `root`, files under it are
+// recorded relative to it and the record's data_root is `root_shown` (how the user named it).
+Provenance CurrentProvenance(const std::string& command, const std::vector<std::string>& files,
+                             const std::string& root = "", const std::string& root_shown = "");
 
 // One line of JSON, and back (a field a record lacks reads "not recorded"); FromJson throws
 // UserError naming `where` for anything else.

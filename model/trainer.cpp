@@ -236,7 +236,9 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   info.world_size = ranks ? ranks->size() : 1;
   std::vector<std::string> data_files = train_files;
   for (const std::string& f : ListSceneFiles(val_dir)) data_files.push_back(f);
-  info.provenance = ToJson(CurrentProvenance(o.command, data_files));
+  // Paths relative to the data root, as the user named it: the SHA-256 identifies a file, not one machine's folders.
+  info.provenance = ToJson(own_layout ? CurrentProvenance(o.command, data_files)
+                                      : CurrentProvenance(o.command, data_files, o.data_root, o.data_root_shown));
   int start_epoch = 1;
   double best_ade = std::numeric_limits<double>::infinity();
   if (writer) RemoveStaleTemporaries(o.out_dir);

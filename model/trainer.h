@@ -11,6 +11,9 @@ namespace modescope {
 struct TrainOptions {
   std::string set = "zara1";
   std::string data_root;        // holds <set>/train and <set>/val
+  // How the provenance names data_root (the data files are recorded relative to it): as the user gave it,
+  // or the shipped data's name; empty: data_root itself.
+  std::string data_root_shown;
   // Any split layout instead: folders (or files) of training and validation scenes;
   // both or neither. The checkpoint records train_dir as the data it was trained on.
   std::string train_dir, val_dir;

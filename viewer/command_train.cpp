@@ -108,6 +108,7 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
             "--lr-schedule: expected constant or cosine, got '" + schedule + "'");
   o.lr_schedule = schedule == "cosine" ? TrainOptions::LrSchedule::kCosine : TrainOptions::LrSchedule::kConstant;
   o.resume = args.count("resume") > 0;
+  o.data_root_shown = args.count("data-root") ? o.data_root : "the shipped ETH/UCY data (data/eth_ucy of the assets)";
   o.select_by = ParseSelectBy(args["select-by"].as<std::string>());
 }
 

@@ -102,15 +102,25 @@ TEST_CASE("a checkpoint and its log record what made them; info reads old and ne
   CHECK(j["training"]["epochs"] == 1);
   CHECK(j["training"]["epoch"] == 1);
   CHECK(j["verified"] == true);
-  // Every file read, train then val, each with its own SHA-256.
-  const std::string root = std::string(MODESCOPE_ASSETS_DIR) + "/data/eth_ucy/zara1/";
-  std::vector<std::string> files = ListSceneFiles(root + "train");
-  for (const std::string& f : ListSceneFiles(root + "val")) files.push_back(f);
+  // Every file read, train then val, each with its own SHA-256, its path relative to the data root (no
+  // machine's folders: the record reads the same wherever it was trained).
+  const std::string root = std::string(MODESCOPE_ASSETS_DIR) + "/data/eth_ucy/";
+  std::vector<std::string> files = ListSceneFiles(root + "zara1/train");
+  for (const std::string& f : ListSceneFiles(root + "zara1/val")) files.push_back(f);
   REQUIRE(p["data_files"].size() == files.size());
+  CHECK(p["data_root"] == "the shipped ETH/UCY data (data/eth_ucy of the assets)");
   for (size_t i = 0; i < files.size(); ++i) {
-    CHECK(p["data_files"][i]["path"] == files[i]);
+    CHECK(p["data_files"][i]["path"] == files[i].substr(root.size()));
+    CHECK(p["data_files"][i]["path"].get<std::string>().rfind("zara1/", 0) == 0);
     CHECK(p["data_files"][i]["sha256"] == ChecksumFiles({files[i]}));
   }
+  CHECK(info.out.find(MODESCOPE_ASSETS_DIR) == std::string::npos);
+  // A data root the user names is recorded as named.
+  const std::string rel = dir.Path("rel");
+  REQUIRE(Modescope("train --set zara1 --data-root " + root + " --epochs 1 --max-windows 4 --val-k 2 --out " + rel, dir).code == 0);
+  const auto named = nlohmann::json::parse(Modescope("info " + rel + "/best.pt --json", dir).out)["provenance"];
+  CHECK(named["data_root"] == root);
+  CHECK(named["data_files"][0]["path"] == files[0].substr(root.size()));
   // The log's first line is the same provenance.
   const std::string first = test::Head(run + "/train.log", 1);
   REQUIRE(first.rfind("# provenance: ", 0) == 0);
