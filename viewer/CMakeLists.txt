@@ -8,6 +8,7 @@ modescope_add_library(modescope_viewer
   command_eval.cpp
   command_calibrate_sigma.cpp
   command_sample.cpp
+  sample_output.cpp
   command_bench.cpp
   model_flags.cpp
   scene_flags.cpp
@@ -15,6 +16,9 @@ modescope_add_library(modescope_viewer
   scene_camera.cpp
   command_render.cpp
   command_modes.cpp
+  mode_flags.cpp
+  command_stats.cpp
+  stats_job.cpp
   command_neighborhoods.cpp
   stats_charts.cpp
   command_report.cpp
