@@ -5,7 +5,8 @@ reported and never chosen on. Per set, each setting's seeds against the shipped 
 (cv-rollout-single, seeds 1-3):
   1. the median over seed pairs of ARI >= 0.8, on all edges and on the edges that matter in both runs;
   2. in every seed, a mode besides the null one (reported mode 1) labelled by its effect: avoiding,
-     slowing or speeding ("no interaction" is a label by effect, but of a mode that does nothing);
+     slowing or speeding, and not also "no interaction" (a label by effect too, but of a mode whose mean
+     effect is under 5 cm: "no interaction, slowing" does not count);
   3. the share of scenario-A edges that matter (own effect >= 5 cm) and the single forecast's Col-II,
      three-seed means, no worse than the shipped recipe's;
   4. the three-seed mean val ADE, single and best-of-20, at most 0.01 m worse than the shipped recipe's.
@@ -37,9 +38,15 @@ def seed_row(set_, setting, seed, split):
     s = ev["sets"][0]
     labels = [m["label"] for m in eff["by_mode"]]
     a = eff["own"]["by_scenario"]["A"]["does_nothing_share"]["mean"]
+    # The shipped recipe has no null mode: any of its modes counts.
+    others = labels if setting == BASE else labels[1:]
     return {"ade": s["ade_per_pedestrian"], "single": s["ade_k1"], "col2": s["col2"], "a_matter": 1 - a,
-            "labels": labels, "labelled": any(l in DOING for l in labels[1:]) if setting != BASE else
-            any(l in DOING for l in labels)}
+            "labels": labels, "labelled": any(does_something(l) for l in others)}
+
+
+def does_something(label):
+    parts = label.split(", ")
+    return "no interaction" not in parts and any(p in DOING for p in parts)
 
 
 def agreement(set_, setting, split):
@@ -65,7 +72,7 @@ def verdict(set_, setting, split="val"):
     ari_all, ari_matter, _ = agree
     bars = {
         1: (ari_all >= 0.8 and ari_matter >= 0.8, f"median ARI {ari_all:.2f} all, {ari_matter:.2f} on edges that matter"),
-        2: (all(r["labelled"] for r in rows), "labels " + "; ".join(", ".join(r["labels"]) for r in rows)),
+        2: (all(r["labelled"] for r in rows), "labels " + "; ".join(" / ".join(r["labels"]) for r in rows)),
         3: (mean(rows, "a_matter") >= mean(base, "a_matter") and mean(rows, "col2") <= mean(base, "col2"),
             f"A edges that matter {100 * mean(rows, 'a_matter'):.1f} % (shipped {100 * mean(base, 'a_matter'):.1f} %), "
             f"Col-II {100 * mean(rows, 'col2'):.2f} % (shipped {100 * mean(base, 'col2'):.2f} %)"),
@@ -90,7 +97,7 @@ def main(sets):
                     continue
                 test = f"{t['ade']:.3f} / {t['single']:.3f}" if t else ""
                 print(f"| {set_} | {setting} | {seed} | {v['ade']:.3f} / {v['single']:.3f} | {test} | "
-                      f"{100 * v['col2']:.2f} | {100 * v['a_matter']:.1f} | {', '.join(v['labels'])} |")
+                      f"{100 * v['col2']:.2f} | {100 * v['a_matter']:.1f} | {' / '.join(v['labels'])} |")
     print()
     for set_ in sets:
         for setting in settings:

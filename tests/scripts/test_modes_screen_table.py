@@ -36,7 +36,10 @@ def test_a_setting_passes_only_where_every_bar_holds(tmp_path):
         # Passes: stable, a labelled mode besides the null one, more A edges matter, fewer collisions, ADE within 0.01.
         write_run(out, f"zara1-good-s{seed}", 0.305, 0.455, 0.050, 0.60, ["no interaction", "unlabelled", "avoiding"])
         # Fails 2 (only the null mode is labelled "avoiding", in seed 3) and 4 (single ADE 0.02 worse).
-        labels = ["avoiding", "unlabelled", "unlabelled"] if seed == 3 else ["no interaction", "slowing", "unlabelled"]
+        # (seed 2's "no interaction, slowing" is a mode that does nothing: it does not count either)
+        labels = (["avoiding", "unlabelled", "unlabelled"] if seed == 3 else
+                  ["no interaction", "no interaction, slowing", "slowing"] if seed == 2 else
+                  ["no interaction", "slowing", "unlabelled"])
         write_run(out, f"zara1-bad-s{seed}", 0.30, 0.47, 0.050, 0.60, labels)
     write_agree(out, "zara1", "cv-rollout-single", [0.6, 0.6, 0.6], [0.3, 0.3, 0.3])
     write_agree(out, "zara1", "good", [0.85, 0.9, 0.7], [0.82, 0.81, 0.95])
@@ -47,6 +50,8 @@ def test_a_setting_passes_only_where_every_bar_holds(tmp_path):
     bad = m.verdict("zara1", "bad")
     assert [k for k, (ok, _) in bad.items() if not ok] == [2, 4]
     assert "ADE single 0.470 (shipped 0.450)" in bad[4][1]
+    assert m.does_something("slowing") and m.does_something("avoiding, slowing")
+    assert not m.does_something("no interaction, slowing") and not m.does_something("unlabelled")
     # Bar 1 on the edges that matter alone: a median of 0.79 fails.
     write_agree(out, "zara1", "bad", [0.85, 0.9, 0.7], [0.5, 0.79, 0.95])
     assert not m.verdict("zara1", "bad")[1][0]
