@@ -1,7 +1,8 @@
 # modescope: learn, compute and show pedestrian interaction modes.
 #
 # One library per folder; dependencies run one way only:
-#   viewer -> analysis -> model -> base   (model is the only place that knows LibTorch)
+#   viewer -> analysis -> model -> model/data -> base   (model is the only place that knows LibTorch;
+#                                                        model/data, scenes to scores, knows none)
 #   viewer -> renderer -> base            (renderer knows no model and no LibTorch)
 # base (errors, atomic files and folders, reading files, digests) is under every layer.
 cmake_minimum_required(VERSION 3.25)

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "model/baselines.h"
-#include "model/predictions/predictions.h"
+#include "model/data/baselines.h"
+#include "model/data/predictions/predictions.h"
 
 namespace modescope {
 namespace {

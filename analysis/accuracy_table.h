@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "analysis/social_share.h"
-#include "model/collisions.h"
+#include "model/data/collisions.h"
 #include "model/evaluate.h"
 #include "model/predictor.h"
 
 namespace modescope {
 
-struct Predictions;  // model/predictions/predictions.h
+struct Predictions;  // model/data/predictions/predictions.h
 
 struct AccuracyTarget {
   std::string set, split;  // a shipped set's split, or "-" and the folder given
@@ -27,7 +27,7 @@ struct AccuracyRequest {
   std::string label;  // what is scored, as the JSON names it (the --model pattern or the baseline)
   std::vector<AccuracyTarget> targets;
   std::string baseline;                     // cv, kalman, cv-sampled; empty: the targets' models
-  // Instead of a model or baseline: another predictor's forecasts (model/predictions/predictions.h),
+  // Instead of a model or baseline: another predictor's forecasts (model/data/predictions/predictions.h),
   // K = 1 from sample 0 (or the samples' mean with single kSampleMean); with `partial`, windows
   // without predictions are left out and counted.
   std::string predictions;
@@ -47,7 +47,7 @@ struct AccuracyRequest {
   bool all_singles = false;                 // score every single-forecast option from the same draws
   std::optional<double> sample_sigma_scale;  // overrides each checkpoint's
   bool average = false;                     // add the mean over the rows (--all)
-  CollisionOptions collisions;              // Col-I and Col-II (model/collisions.h)
+  CollisionOptions collisions;              // Col-I and Col-II (model/data/collisions.h)
   // A model's forecasts also with every neighbour left out, on the same draws (analysis/social_share.h).
   bool alone = false;
   BootstrapOptions bootstrap;               // the social share's interval

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "model/scene.h"
-#include "model/window.h"
+#include "model/data/scene.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

@@ -5,7 +5,7 @@
 #include "analysis/mode_consensus.h"
 #include "analysis/mode_effects.h"
 #include "base/user_error.h"
-#include "model/predictions/predictions.h"
+#include "model/data/predictions/predictions.h"
 
 namespace modescope {
 

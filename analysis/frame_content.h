@@ -9,13 +9,13 @@
 
 #include "analysis/frame_modes.h"
 #include "model/predictor.h"
-#include "model/scene.h"
-#include "model/window.h"
+#include "model/data/scene.h"
+#include "model/data/window.h"
 
 namespace modescope {
 
 struct SceneRuns;    // analysis/mode_consensus.h
-struct Predictions;  // model/predictions/predictions.h
+struct Predictions;  // model/data/predictions/predictions.h
 
 struct FrameRequest {
   int agent = -1;           // pedestrian id; -1: every agent

@@ -5,7 +5,7 @@
 
 #include "model/predictor.h"
 #include "analysis/neighborhood.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

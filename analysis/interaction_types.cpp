@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/baselines.h"
+#include "model/data/baselines.h"
 
 namespace modescope {
 namespace {

@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -8,7 +8,7 @@
 #include "analysis/frame_modes.h"
 #include "analysis/mode_agreement.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -8,7 +8,7 @@
 #include "analysis/interaction_types.h"
 #include "base/user_error.h"
 #include "model/edge_effects.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

@@ -19,7 +19,7 @@
 #include "analysis/relation.h"
 #include "analysis/track_bootstrap.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

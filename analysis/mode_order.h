@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

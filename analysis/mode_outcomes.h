@@ -11,7 +11,7 @@
 #include "analysis/cluster_bootstrap.h"
 #include "analysis/mode_effects.h"
 #include "analysis/mode_table.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

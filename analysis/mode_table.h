@@ -10,7 +10,7 @@
 #include "analysis/neighborhood.h"
 #include "analysis/relation.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -1,11 +1,11 @@
 #pragma once
-// The neighbour pairs of a rule (model/neighborhood.h) at one step, Voronoi rules included
+// The neighbour pairs of a rule (model/data/neighborhood.h) at one step, Voronoi rules included
 // (CGAL, analysis/voronoi/): what analysis hands the network as explicit edges.
 #include <Eigen/Core>
 #include <utility>
 #include <vector>
 
-#include "model/neighborhood.h"
+#include "model/data/neighborhood.h"
 
 namespace modescope {
 

@@ -8,7 +8,7 @@
 #include "analysis/neighborhood.h"
 #include "analysis/rule_accuracy.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -16,7 +16,7 @@
 
 #include "analysis/neighborhood.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

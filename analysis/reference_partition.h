@@ -12,7 +12,7 @@
 #include "analysis/neighborhood.h"
 #include "model/edge_descriptor.h"
 #include "model/model_options.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -8,7 +8,7 @@
 #include "analysis/neighborhood.h"
 #include "model/evaluate.h"
 #include "model/predictor.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

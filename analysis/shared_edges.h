@@ -9,7 +9,7 @@
 #include "analysis/neighborhood.h"
 #include "model/model_options.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -12,7 +12,7 @@
 
 #include "analysis/track_bootstrap.h"
 #include "model/predictor.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

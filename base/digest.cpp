@@ -1,5 +1,7 @@
 #include "base/digest.h"
 
+#include <fstream>
+
 #include <openssl/evp.h>
 
 #include "base/user_error.h"
@@ -32,6 +34,17 @@ std::string Sha256::HexDigest() {
     out += hex[digest[i] & 15];
   }
   return out;
+}
+
+std::string ChecksumFiles(const std::vector<std::string>& files) {
+  Sha256 h;
+  for (const std::string& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    CheckUser(static_cast<bool>(in), f + ": cannot open for reading");
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) h.Update(buf, static_cast<size_t>(in.gcount()));
+  }
+  return h.HexDigest();
 }
 
 }  // namespace modescope

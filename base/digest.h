@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace modescope {
 
@@ -22,5 +23,8 @@ class Sha256 {
   struct Ctx;
   std::unique_ptr<Ctx> ctx_;
 };
+
+// SHA-256 of the bytes of the files, in order, as 64 hex digits; UserError for a file that cannot be read.
+std::string ChecksumFiles(const std::vector<std::string>& files);
 
 }  // namespace modescope

@@ -1,30 +1,17 @@
-# model: data loading and windows, the network, losses, training, sampling,
-# evaluation, baselines, checkpoints. The only target that knows LibTorch;
-# headers under internal/ include it and are for model/ and its tests only.
+# model: the network, losses, training, sampling and its evaluation, effects, checkpoints, ranks; on
+# model/data (scenes, windows, formats, futures and their scores, baselines, predictions files: no
+# LibTorch). The only target that knows LibTorch; headers under internal/ include it and are for
+# model/ and its tests only.
+add_subdirectory(data)
 modescope_add_library(modescope_model
-  scene.cpp
-  formats/fields.cpp
-  formats/trajectory_file.cpp
-  formats/text_format.cpp
-  formats/obsmat_format.cpp
-  formats/csv_format.cpp
-  formats/ndjson_format.cpp
-  formats/vsp_format.cpp
-  window.cpp
-  neighborhood.cpp
   numerics.cpp
   provenance.cpp
   model_options.cpp
   edge_descriptor.cpp
   predictor.cpp
   evaluate.cpp
-  collisions.cpp
   edge_effects.cpp
-  predictions/predictions.cpp
-  predictions/predictions_csv.cpp
-  predictions/predictions_ndjson.cpp
   sigma_calibration.cpp
-  baselines.cpp
   trainer.cpp
   bench.cpp
   distributed/ranks.cpp
@@ -47,7 +34,7 @@ modescope_add_library(modescope_model
   internal/social_nce.cpp
   internal/social_over_ranks.cpp
 )
-target_link_libraries(modescope_model PUBLIC modescope_base Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_link_libraries(modescope_model PUBLIC modescope_data modescope_base Eigen3::Eigen PRIVATE torch nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_precompile_headers(modescope_model PRIVATE <torch/torch.h>)
 # Data-parallel training (distributed/): c10d's Gloo process group (its headers need USE_C10D_GLOO, which
 # the torch target defines) has inline parts that need Gloo's own library (libgloo-dev).

@@ -13,7 +13,7 @@ std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::v
                                        int repeats, uint64_t seed, const std::string& trace_path,
                                        const RankOptions* rank_options, int warmup, RankTiming* timing) {
   Predictor model(options, seed);
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   net->train();
   torch::optim::RMSprop optimizer(net->parameters(), torch::optim::RMSpropOptions(1e-3));
   std::unique_ptr<Ranks> ranks;

@@ -5,7 +5,7 @@
 
 #include "model/distributed/rank_options.h"
 #include "model/model_options.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

@@ -126,7 +126,7 @@ std::vector<std::vector<EdgeEffect>> EdgeEffects(const Predictor& model, const s
   CheckUser(o.variant == "v1" || o.variant == "v3",
             "effects: needs a model with discrete modes (v1 or v3), not " + o.variant);
   torch::NoGradGuard no_grad;
-  auto& net = const_cast<Predictor&>(model).impl().net;
+  auto& net = ImplOf(model).net;
   std::vector<std::vector<EdgeEffect>> out;
   // Chunks of windows: enough rows for the products to be efficient, few enough to stay in cache.
   constexpr size_t kChunk = 16;

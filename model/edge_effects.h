@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "model/predictor.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

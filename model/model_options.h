@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "model/neighborhood.h"
-#include "model/window.h"
+#include "model/data/neighborhood.h"
+#include "model/data/window.h"
 
 namespace modescope {
 
@@ -63,6 +63,9 @@ struct ModelOptions {
   // The null mode (docs/MODEL.md, "The null mode"): network mode 0 adds exactly nothing to the agent's
   // social state, as NRI's "no interaction" edge type; its R-slice of E_hat is zero by construction.
   bool null_mode = false;
+  // A prior on the modes after NRI's sparsity prior (docs/MODEL.md, "The null mode"): the probability of
+  // the null mode, the others sharing the rest; training adds KL(p(G | E_ij) || prior) of every edge (0: none).
+  double null_prior = 0.0;
   // The contrastive social term after Social-NCE (docs/MODEL.md, "A contrastive social term"): its weight
   // in L_all (0: none) and, with the paper's defaults, its temperature (m), horizon (predicted steps), the
   // radius (m) of the negatives around each neighbour's future position and the noise (m) on every sample.

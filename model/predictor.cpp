@@ -351,64 +351,6 @@ internal::Edges EdgesFromRule(const EdgeRule& rule, const torch::Tensor& pos, co
 
 }  // namespace
 
-SingleForecast ParseSingleForecast(const std::string& name) {
-  for (SingleForecast s : kSingleForecasts)
-    if (name == Name(s)) return s;
-  throw UserError("--single: expected mode, mixture-mean, mean, likely or medoid, got \"" + name + "\"");
-}
-
-const char* Name(SingleForecast s) {
-  switch (s) {
-    case SingleForecast::kMode: return "mode";
-    case SingleForecast::kMixtureMean: return "mixture-mean";
-    case SingleForecast::kSampleMean: return "mean";
-    case SingleForecast::kLikelySample: return "likely";
-    case SingleForecast::kMedoid: return "medoid";
-  }
-  return "mode";
-}
-
-std::vector<float> SingleForecastFromSamples(const Futures& f, SingleForecast single) {
-  CheckUser(single == SingleForecast::kSampleMean || single == SingleForecast::kMedoid ||
-                (single == SingleForecast::kLikelySample &&
-                 f.log_density.size() == static_cast<size_t>(f.k) * f.agents),
-            std::string("the single forecast '") + Name(single) + "' cannot be made from these samples alone");
-  const int k = f.k, n = f.agents, pred = f.pred_steps;
-  std::vector<float> out(static_cast<size_t>(n) * pred * 2, 0.f);
-  for (int a = 0; a < n; ++a) {
-    int pick = -1;
-    if (single == SingleForecast::kLikelySample) {
-      pick = 0;
-      for (int s = 1; s < k; ++s)
-        if (f.log_density[s * n + a] > f.log_density[pick * n + a]) pick = s;
-    } else if (single == SingleForecast::kMedoid) {
-      double best = 0;
-      for (int s = 0; s < k; ++s) {
-        double sum = 0;
-        for (int q = 0; q < k; ++q)
-          for (int t = 0; t < pred; ++t)
-            sum += std::hypot(f.At(s, a, t, 0) - f.At(q, a, t, 0), f.At(s, a, t, 1) - f.At(q, a, t, 1));
-        if (pick < 0 || sum < best) {
-          pick = s;
-          best = sum;
-        }
-      }
-    }
-    for (int t = 0; t < pred; ++t)
-      for (int xy = 0; xy < 2; ++xy) {
-        float v = 0;
-        if (pick >= 0) {
-          v = f.At(pick, a, t, xy);
-        } else {
-          double sum = 0;
-          for (int s = 0; s < k; ++s) sum += f.At(s, a, t, xy);
-          v = static_cast<float>(sum / k);
-        }
-        out[(static_cast<size_t>(a) * pred + t) * 2 + xy] = v;
-      }
-  }
-  return out;
-}
 
 std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
                                        const EdgeRule& edge_rule, SingleForecast single) const {
@@ -462,16 +404,6 @@ std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows
   return out;
 }
 
-std::string ChecksumFiles(const std::vector<std::string>& files) {
-  Sha256 h;
-  for (const std::string& f : files) {
-    std::ifstream in(f, std::ios::binary);
-    CheckUser(static_cast<bool>(in), f + ": cannot open for reading");
-    char buf[65536];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) h.Update(buf, static_cast<size_t>(in.gcount()));
-  }
-  return h.HexDigest();
-}
 
 }  // namespace modescope
 

@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "model/data/futures.h"
+#include "model/data/window.h"
 #include "model/model_options.h"
-#include "model/window.h"
 
 namespace modescope {
 
@@ -35,42 +36,6 @@ struct EdgeMode {
   std::vector<float> probs;  // G probabilities, summing to 1
   int mode = 0;              // argmax, 0-based
 };
-
-// How the one forecast of each agent is made (docs/MODEL.md, "A single forecast").
-enum class SingleForecast {
-  kMode,          // "mode": the most probable component's mean at each step, fed back (the paper's V2)
-  kMixtureMean,   // "mixture-mean": the mixture's mean at each step, fed back
-  kSampleMean,    // "mean": the mean of the K sampled futures (the predictive mean)
-  kLikelySample,  // "likely": the sample with the largest density under the model's own mixtures
-  kMedoid,        // "medoid": the sample with the least summed ADE to the other samples
-};
-// The default: of the five, the mixture's mean fed back has the best single-forecast ADE on the
-// val split of all five sets (docs/RESULTS.md, "A single forecast"); the paper's V2 is kMode.
-constexpr SingleForecast kDefaultSingleForecast = SingleForecast::kMixtureMean;
-// Parses a name above; throws UserError naming --single.
-SingleForecast ParseSingleForecast(const std::string& name);
-const char* Name(SingleForecast s);
-constexpr SingleForecast kSingleForecasts[] = {SingleForecast::kMode, SingleForecast::kMixtureMean,
-                                               SingleForecast::kSampleMean, SingleForecast::kLikelySample,
-                                               SingleForecast::kMedoid};
-
-// K sampled futures of every agent of a window.
-struct Futures {
-  int k = 0, agents = 0, pred_steps = 0;
-  std::vector<float> pos_m;          // [k][agent][step][xy]
-  std::vector<float> most_likely_m;  // [agent][step][xy], the single (K = 1) forecast, by Sample's `single`
-  std::vector<float> log_density;    // [k][agent]: each sample's log density under the model (empty for baselines)
-  float At(int sample, int agent, int step, int xy) const {
-    return pos_m[((static_cast<size_t>(sample) * agents + agent) * pred_steps + step) * 2 + xy];
-  }
-  float MostLikely(int agent, int step, int xy) const {
-    return most_likely_m[(static_cast<size_t>(agent) * pred_steps + step) * 2 + xy];
-  }
-};
-
-// The single forecast of each agent [agent][step][xy] made from f's K samples: kSampleMean,
-// kLikelySample (needs f.log_density) or kMedoid; the others need the model (Predictor::Sample).
-std::vector<float> SingleForecastFromSamples(const Futures& f, SingleForecast single);
 
 // A neighbourhood the model cannot compute itself (Voronoi, in analysis/): the
 // ordered edges (agent, neighbour) among one window's agents at one step, from
@@ -133,10 +98,9 @@ class Predictor {
   std::vector<Futures> Sample(const std::vector<const Window*>& windows, int k, uint64_t seed,
                               const EdgeRule& edge_rule = {}, SingleForecast single = kDefaultSingleForecast) const;
 
-  struct Impl;
-  Impl& impl() { return *impl_; }
-
  private:
+  struct Impl;  // model/internal/predictor_impl.h: the network behind it, for model/ and its tests only
+  friend Impl& ImplOf(const Predictor& p);
   explicit Predictor(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
@@ -146,8 +110,6 @@ class Predictor {
 // Needs at least two rows.
 double RateReductionOfRows(const Eigen::MatrixXf& rows, const std::vector<int>& mode, int modes, double eps2);
 
-// SHA-256 of the bytes of the files, in order, as 64 hex digits.
-std::string ChecksumFiles(const std::vector<std::string>& files);
 
 }  // namespace modescope
 

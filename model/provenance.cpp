@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
+#include "base/digest.h"
 #include "base/user_error.h"
 #include "model/predictor.h"
 

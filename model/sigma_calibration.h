@@ -7,7 +7,7 @@
 
 #include "model/evaluate.h"
 #include "model/predictor.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 

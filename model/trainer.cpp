@@ -18,7 +18,7 @@
 #include "model/internal/train_step.h"
 #include "model/predictor.h"
 #include "model/provenance.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 namespace {
@@ -270,7 +270,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   }
   // Every epoch's files: best.pt, the optimizer's state, the log, and last.pt last, each
   // written whole and renamed; last.pt's epoch is the last complete one (docs/RELIABILITY.md).
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   torch::optim::RMSprop optimizer(net->parameters(), torch::optim::RMSpropOptions(o.lr));
   if (o.resume && start_epoch > 1) {
     const std::string opt = OptimizerPath(o.out_dir, start_epoch - 1);

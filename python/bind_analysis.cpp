@@ -7,7 +7,7 @@
 #include "analysis/accuracy_table.h"
 #include "analysis/audit.h"
 #include "base/user_error.h"
-#include "model/predictions/predictions.h"
+#include "model/data/predictions/predictions.h"
 #include "python/bindings.h"
 #include "viewer/commands.h"  // AssetsDir
 

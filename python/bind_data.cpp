@@ -1,11 +1,11 @@
-// Files and windows: read_trajectories, windows, Window (model/scene.h, model/window.h).
+// Files and windows: read_trajectories, windows, Window (model/data/scene.h, model/data/window.h).
 #include <pybind11/stl.h>
 
 #include <string>
 
 #include "base/user_error.h"
-#include "model/scene.h"
-#include "model/window.h"
+#include "model/data/scene.h"
+#include "model/data/window.h"
 #include "python/bindings.h"
 #include "viewer/commands.h"  // AssetsDir
 

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "base/user_error.h"
-#include "model/predictions/predictions.h"
+#include "model/data/predictions/predictions.h"
 #include "renderer/image_sink.h"
 #include "viewer/scene_view.h"
 #include "python/bindings.h"

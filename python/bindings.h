@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "model/predictions/predictions.h"
-#include "model/window.h"
+#include "model/data/predictions/predictions.h"
+#include "model/data/window.h"
 
 namespace modescope::python {
 

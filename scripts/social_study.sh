@@ -42,11 +42,14 @@ flags_of() {
     # rollout term's; its temperature, horizon, radius and noise the paper's defaults).
     null) echo "--offset-base cv --rollout 1 --select-by single --null-mode" ;;
     null-nce) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1" ;;
+    # After seed 1 of null left the null mode empty: NRI's sparsity prior on it (docs/MODEL.md, "The null mode").
+    null-prior) echo "--offset-base cv --rollout 1 --select-by single --null-mode --null-prior 0.9" ;;
+    null-prior-nce) echo "--offset-base cv --rollout 1 --select-by single --null-mode --null-prior 0.9 --social-nce 1" ;;
     null-g2) echo "--offset-base cv --rollout 1 --select-by single --null-mode --modes 2" ;;
     null-g4) echo "--offset-base cv --rollout 1 --select-by single --null-mode --modes 4" ;;
     null-nce-g2) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1 --modes 2" ;;
     null-nce-g4) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1 --modes 4" ;;
-    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single, null, null-nce, null-g2, null-g4, null-nce-g2, null-nce-g4)" >&2; exit 2 ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single, null, null-nce, null-prior, null-prior-nce, null-g2, null-g4, null-nce-g2, null-nce-g4)" >&2; exit 2 ;;
   esac
 }
 

@@ -9,10 +9,17 @@ modescope_add_test(test_base
   SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp base/base64_test.cpp
   LIBS modescope_base Eigen3::Eigen)
 
+# model/data: scenes, formats, windows, neighbourhoods, collisions; no LibTorch, so this process starts at once.
+modescope_add_test(test_data
+  TAGS data
+  SOURCES model_data/scene_test.cpp model_data/window_test.cpp model_data/neighborhood_test.cpp
+          model_data/collisions_test.cpp model_data/formats_test.cpp
+  LIBS modescope_data Eigen3::Eigen)
+
 modescope_add_test(test_model
-  TAGS data model
-  SOURCES model/scene_test.cpp model/window_test.cpp model/neighborhood_test.cpp model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/social_term_test.cpp model/rate_reduction_over_ranks_test.cpp model/single_forecast_test.cpp model/lstm_sequence_test.cpp model/fast_linalg_test.cpp
-          model/evaluate_test.cpp model/collisions_test.cpp model/edge_effects_test.cpp model/forecast_training_test.cpp model/mode_order_test.cpp model/checkpoint_test.cpp model/formats_test.cpp
+  TAGS model
+  SOURCES model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/social_term_test.cpp model/rate_reduction_over_ranks_test.cpp model/single_forecast_test.cpp model/lstm_sequence_test.cpp model/fast_linalg_test.cpp
+          model/evaluate_test.cpp model/edge_effects_test.cpp model/forecast_training_test.cpp model/mode_order_test.cpp model/checkpoint_test.cpp 
           model/null_mode_test.cpp model/social_nce_test.cpp
   LIBS modescope_model torch)
 target_precompile_headers(test_model REUSE_FROM modescope_model)

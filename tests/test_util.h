@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope::test {
 

@@ -19,7 +19,7 @@
 #include "model/distributed/launch.h"
 #include "model/edge_effects.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/command_help.h"

@@ -1,4 +1,4 @@
-// `convert IN OUT`: a trajectory file from one format into another (model/formats/).
+// `convert IN OUT`: a trajectory file from one format into another (model/data/formats/).
 #include <cxxopts.hpp>
 #include <fstream>
 #include <iostream>
@@ -7,7 +7,7 @@
 #include "base/atomic_file.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
-#include "model/formats/trajectory_file.h"
+#include "model/data/formats/trajectory_file.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 

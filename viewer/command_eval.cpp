@@ -6,7 +6,7 @@
 #include "analysis/accuracy_table.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
-#include "model/baselines.h"  // kHeadingSigmaDeg
+#include "model/data/baselines.h"  // kHeadingSigmaDeg
 #include "model/predictor.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"

@@ -12,7 +12,7 @@
 
 #include "analysis/mode_consensus.h"
 #include "base/user_error.h"
-#include "model/predictions/predictions.h"
+#include "model/data/predictions/predictions.h"
 #include "renderer/figure_file.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"

@@ -48,6 +48,8 @@ void AddTrainFlags(cxxopts::Options& opts, TrainOptions& o, int& nproc) {
       ("rollout", "weight of the rollout term: the mean distance (m) of the single forecast, fed back with its "
        "gradient, to the true positions (docs/MODEL.md; 0: none)", cxxopts::value(o.rollout)->default_value("0"))
       ("null-mode", "one mode adds exactly nothing to the agent's social state (reported mode 1; docs/MODEL.md)")
+      ("null-prior", "with --null-mode: the prior probability of the null mode (the others share the rest); training "
+       "adds each edge's KL(p(G | E) || prior), after NRI's sparsity prior (0: none)", cxxopts::value<double>()->default_value("0"))
       ("social-nce", "weight of the contrastive social term after Social-NCE: the forecast pulled to the truth and "
        "pushed out of the other agents' future zones (docs/MODEL.md; 0: none)", cxxopts::value<double>()->default_value("0"))
       ("nce-temperature", "its temperature, a length (m): similarity is -distance / temperature",
@@ -83,6 +85,7 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
   ApplyModelFlags(args, o.model);
   o.model.anchor = args["anchor"].as<double>();
   o.model.null_mode = args.count("null-mode") > 0;
+  o.model.null_prior = args["null-prior"].as<double>();
   o.model.social_nce = args["social-nce"].as<double>();
   for (const char* flag : {"nce-temperature", "nce-horizon", "nce-radius", "nce-noise"})
     CheckUser(o.model.social_nce > 0 || args.count(flag) == 0, std::string("--") + flag + ": needs --social-nce WEIGHT");
@@ -90,7 +93,6 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
   o.model.nce_horizon = args["nce-horizon"].as<int>();
   o.model.nce_radius = args["nce-radius"].as<double>();
   o.model.nce_noise = args["nce-noise"].as<double>();
-  o.model.Check();
   CheckUser(o.model.anchor >= 0, "--anchor: expected a non-negative weight");
   CheckUser(o.model.anchor > 0 || args.count("reference-seed") == 0, "--reference-seed: needs --anchor WEIGHT");
   CheckUser(o.model.anchor > 0 || args.count("reference-frame") == 0, "--reference-frame: needs --anchor WEIGHT");

@@ -6,7 +6,7 @@
 #include "analysis/mode_effects.h"
 #include "analysis/mode_gallery.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -20,7 +20,7 @@
 #include "base/output_folder.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
-#include "model/predictions/predictions.h"
+#include "model/data/predictions/predictions.h"
 #include "viewer/scene_view.h"
 
 namespace modescope {

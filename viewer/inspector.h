@@ -31,7 +31,7 @@ struct InspectorOptions {
   // modes; the page draws the edges under this many metres thin and grey ("does nothing") until the
   // reader moves its slider or shows every edge. 0: every edge as its mode.
   double min_effect_m = 0.05;
-  // Other predictors' forecasts (predictions files, model/predictions/): a fan each beside the
+  // Other predictors' forecasts (predictions files, model/data/predictions/): a fan each beside the
   // model's, toggled by name on the page.
   std::vector<std::string> predictions;
   std::string out;                     // the folder, written whole

@@ -23,7 +23,7 @@ struct ReportOptions {
   // Runs of one recipe for the section "What the seeds agree on" (analysis/mode_consensus.h):
   // their consensus modes, statistics on the agreed edges and a view; empty: no such section.
   std::vector<std::string> consensus_models;
-  // Other predictors' forecasts (predictions files, model/predictions/): a row each in the accuracy
+  // Other predictors' forecasts (predictions files, model/data/predictions/): a row each in the accuracy
   // table, scored on the same windows as the model.
   std::vector<std::string> predictions;
   // Edges whose own effect on the forecast (the modes table's effect_m) is under this many metres:

@@ -8,8 +8,8 @@
 #include "base/atomic_file.h"
 #include "base/output_folder.h"
 #include "base/user_error.h"
-#include "model/predictions/predictions.h"
-#include "model/scene.h"
+#include "model/data/predictions/predictions.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -6,8 +6,8 @@
 // itself (the homography, its fit, the view's camera) is renderer/camera/.
 #include <string>
 
-#include "model/formats/vsp_format.h"
-#include "model/scene.h"
+#include "model/data/formats/vsp_format.h"
+#include "model/data/scene.h"
 #include "renderer/camera/homography_fit.h"
 #include "renderer/camera/homography.h"
 #include "renderer/image.h"

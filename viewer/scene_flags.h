@@ -6,7 +6,7 @@
 #include <cxxopts.hpp>
 #include <string>
 
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

@@ -7,9 +7,9 @@
 
 #include "analysis/frame_content.h"
 #include "analysis/neighborhood.h"
-#include "model/predictions/predictions.h"
+#include "model/data/predictions/predictions.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "renderer/camera/camera.h"
 #include "renderer/canvas.h"
 #include "renderer/raster_canvas.h"

@@ -9,7 +9,7 @@
 #include "analysis/mode_stats.h"
 #include "analysis/mode_table.h"
 #include "analysis/relation.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 

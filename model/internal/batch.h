@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "model/internal/edges.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope::internal {
 

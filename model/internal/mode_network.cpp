@@ -220,6 +220,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   // Observed steps before the last: every input is known, so their edges are built at once.
   const int64_t early = obs - 1, inputs = steps - 1;
   std::vector<torch::Tensor> eta_t;  // per input step; undefined where a step has no edges
+  std::vector<torch::Tensor> prior_terms;  // the null-mode prior's KL, per block of edges
   if (o_.UsesEdges() && early > 0) {
     auto pos_in = b.pos.narrow(1, 0, early);
     auto off_in = b.offset.narrow(1, 0, early);
@@ -228,6 +229,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     SocialOutput s = Social(EdgeFeatures(edges, pos_in, off_in, o_.edge_frame), rows, n * early, /*training=*/true,
                             ModePick::kArgmax, gen, noise_for(edges));
     eta_t = s.eta.view({n, early, -1}).unbind(1);  // one unbind: per-step selects would zero-fill gradients
+    if (o_.null_prior > 0 && s.log_p.defined()) prior_terms.push_back(NullPriorKl(s.log_p, o_.null_prior));
   } else {
     eta_t.resize(early);
   }
@@ -250,6 +252,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     }
     auto features = EdgeFeatures(edges, pos, offset, o_.edge_frame);
     SocialOutput s = Social(features, edges.agent, n, /*training=*/true, ModePick::kArgmax, gen, noise_for(edges));
+    if (o_.null_prior > 0 && s.log_p.defined()) prior_terms.push_back(NullPriorKl(s.log_p, o_.null_prior));
     if (o_.anchor > 0 && s.log_p.defined())
       anchor_terms.push_back(-s.log_p.gather(1, ReferenceLabels(edges, pos, offset, features).unsqueeze(1)).sum());
     if (o_.UsesSocialLoss() && (share || edges.agent.size(0) >= 2)) {
@@ -369,6 +372,11 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   auto mdn = torch::stack(losses, 1);
   // A share's part of the whole batch's mean: the ranks' parts sum to it.
   out.mdn = share ? mdn.sum() / static_cast<double>(share->batch_agents * (inputs - early)) : mdn.mean();
+  if (o_.null_prior > 0) {
+    // Per agent and input step (a share of the batch's with ranks, as the MDN term).
+    const double agent_steps = static_cast<double>((share ? share->batch_agents : n) * inputs);
+    out.null_prior = prior_terms.empty() ? torch::zeros({}) : torch::stack(prior_terms).sum() / agent_steps;
+  }
   if (o_.anchor > 0) {
     const double agent_steps = static_cast<double>((share ? share->batch_agents : n) * (inputs - early));
     out.anchor = anchor_terms.empty() ? torch::zeros({}) : torch::stack(anchor_terms).sum() / agent_steps;

@@ -1,7 +1,7 @@
 #pragma once
 // Internal to model/: the positions of a fed-back rollout from its offsets (docs/MODEL.md). With
 // offset_base "cv" each step's mixture output is a deviation from the last observed offset, and
-// the positions are constant velocity made as the cv baseline makes it (model/baselines.cpp, in
+// the positions are constant velocity made as the cv baseline makes it (model/data/baselines.cpp, in
 // double) plus the deviations so far, so that zero deviations give the baseline's positions
 // exactly; else the outputs are the offsets and are summed. One rule for ModeNetworkImpl::Rollout
 // and the effects' counterfactual rows (model/edge_effects.cpp).

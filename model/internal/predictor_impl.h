@@ -11,4 +11,8 @@ struct Predictor::Impl {
   internal::ModeNetwork net{nullptr};
 };
 
+// The network behind a Predictor. Non-const from a const Predictor: inference changes no weight, but
+// LibTorch's modules have no const methods.
+inline Predictor::Impl& ImplOf(const Predictor& p) { return *p.impl_; }
+
 }  // namespace modescope

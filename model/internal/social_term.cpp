@@ -1,5 +1,7 @@
 #include "model/internal/social_term.h"
 
+#include <cmath>
+
 #include "model/internal/coding_rate.h"
 #include "model/internal/mode_choice.h"
 
@@ -36,6 +38,13 @@ torch::Tensor SocialMemberships(const torch::Tensor& log_p, const torch::Tensor&
   // "hard": the argmax in value, p's gradient (straight-through).
   auto hard = OneHot(std::get<1>(p.detach().max(1)), p);
   return hard + (p - p.detach());
+}
+
+torch::Tensor NullPriorKl(const torch::Tensor& log_p, double null) {
+  const int64_t g = log_p.size(1);
+  auto log_prior = torch::full({g}, std::log((1 - null) / (g - 1)), log_p.options());
+  log_prior[0] = std::log(null);
+  return (log_p.exp() * (log_p - log_prior)).sum();
 }
 
 }  // namespace modescope::internal

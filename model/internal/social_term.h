@@ -24,4 +24,8 @@ torch::Tensor ImbalanceOfMeans(const torch::Tensor& mean);
 // The memberships Pi the options ask for, from the edge head's log p and its straight-through draw.
 torch::Tensor SocialMemberships(const torch::Tensor& log_p, const torch::Tensor& chosen, const ModelOptions& o);
 
+// The null-mode prior's term (ModelOptions::null_prior): the sum over edges of KL(p(G | E) || prior),
+// prior = (null, (1 - null) / (G - 1), ...) with the null mode first; log_p [E, G].
+torch::Tensor NullPriorKl(const torch::Tensor& log_p, double null);
+
 }  // namespace modescope::internal

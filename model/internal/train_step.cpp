@@ -26,6 +26,7 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
   if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
   if (out.nce.defined()) loss = loss + w.nce * out.nce;
+  if (out.null_prior.defined()) loss = loss + out.null_prior;  // weight 1: the KL of NRI's evidence bound
   optimizer.zero_grad();
   loss.backward();
   StepResult r;
@@ -91,6 +92,7 @@ StepResult StepOverRanks(ModeNetwork& net, torch::optim::Optimizer& optimizer,
     if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
     if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
     if (out.nce.defined()) loss = loss + w.nce * out.nce;
+    if (out.null_prior.defined()) loss = loss + out.null_prior;
     if (social.defined() && social.requires_grad()) loss = loss + w.beta * social;
     loss.backward();
   }

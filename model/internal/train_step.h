@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "model/internal/mode_network.h"
-#include "model/window.h"
+#include "model/data/window.h"
 
 namespace modescope {
 class Ranks;

@@ -3,7 +3,7 @@
 
 #include "analysis/mode_effects.h"
 #include "analysis/mode_order.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

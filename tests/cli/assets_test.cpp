@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "tests/test_util.h"
 
 using namespace modescope;

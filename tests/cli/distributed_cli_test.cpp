@@ -25,7 +25,7 @@ const std::string kThreeSteps = "train --set zara1 --epochs 1 --max-windows 17 -
 std::vector<torch::Tensor> Weights(const std::string& ckpt) {
   Predictor p = Predictor::Load(ckpt);
   std::vector<torch::Tensor> out;
-  for (const auto& w : p.impl().net->parameters()) out.push_back(w.detach().clone());
+  for (const auto& w : ImplOf(p).net->parameters()) out.push_back(w.detach().clone());
   return out;
 }
 

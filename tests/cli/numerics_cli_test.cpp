@@ -5,8 +5,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "base/digest.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "tests/cli/run_modescope.h"
 #include "tests/test_util.h"
 

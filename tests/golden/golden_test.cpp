@@ -20,7 +20,7 @@
 #include "model/internal/train_step.h"
 #include "model/numerics.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 
 namespace modescope {
 namespace {
@@ -84,7 +84,7 @@ TrainRecord RunCase(const TrainCase& c, bool nudge = false) {
   REQUIRE(windows.size() >= static_cast<size_t>(kWindows));
   windows.resize(kWindows);
   Predictor model(o, 1);
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   if (nudge) {
     torch::NoGradGuard no_grad;
     auto p = net->parameters().front();

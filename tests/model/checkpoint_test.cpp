@@ -28,7 +28,7 @@ bool SameModel(Predictor& a, Predictor& b) {
   if (x.train_set != y.train_set || x.train_checksum != y.train_checksum || x.epoch != y.epoch ||
       x.val_ade != y.val_ade || x.command != y.command)
     return false;
-  const auto pa = a.impl().net->named_parameters(true), pb = b.impl().net->named_parameters(true);
+  const auto pa = ImplOf(a).net->named_parameters(true), pb = ImplOf(b).net->named_parameters(true);
   if (pa.size() != pb.size()) return false;
   for (const auto& p : pa) {
     const torch::Tensor* q = pb.find(p.key());
@@ -100,7 +100,7 @@ TEST_CASE("Checkpoint: the payload digest refuses damaged bytes anywhere", "[mod
   {
     Predictor altered = Predictor::Load(good);
     torch::NoGradGuard no_grad;
-    altered.impl().net->named_parameters(true).begin()->value().add_(1e-3);
+    ImplOf(altered).net->named_parameters(true).begin()->value().add_(1e-3);
     altered.Save(dir.Path("altered.pt"));
     Predictor back = Predictor::Load(dir.Path("altered.pt"));
     CHECK(back.Info().verified);

@@ -6,7 +6,7 @@
 #include "model/edge_effects.h"
 #include "model/evaluate.h"
 #include "model/internal/predictor_impl.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
@@ -81,7 +81,7 @@ TEST_CASE("Effects: a mode whose pattern row is zero adds nothing: its forecast 
   {
     // FC(G -> R) of a one-hot mode g is its weight column plus the bias: zero it for g.
     torch::NoGradGuard no_grad;
-    auto params = model.impl().net->named_parameters();
+    auto params = ImplOf(model).net->named_parameters();
     auto weight = params["pattern_embed.weight"], bias = params["pattern_embed.bias"];
     weight.select(1, silent).copy_(-bias);
   }
@@ -156,7 +156,7 @@ TEST_CASE("Alone (eval --alone): every neighbour left out is each edge's left-ou
   // are as modelled (the draws are the same).
   {
     torch::NoGradGuard no_grad;
-    auto params = model.impl().net->named_parameters();
+    auto params = ImplOf(model).net->named_parameters();
     auto weight = params["pattern_embed.weight"], bias = params["pattern_embed.bias"];
     for (int g = 0; g < o.modes; ++g) weight.select(1, g).copy_(-bias);
   }

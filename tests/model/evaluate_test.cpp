@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "model/baselines.h"
+#include "model/data/baselines.h"
 #include "model/evaluate.h"
 
 using namespace modescope;

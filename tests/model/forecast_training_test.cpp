@@ -4,17 +4,19 @@
 #include <cmath>
 
 #include "base/user_error.h"
-#include "model/baselines.h"
+#include "model/data/baselines.h"
 #include "model/evaluate.h"
 #include "model/internal/mdn.h"
 #include "model/internal/predictor_impl.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "model/trainer.h"
+#include "tests/model/network_parameter.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
 using namespace modescope::internal;
+using modescope::test::Parameter;
 using modescope::test::MakeWalkWindow;
 
 namespace {
@@ -36,15 +38,6 @@ ModelOptions SmallCvModel(const std::string& variant = "v1") {
   return o;
 }
 
-// A handle on the network's own parameter (its storage, its gradient): named_parameters() is a copy
-// of the handles, so the handle is returned by value.
-torch::Tensor Parameter(ModeNetwork& net, const std::string& name) {
-  for (const auto& p : net->named_parameters())
-    if (p.key() == name) return p.value();
-  FAIL("no parameter " << name);
-  return {};
-}
-
 }  // namespace
 
 TEST_CASE("Offsets from CV: with the mixture's means at zero the single forecast is the cv baseline's, exactly",
@@ -54,8 +47,8 @@ TEST_CASE("Offsets from CV: with the mixture's means at zero the single forecast
   {
     // The head's output all zero: every component's mean (and log sigma) is 0.
     torch::NoGradGuard no_grad;
-    Parameter(model.impl().net, "head.weight").zero_();
-    Parameter(model.impl().net, "head.bias").zero_();
+    Parameter(ImplOf(model).net, "head.weight").zero_();
+    Parameter(ImplOf(model).net, "head.bias").zero_();
   }
   std::vector<const Window*> ptrs;
   for (const Window& w : windows) ptrs.push_back(&w);
@@ -74,8 +67,8 @@ TEST_CASE("Offsets from CV: with the mixture's means at zero the single forecast
   Predictor still(paper, 3);
   {
     torch::NoGradGuard no_grad;
-    Parameter(still.impl().net, "head.weight").zero_();
-    Parameter(still.impl().net, "head.bias").zero_();
+    Parameter(ImplOf(still).net, "head.weight").zero_();
+    Parameter(ImplOf(still).net, "head.bias").zero_();
   }
   const Futures s = still.Sample({ptrs[0]}, 1, 7)[0];
   const int obs = wo.obs_steps;
@@ -100,12 +93,12 @@ TEST_CASE("Offsets from CV: the training target is the offset's deviation, and t
     Predictor model(o, 1);
     {
       torch::NoGradGuard no_grad;
-      Parameter(model.impl().net, "head.weight").zero_();
-      Parameter(model.impl().net, "head.bias").zero_();
+      Parameter(ImplOf(model).net, "head.weight").zero_();
+      Parameter(ImplOf(model).net, "head.bias").zero_();
     }
     Batch b = MakeBatch({&w});
     auto gen = MakeGenerator(0);
-    return model.impl().net->ForwardTeacher(b, gen).mdn.item<double>();
+    return ImplOf(model).net->ForwardTeacher(b, gen).mdn.item<double>();
   };
   const Mixture m = SplitMixture(torch::zeros({2, 25}), 5, ModelOptions{}.log_sigma_min);
   const double at_zero = MixtureNll(m, torch::zeros({2, 2})).mean().item<double>();
@@ -133,7 +126,7 @@ TEST_CASE("Rollout term: the mean distance of the fed-back single forecast, equa
     Predictor model(o, 2);
     Batch b = MakeBatch(ptrs);
     auto gen = MakeGenerator(0);
-    const double rollout = model.impl().net->ForwardTeacher(b, gen, false, nullptr, true).rollout.item<double>();
+    const double rollout = ImplOf(model).net->ForwardTeacher(b, gen, false, nullptr, true).rollout.item<double>();
     const std::vector<Futures> f = model.Sample(ptrs, 1, 1);
     double sum = 0;
     long agent_steps = 0;
@@ -159,7 +152,7 @@ TEST_CASE("Rollout term: its gradient through the fed-back rollout matches finit
       {"v5", {"edge_embed.weight", "mode_score.weight"}}};
   for (const auto& [variant, names] : cases) {
     Predictor model(SmallCvModel(variant), 4);
-    auto& net = model.impl().net;
+    auto& net = ImplOf(model).net;
     net->train();
     Batch b = MakeBatch(ptrs);
     b.window_noise_seed = {11, 12, 13};

@@ -195,7 +195,7 @@ TEST_CASE("Network: --edge-frame agent trains, is stored in the checkpoint and c
   // A training pass is finite and reaches the edge layers.
   const Window w1 = ThreeWalkers();
   Batch b = MakeBatch({&w1});
-  auto& net = agent.impl().net;
+  auto& net = ImplOf(agent).net;
   net->train();
   auto gen = MakeGenerator(2);
   auto out = net->ForwardTeacher(b, gen, false);
@@ -254,7 +254,7 @@ TEST_CASE("Network: permuting agents permutes outputs", "[model]") {
 TEST_CASE("Network: the loss of a few windows falls far in a few seconds of training", "[model]") {
   ModelOptions o;
   Predictor model(o, 2);
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   net->train();
   const Window w1 = ThreeWalkers();
   const Window w2 = MakeWalkWindow({{5, 5}, {6, 5.5f}}, {{0.2f, -0.2f}, {0.25f, -0.2f}});
@@ -284,7 +284,7 @@ TEST_CASE("Network: every variant's training pass is finite and reaches the weig
     ModelOptions o;
     o.variant = variant;
     Predictor model(o, 3);
-    auto& net = model.impl().net;
+    auto& net = ImplOf(model).net;
     net->train();
     auto gen = MakeGenerator(2);
     for (const bool free_run : {false, true}) {
@@ -314,7 +314,7 @@ TEST_CASE("Network: every variant's training pass is finite and reaches the weig
 
 TEST_CASE("Network: the blocked inference path gives the same eta as the social layer", "[model]") {
   Predictor model(ModelOptions{}, 4);
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   torch::NoGradGuard no_grad;
   auto gen = MakeGenerator(3);
   // More edges than one block (4096), rows hit many times and some never.

@@ -6,13 +6,16 @@
 #include "model/edge_effects.h"
 #include "model/internal/batch.h"
 #include "model/internal/predictor_impl.h"
+#include "model/internal/social_term.h"
 #include "model/internal/train_step.h"
 #include "model/predictor.h"
-#include "model/scene.h"
+#include "model/data/scene.h"
+#include "tests/model/network_parameter.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
 using namespace modescope::internal;
+using modescope::test::Parameter;
 
 namespace {
 
@@ -23,13 +26,6 @@ ModelOptions SmallNullModel() {
   o.mode_dim = o.embed = 8;
   o.hidden = 16;
   return o;
-}
-
-torch::Tensor Parameter(ModeNetwork& net, const std::string& name) {
-  for (const auto& p : net->named_parameters())
-    if (p.key() == name) return p.value();
-  FAIL("no parameter " << name);
-  return {};
 }
 
 }  // namespace
@@ -66,7 +62,7 @@ TEST_CASE("Null mode: an edge held in it changes no forecast, on every edge of z
 
 TEST_CASE("Null mode: training never moves its slice's weights, and moves the others'", "[model]") {
   Predictor model(SmallNullModel(), 2);
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   net->train();
   const int64_t r = 8;
   const torch::Tensor w = Parameter(net, "edge_embed.weight"), bias = Parameter(net, "edge_embed.bias");
@@ -129,4 +125,49 @@ TEST_CASE("Null mode and the contrastive term: options round-trip, old checkpoin
   bad = o;
   bad.social_nce = -1;
   CHECK_THROWS_WITH(bad.Check(), Catch::Contains("--social-nce"));
+}
+
+TEST_CASE("Null prior: the KL in closed form; training with it moves edges into the null mode", "[model]") {
+  const auto log_p = torch::log(torch::tensor({0.5, 0.25, 0.25, 0.2, 0.4, 0.4}, torch::kDouble).view({2, 3}));
+  const double want = 0.5 * std::log(0.5 / 0.9) + 2 * 0.25 * std::log(0.25 / 0.05) + 0.2 * std::log(0.2 / 0.9) +
+                      2 * 0.4 * std::log(0.4 / 0.05);
+  CHECK(NullPriorKl(log_p, 0.9).item<double>() == Approx(want).epsilon(1e-12));
+  CHECK(NullPriorKl(torch::log(torch::tensor({0.9, 0.05, 0.05}, torch::kDouble).view({1, 3})), 0.9).item<double>() ==
+        Approx(0).margin(1e-15));  // at the prior itself: 0
+
+  // The same training with and without the prior: the mean probability of the null mode on the edges of
+  // real windows rises with it.
+  std::vector<Window> windows = BuildFolderWindows(test::EthUcyDir() + "/hotel/train", WindowOptions{});
+  windows.resize(16);
+  std::vector<const Window*> ptrs;
+  for (const Window& win : windows) ptrs.push_back(&win);
+  auto null_share_after = [&](double prior) {
+    ModelOptions o = SmallNullModel();
+    o.null_prior = prior;
+    Predictor model(o, 2);
+    auto& net = ImplOf(model).net;
+    net->train();
+    torch::optim::RMSprop opt(net->parameters(), torch::optim::RMSpropOptions(1e-2));
+    for (int it = 0; it < 20; ++it) {
+      BatchDraws draws;
+      for (size_t i = 0; i < ptrs.size(); ++i) draws.noise_seed.push_back(100 * it + i);
+      TrainStep(net, opt, ptrs, draws, LossWeights{0.1, 0, 1, 0}, 10.0, nullptr, false);
+    }
+    double sum = 0;
+    long edges = 0;
+    for (const Window& w : windows) {
+      std::vector<Eigen::Vector2d> pos, offset;
+      for (int a = 0; a < w.NumAgents(); ++a) {
+        pos.emplace_back(w.Pos(a, 7, 0), w.Pos(a, 7, 1));
+        offset.emplace_back(w.Offset(a, 7, 0), w.Offset(a, 7, 1));
+      }
+      for (const EdgeMode& e : model.EdgeModes(pos, offset)) sum += e.probs[0], ++edges;
+    }
+    REQUIRE(edges > 10);
+    return sum / edges;
+  };
+  const double without = null_share_after(0), with = null_share_after(0.9);
+  INFO("mean p(null) without the prior " << without << ", with it " << with);
+  CHECK(with > without + 0.2);
+  CHECK(with > 0.5);
 }

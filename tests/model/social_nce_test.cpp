@@ -121,11 +121,11 @@ TEST_CASE("Social-NCE: the training pass gives the term only when it weighs, and
     ModelOptions with = o;
     with.social_nce = weight;
     Predictor model(with, 4);
-    model.impl().net->train();
+    ImplOf(model).net->train();
     Batch b = MakeBatch(ptrs);
     b.window_noise_seed = {1, 2, 3, 4, 5, 6};
     auto gen = MakeGenerator(0);
-    return model.impl().net->ForwardTeacher(b, gen, false, nullptr, true);
+    return ImplOf(model).net->ForwardTeacher(b, gen, false, nullptr, true);
   };
   const TeacherOutput without = pass(0), with = pass(1);
   CHECK(!without.nce.defined());

@@ -162,7 +162,7 @@ TEST_CASE("Social term: the network's term with each option matches finite diffe
     o.social_membership = "soft";
     o.balance = 0.5;
     Predictor model(o, 11);
-    auto& net = model.impl().net;
+    auto& net = ImplOf(model).net;
     net->train();
     auto social = [&]() {
       auto gen = MakeGenerator(3);  // the same Gumbel noise each time
@@ -206,7 +206,7 @@ TEST_CASE("Social term: detach leaves only the memberships' path to the edge emb
   o.social_membership = "soft";
   o.social_detach = true;
   Predictor model(o, 2);
-  auto& net = model.impl().net;
+  auto& net = ImplOf(model).net;
   net->train();
   auto gen = MakeGenerator(3);
   net->zero_grad();

@@ -80,7 +80,7 @@ TEST_CASE("Views: a model whose edges add nothing: every effect_m is 0, every me
   {
     // FC(G -> R) of a one-hot mode g is its weight column plus the bias: zero it for every mode.
     torch::NoGradGuard no_grad;
-    auto params = model.impl().net->named_parameters();
+    auto params = ImplOf(model).net->named_parameters();
     auto weight = params["pattern_embed.weight"], bias = params["pattern_embed.bias"];
     for (int g = 0; g < model.Options().modes; ++g) weight.select(1, g).copy_(-bias);
   }

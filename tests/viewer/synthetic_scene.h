@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "model/scene.h"
+#include "model/data/scene.h"
 #include "renderer/canvas.h"
 #include "renderer/image.h"
 
