@@ -10,13 +10,14 @@ cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1 -DNDEBUG"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-cmake --build build-asan -j"$(nproc)" --target test_fuzz test_analysis test_model
+cmake --build build-asan -j"$(nproc)" --target test_fuzz test_data test_analysis test_model
 export OPENBLAS_NUM_THREADS=1
 # LibTorch keeps allocations for the process's life: leaks are not findings here.
 export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 start=$(date +%s)
 build-asan/tests/test_fuzz
+build-asan/tests/test_data
 build-asan/tests/test_analysis
 # Every model test but the one that trains for seconds, and one float-tolerance check whose sums -O1
 # orders differently (1.07e-5 against a 1e-5 bound; no sanitizer finding): readers, checkpoints, kernels.
