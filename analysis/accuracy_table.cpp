@@ -1,12 +1,44 @@
 #include "analysis/accuracy_table.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "model/data/baselines.h"
+#include "model/data/shipped_sets.h"
 #include "model/data/predictions/predictions.h"
 
 namespace modescope {
+
+std::string OptionStyle::Subject(const std::string& option) const {
+  if (cli) return "--" + option;
+  std::string name = option;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+std::string OptionStyle::Ref(const std::string& option) const { return cli ? "--" + option : Subject(option) + "="; }
+
+void AccuracyRequest::Check(const OptionStyle& style) const {
+  CheckUser(k >= 1, style.Subject("k") + ": expected at least 1 sample, got " + std::to_string(k));
+  CheckUser(heading_sigma_deg >= 0, style.Subject("heading-sigma") + ": expected a non-negative angle in degrees");
+  CheckUser(baseline.empty() || baseline == "cv" || baseline == "kalman" || baseline == "cv-sampled",
+            style.Subject("baseline") + ": expected cv, kalman or cv-sampled, got \"" + baseline + "\"");
+  const bool given = !predictions.empty() || given_predictions;
+  const bool model = !given && baseline.empty();
+  CheckUser(!partial || given, style.Subject("partial") + ": needs " + (style.cli ? "--predictions FILE" : "predictions"));
+  CheckUser(!all_singles || model, style.Subject("single") + " all: needs " + style.Ref("model"));
+  CheckUser(!alone || model, style.Subject("alone") + ": needs " + style.Ref("model") +
+                                 " (it leaves out the model's own edges)");
+  CheckUser(!alone || !all_singles, style.Subject("alone") + ": not with " + style.Subject("single") + " all");
+  collisions.Check();
+  for (const AccuracyTarget& t : targets) {
+    if (t.set == "-") continue;  // a folder of the user's own
+    CheckUser(IsShippedSet(t.set), style.Subject("set") + ": expected " + ShippedSetsText() + ", got \"" + t.set + "\"");
+    CheckUser(t.split == "test" || t.split == "val" || t.split == "train",
+              style.Subject("split") + ": expected test, val or train, got \"" + t.split + "\"");
+  }
+}
 namespace {
 
 constexpr size_t kSingles = sizeof(kSingleForecasts) / sizeof(kSingleForecasts[0]);

@@ -23,6 +23,14 @@ struct AccuracyTarget {
   std::string model;       // the checkpoint (empty for a baseline)
 };
 
+// How a caller names its options in messages: the CLI's flags ("--k", "--model"), or Python's keyword
+// arguments ("k", "model=").
+struct OptionStyle {
+  bool cli = true;
+  std::string Subject(const std::string& option) const;  // "--heading-sigma" / "heading_sigma"
+  std::string Ref(const std::string& option) const;      // "--model" / "model="
+};
+
 struct AccuracyRequest {
   std::string label;  // what is scored, as the JSON names it (the --model pattern or the baseline)
   std::vector<AccuracyTarget> targets;
@@ -51,6 +59,9 @@ struct AccuracyRequest {
   // A model's forecasts also with every neighbour left out, on the same draws (analysis/social_share.h).
   bool alone = false;
   BootstrapOptions bootstrap;               // the social share's interval
+  // One check for the CLI and the Python module: UserError naming the option at fault in the caller's
+  // style. (Which of a model, a baseline and predictions was given, and how, the caller checks first.)
+  void Check(const OptionStyle& style) const;
 };
 
 struct AccuracyRow {

@@ -9,12 +9,12 @@
 #include "base/user_error.h"
 #include "model/data/predictions/predictions.h"
 #include "python/bindings.h"
+#include "model/data/shipped_sets.h"
 #include "viewer/commands.h"  // AssetsDir
 
 namespace modescope::python {
 namespace {
 
-const std::vector<std::string> kSets = {"eth", "hotel", "univ", "zara1", "zara2"};
 
 // Columns scene, obs_frame, agent, sample, frame, x, y (a dict, or a pandas DataFrame) as predictions.
 std::shared_ptr<Predictions> FromColumns(const py::object& table) {
@@ -91,18 +91,11 @@ py::object Evaluate(const py::object& predictions, const std::string& model, con
   const bool given = !predictions.is_none();
   CheckUser((given ? 1 : 0) + (model.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) == 1,
             "evaluate: give exactly one of predictions, model= or baseline=");
-  CheckUser(!partial || given, "partial: needs predictions");
-  CheckUser(k >= 1, "k: expected at least 1 sample, got " + std::to_string(k));
-  CheckUser(std::find(kSets.begin(), kSets.end(), set) != kSets.end(),
-            "set: expected eth, hotel, univ, zara1 or zara2, got \"" + set + "\"");
-  CheckUser(split == "test" || split == "val" || split == "train", "split: expected test, val or train, got \"" + split + "\"");
-  CheckUser(!alone || !model.empty(), "alone: needs model= (it leaves out the model's own edges)");
   AccuracyRequest r;
   r.baseline = baseline;
   r.partial = partial;
   r.alone = alone;
   r.collisions.person_radius_m = collision_radius;
-  r.collisions.Check();
   r.k = k;
   r.seed = seed;
   if (!single.empty()) r.single = ParseSingleForecast(single);
@@ -110,6 +103,8 @@ py::object Evaluate(const py::object& predictions, const std::string& model, con
             "single: with predictions, K = 1 is sample 0 or mean (of the samples)");
   if (!test.empty()) r.targets.push_back({"-", test, test, model});
   else r.targets.push_back({set, split, AssetsDir() + "/data/eth_ucy/" + set + "/" + split, model});
+  if (given) r.predictions = "(given)";  // named below by what was given
+  r.Check(OptionStyle{false});  // the CLI's checks, in Python's names
   if (given) {
     const bool arrays = py::isinstance<py::list>(predictions) || py::isinstance<py::tuple>(predictions);
     r.given_predictions = PredictionsOf(

@@ -35,6 +35,7 @@ modescope_add_test(test_analysis
           analysis/interaction_types_test.cpp analysis/mode_order_test.cpp analysis/rate_reduction_check_test.cpp
           analysis/mode_stats_test.cpp analysis/mode_effects_test.cpp analysis/reference_partition_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
           analysis/mode_consensus_test.cpp analysis/social_share_test.cpp analysis/interval_coverage_test.cpp
+          analysis/accuracy_request_test.cpp
   LIBS modescope_analysis)
 
 # Seeded mutations of real files through every reader (tests/fuzz/mutate.h); the checkpoint reader's are in

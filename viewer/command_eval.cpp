@@ -7,6 +7,7 @@
 #include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "model/data/baselines.h"  // kHeadingSigmaDeg
+#include "model/data/shipped_sets.h"
 #include "model/predictor.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
@@ -14,8 +15,6 @@
 
 namespace modescope {
 namespace {
-
-const std::vector<std::string> kSets = {"eth", "hotel", "univ", "zara1", "zara2"};
 
 std::string Replace(std::string text, const std::string& key, const std::string& value) {
   for (size_t p; (p = text.find(key)) != std::string::npos;) text.replace(p, key.size(), value);
@@ -79,14 +78,8 @@ int RunEval(int argc, char** argv) {
   }
   CheckUser((model_path.empty() ? 0 : 1) + (baseline.empty() ? 0 : 1) + (predictions.empty() ? 0 : 1) == 1,
             "eval: give exactly one of --model FILE, --baseline cv|kalman|cv-sampled or --predictions FILE");
-  CheckUser(!args.count("partial") || !predictions.empty(), "--partial: needs --predictions FILE");
   CheckUser(predictions.empty() || std::filesystem::exists(predictions),
             "--predictions: no such file or folder " + predictions);
-  CheckUser(baseline.empty() || baseline == "cv" || baseline == "kalman" || baseline == "cv-sampled",
-            "--baseline: expected cv, kalman or cv-sampled, got \"" + baseline + "\"");
-  CheckUser(heading_sigma >= 0, "--heading-sigma: expected a non-negative angle in degrees");
-  CheckUser(k >= 1, "--k: expected at least 1 sample, got " + std::to_string(k));
-  CheckUser(split == "test" || split == "val" || split == "train", "--split: expected test, val or train, got \"" + split + "\"");
   AccuracyRequest r;
   r.label = !predictions.empty() ? predictions : baseline.empty() ? model_path : baseline;
   r.baseline = baseline;
@@ -97,26 +90,21 @@ int RunEval(int argc, char** argv) {
   r.seed = seed;
   // "all": every option's K = 1 from the same draws (the K = 1 column is then the default's).
   r.all_singles = args["single"].as<std::string>() == "all";
-  CheckUser(!r.all_singles || !model_path.empty(), "--single all: needs --model");
   r.single = r.all_singles ? kDefaultSingleForecast : SingleForecastOf(args);
   CheckUser(predictions.empty() || args.count("single") == 0 || r.single == SingleForecast::kSampleMean,
             "--single: with --predictions, K = 1 is sample 0 or mean (of the samples)");
   if (args.count("sample-sigma-scale")) r.sample_sigma_scale = args["sample-sigma-scale"].as<double>();
   r.average = args.count("all") > 0;
   r.alone = args.count("alone") > 0;
-  CheckUser(!r.alone || !model_path.empty(), "--alone: needs --model (it leaves out the model's own edges)");
-  CheckUser(!r.alone || !r.all_singles, "--alone: not with --single all");
   r.collisions.person_radius_m = args["collision-radius"].as<double>();
-  r.collisions.Check();
   CheckUser(test_dir.empty() || (!r.average && args.count("set") == 0 && args.count("split") == 0),
             "--test: give it alone, not with --set, --split or --all");
   // What each row measures: a shipped set's split, or the folder given ("-" as its set).
   if (!test_dir.empty()) r.targets.push_back({"-", test_dir, test_dir, model_path});
-  for (const std::string& s : test_dir.empty() ? (r.average ? kSets : std::vector<std::string>{set}) : std::vector<std::string>{}) {
-    CheckUser(std::find(kSets.begin(), kSets.end(), s) != kSets.end(),
-              "--set: expected eth, hotel, univ, zara1 or zara2, got \"" + s + "\"");
+  for (const std::string& s : test_dir.empty() ? (r.average ? ShippedSets() : std::vector<std::string>{set}) : std::vector<std::string>{}) {
     r.targets.push_back({s, split, data_root + "/" + s + "/" + split, Replace(model_path, "{set}", s)});
   }
+  r.Check(OptionStyle{true});
   SetComputeThreads(1);
   const bool text = !args.count("json");
   if (text) std::cout << TextHeader() << std::flush;

@@ -13,6 +13,7 @@ modescope_add_library(modescope_data
   window.cpp
   neighborhood.cpp
   futures.cpp
+  shipped_sets.cpp
   metrics.cpp
   collisions.cpp
   baselines.cpp
