@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "analysis/frame_modes.h"
 #include "analysis/mode_effects.h"
+#include "analysis/relation.h"
 #include "model/edge_effects.h"
 
 namespace modescope {
@@ -73,6 +75,42 @@ void AddEffectsPerMode(const Predictor& model, const Scene& scene, int stride, s
       ++edges[e.mode];
     }
   }
+}
+
+ModeOrderMeasures MeasureModeOrder(const Predictor& model, const std::vector<std::string>& files, int stride,
+                                   const std::function<void(size_t, const std::string&, long)>& on_file) {
+  const ModelOptions& mo = model.Options();
+  const int g = mo.modes;
+  ModeOrderMeasures m;
+  m.scenario.assign(g, std::array<long, 5>{});
+  m.by_effect = mo.null_mode;
+  std::vector<double> effect_sum(g, 0.0);
+  m.effect_edges.assign(g, 0);
+  for (size_t i = 0; i < files.size(); ++i) {
+    const Scene scene = LoadScene(files[i]);
+    long here = 0;
+    for (int step = 0; step < scene.num_steps; step += stride) {
+      if (scene.present[step].size() < 2) continue;
+      const FrameModes fm = ModesAtStep(model, scene, step);
+      for (const EdgeMode& e : fm.edges) {
+        const Relation r = Relate(fm.pos_m[e.agent], fm.offset_m[e.agent], fm.pos_m[e.neighbor], fm.offset_m[e.neighbor],
+                                  scene.options.step_s);
+        ++m.scenario[e.mode][static_cast<int>(r.scenario)];
+        ++here;
+      }
+    }
+    if (m.by_effect) AddEffectsPerMode(model, scene, stride, effect_sum, m.effect_edges);
+    m.edges += here;
+    if (on_file) on_file(i, scene.name, here);
+  }
+  m.mean_effect_m.assign(g, 0.0);
+  for (int k = 0; k < g; ++k) m.mean_effect_m[k] = m.effect_edges[k] > 0 ? effect_sum[k] / m.effect_edges[k] : 0.0;
+  int null_reported = -1;
+  for (int k = 0; m.by_effect && k < g; ++k)
+    if (mo.NetworkMode(k) == mo.NullNetworkMode()) null_reported = k;
+  m.new_to_old = m.by_effect ? NullFirstModeOrder(null_reported, m.mean_effect_m, m.effect_edges)
+                             : CanonicalModeOrder(m.scenario);
+  return m;
 }
 
 std::vector<int> ComposeModeOrder(const std::vector<int>& stored, const std::vector<int>& new_to_old) {

@@ -7,6 +7,8 @@
 // lift P(mode | scenario) / P(mode). For G = 3 that is the paper's mode 3 = A,
 // mode 2 = B, mode 1 = the most even.
 #include <array>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "model/predictor.h"
@@ -28,6 +30,24 @@ std::vector<int> NullFirstModeOrder(int null_mode, const std::vector<double>& me
 // observed step of the scene's windows that start at a multiple of `stride`; and their counts.
 void AddEffectsPerMode(const Predictor& model, const Scene& scene, int stride, std::vector<double>& sum_m,
                        std::vector<long>& edges);
+
+// What order-modes measures on a split, per reported mode: its edges per scenario (A, B, C, D, none) at
+// every --stride-th step, and with a null mode the mean own effect of its edges at the last observed step
+// of every stride-th window.
+struct ModeOrderMeasures {
+  std::vector<std::array<long, 5>> scenario;
+  long edges = 0;
+  bool by_effect = false;  // the model has a null mode: the order is read from the effects
+  std::vector<double> mean_effect_m;
+  std::vector<long> effect_edges;
+  // new_to_old (CanonicalModeOrder's convention): by the scenarios, or the null mode first and the others
+  // by mean effect (NullFirstModeOrder).
+  std::vector<int> new_to_old;
+};
+
+// Measures `files` (on_file after each, with its index, name and edge count) and reads the order off.
+ModeOrderMeasures MeasureModeOrder(const Predictor& model, const std::vector<std::string>& files, int stride,
+                                   const std::function<void(size_t, const std::string&, long)>& on_file = {});
 
 // Composes a checkpoint's stored order (network mode of each reported mode;
 // empty: identity) with a reordering of its reported modes.

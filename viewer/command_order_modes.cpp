@@ -5,14 +5,48 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "analysis/frame_modes.h"
 #include "analysis/mode_order.h"
-#include "analysis/relation.h"
 #include "base/user_error.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 
 namespace modescope {
+
+namespace {
+
+nlohmann::json OrderJson(const ModeOrderMeasures& m, const std::vector<int>& order, const std::string& model_path,
+                         const std::string& data, const std::string& out) {
+  std::vector<int> one_based;
+  for (int k : m.new_to_old) one_based.push_back(k + 1);
+  nlohmann::json j = {{"model", model_path}, {"data", data}, {"edges", m.edges}, {"scenario_counts_before", m.scenario},
+                      {"new_mode_is_old_mode", one_based}, {"stored_network_order", order}, {"out", out}};
+  if (m.by_effect) {
+    j["rule"] = "null mode first, the others by mean effect";
+    j["mean_effect_m_before"] = m.mean_effect_m;
+    j["effect_edges_before"] = m.effect_edges;
+  }
+  return j;
+}
+
+void PrintOrder(const ModeOrderMeasures& m, const std::vector<int>& order, const std::string& data,
+                const std::string& out) {
+  const int g = static_cast<int>(m.scenario.size());
+  std::printf("%ld edges of %s\n\nbefore | A | B | C | D | none |%s -> new mode\n", m.edges, data.c_str(),
+              m.by_effect ? " mean effect (m), edges |" : "");
+  for (int mode = 0; mode < g; ++mode) {
+    int now = 0;
+    for (int k = 0; k < g; ++k) now = m.new_to_old[k] == mode ? k : now;
+    std::printf("mode %d |", mode + 1);
+    for (long c : m.scenario[mode]) std::printf(" %ld |", c);
+    if (m.by_effect) std::printf(" %.4f, %ld |", m.mean_effect_m[mode], m.effect_edges[mode]);
+    std::printf(" %d\n", now + 1);
+  }
+  std::printf("wrote %s (network order", out.c_str());
+  for (int k : order) std::printf(" %d", k + 1);
+  std::printf(")\n");
+}
+
+}  // namespace
 
 int RunOrderModes(int argc, char** argv) {
   cxxopts::Options opts("modescope order-modes",
@@ -49,69 +83,18 @@ int RunOrderModes(int argc, char** argv) {
     CheckUser(!set.empty(), model_path + ": the checkpoint names no training set; give --set or --data");
     data = data_root + "/" + set + "/train";
   }
-  const int g = model.Options().modes;
-  const bool by_effect = model.Options().null_mode;
-  std::vector<std::array<long, 5>> scenario(g, std::array<long, 5>{});
-  std::vector<double> effect_sum(g, 0.0);
-  std::vector<long> effect_edges(g, 0);
   const auto files = ListSceneFiles(data);
-  long edges = 0;
-  for (size_t i = 0; i < files.size(); ++i) {
-    const Scene scene = LoadScene(files[i]);
-    long here = 0;
-    for (int step = 0; step < scene.num_steps; step += stride) {
-      if (scene.present[step].size() < 2) continue;
-      const FrameModes fm = ModesAtStep(model, scene, step);
-      for (const EdgeMode& e : fm.edges) {
-        const Relation r = Relate(fm.pos_m[e.agent], fm.offset_m[e.agent], fm.pos_m[e.neighbor], fm.offset_m[e.neighbor],
-                                  scene.options.step_s);
-        ++scenario[e.mode][static_cast<int>(r.scenario)];
-        ++here;
-      }
-    }
-    if (by_effect) AddEffectsPerMode(model, scene, stride, effect_sum, effect_edges);
-    edges += here;
-    std::fprintf(stderr, "order-modes: [%zu/%zu] %s: %ld edges\n", i + 1, files.size(), scene.name.c_str(), here);
-  }
-  CheckUser(edges > 0, data + ": no edges to measure the modes on");
-  std::vector<double> mean_effect(g, 0.0);
-  for (int m = 0; m < g; ++m) mean_effect[m] = effect_edges[m] > 0 ? effect_sum[m] / effect_edges[m] : 0.0;
-  int null_reported = -1;
-  for (int k = 0; by_effect && k < g; ++k)
-    if (model.Options().NetworkMode(k) == model.Options().NullNetworkMode()) null_reported = k;
-  const std::vector<int> new_to_old =
-      by_effect ? NullFirstModeOrder(null_reported, mean_effect, effect_edges) : CanonicalModeOrder(scenario);
+  const ModeOrderMeasures m = MeasureModeOrder(model, files, stride, [&](size_t i, const std::string& name, long here) {
+    std::fprintf(stderr, "order-modes: [%zu/%zu] %s: %ld edges\n", i + 1, files.size(), name.c_str(), here);
+  });
+  CheckUser(m.edges > 0, data + ": no edges to measure the modes on");
   const std::vector<int> stored = model.Options().mode_order;
-  const std::vector<int> order = ComposeModeOrder(stored, new_to_old);
+  const std::vector<int> order = ComposeModeOrder(stored, m.new_to_old);
   model.SetModeOrder(order);
   model.Save(out);
 
-  if (args.count("json")) {
-    std::vector<int> one_based;
-    for (int m : new_to_old) one_based.push_back(m + 1);
-    nlohmann::json j = {{"model", model_path}, {"data", data}, {"edges", edges}, {"scenario_counts_before", scenario},
-                        {"new_mode_is_old_mode", one_based}, {"stored_network_order", order}, {"out", out}};
-    if (by_effect) {
-      j["rule"] = "null mode first, the others by mean effect";
-      j["mean_effect_m_before"] = mean_effect;
-      j["effect_edges_before"] = effect_edges;
-    }
-    std::cout << j.dump(2) << "\n";
-    return 0;
-  }
-  std::printf("%ld edges of %s\n\nbefore | A | B | C | D | none |%s -> new mode\n", edges, data.c_str(),
-              by_effect ? " mean effect (m), edges |" : "");
-  for (int m = 0; m < g; ++m) {
-    int now = 0;
-    for (int k = 0; k < g; ++k) now = new_to_old[k] == m ? k : now;
-    std::printf("mode %d |", m + 1);
-    for (long c : scenario[m]) std::printf(" %ld |", c);
-    if (by_effect) std::printf(" %.4f, %ld |", mean_effect[m], effect_edges[m]);
-    std::printf(" %d\n", now + 1);
-  }
-  std::printf("wrote %s (network order", out.c_str());
-  for (int m : order) std::printf(" %d", m + 1);
-  std::printf(")\n");
+  if (args.count("json")) std::cout << OrderJson(m, order, model_path, data, out).dump(2) << "\n";
+  else PrintOrder(m, order, data, out);
   return 0;
 }
 
