@@ -12,6 +12,7 @@
 #include "base/atomic_file.h"
 #include "base/digest.h"
 #include "base/user_error.h"
+#include "model/data/train_log.h"
 #include "model/distributed/ranks.h"
 #include "model/evaluate.h"
 #include "model/internal/predictor_impl.h"
@@ -45,8 +46,6 @@ std::string SerializedOptimizer(const torch::optim::Optimizer& optimizer, const 
   return bytes.str();
 }
 
-// The first eight columns are the log's since its first version; readers cut by position.
-const char* const kLogHeader = "epoch,mdn,social,grad_norm,val_ade,val_fde,seconds,best,val_single_ade,val_single_fde\n";
 
 // The log's complete lines of epochs up to `last_epoch` (a killed run may have
 // logged an epoch whose checkpoint never landed, or left a torn line), with its
@@ -60,7 +59,7 @@ std::string LogUpTo(const std::string& path, int last_epoch) {
       comments += line + "\n";
       continue;
     }
-    if (line + "\n" == kLogHeader) continue;
+    if (line + "\n" == TrainLogHeader()) continue;
     size_t used = 0;
     int epoch = 0;
     try {
@@ -73,7 +72,7 @@ std::string LogUpTo(const std::string& path, int last_epoch) {
     if (used == 0 || line[used] != ',' || epoch > last_epoch || (commas != 9 && commas != 7)) break;
     rows += line + "\n";
   }
-  return comments + kLogHeader + rows;
+  return comments + TrainLogHeader() + rows;
 }
 
 std::string LogLine(const EpochReport& r) {
@@ -244,7 +243,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
   if (writer) RemoveStaleTemporaries(o.out_dir);
   // The log says what made it first ("# provenance: " and one JSON object, model/provenance.h), then
   // the CSV; each resumption adds what made the rest.
-  std::string log = "# provenance: " + info.provenance + "\n" + kLogHeader;
+  std::string log = "# provenance: " + info.provenance + "\n" + TrainLogHeader();
   if (o.resume && fs::exists(last_path)) {
     model = Predictor::Load(last_path);
     CheckUser(model.Info().train_set == trained_on,
@@ -265,7 +264,7 @@ EpochReport Train(const TrainOptions& o, const std::function<void(const EpochRep
     }
     info.command = model.Info().command;
     log = LogUpTo(log_path, start_epoch - 1);
-    const size_t header = log.find(kLogHeader);
+    const size_t header = log.find(TrainLogHeader());
     log.insert(header, "# resumed after epoch " + std::to_string(start_epoch - 1) + ": " + info.provenance + "\n");
   }
   // Every epoch's files: best.pt, the optimizer's state, the log, and last.pt last, each

@@ -43,7 +43,10 @@ run train train --set zara1 --epochs 2 --max-windows 16 --val-k 2 --seed 3 --out
 # The checkpoints name their own folder (the command that made them) and the log has seconds: what
 # they predict, and the log without its seconds column, are compared instead.
 run train-sample sample --model OUT/run/last.pt --data $z --frame 800 --k 3
-for side in old new; do grep -v '^#' "$work/$side/run/train.log" | cut -d, -f1-6,8 > "$work/$side/train-log-without-seconds.csv"; done
+for side in old new; do
+  /usr/bin/python3 scripts/train_log.py "$work/$side/run/train.log" --header epoch mdn social grad_norm val_ade val_fde best \
+    > "$work/$side/train-log-without-seconds.csv"
+done
 run report report --model $m --set zara1 --views 1 --out OUT/report
 status=0
 for f in $(cd "$work/old" && find . -type f | sort); do

@@ -22,7 +22,7 @@ run() {  # run PATH CORE CAPABILITY AVX512
     OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1 \
     "$ms" train --numerics "$1" --set hotel --epochs 1 --seed 3 --rotate --out "$dir" > /dev/null 2>&1
   local row digest
-  row=$(grep -v '^#' "$dir/train.log" | sed -n 2p | cut -d, -f2,3,5,6)
+  row=$(/usr/bin/python3 scripts/train_log.py "$dir/train.log" mdn social val_ade val_fde | sed -n 1p)
   digest=$("$ms" info "$dir/last.pt" --json | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["weights_sha256"][:16])')
   echo "| $1 | $2 | $3 | $4 | ${row//,/ | } | $digest |" > "$dir.row"
 }

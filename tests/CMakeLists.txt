@@ -13,7 +13,7 @@ modescope_add_test(test_base
 modescope_add_test(test_data
   TAGS data
   SOURCES model_data/scene_test.cpp model_data/window_test.cpp model_data/neighborhood_test.cpp
-          model_data/collisions_test.cpp model_data/formats_test.cpp
+          model_data/collisions_test.cpp model_data/formats_test.cpp model_data/train_log_test.cpp
   LIBS modescope_data Eigen3::Eigen)
 
 modescope_add_test(test_model

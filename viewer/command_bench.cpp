@@ -15,6 +15,7 @@
 
 #include "base/atomic_file.h"
 #include "base/user_error.h"
+#include "model/data/train_log.h"
 #include "model/bench.h"
 #include "model/distributed/launch.h"
 #include "model/edge_effects.h"
@@ -181,19 +182,13 @@ int BenchTrainRanks(BenchArgs& a, int argc, char** argv) {
 
 // The last line of a run's train.log: its epoch count, best val ADE/FDE and seconds per epoch.
 std::string RunSummary(const std::string& log_path) {
-  std::ifstream in(log_path);
-  std::string line, last;
+  const TrainLog log = ReadTrainLog(log_path);
+  const size_t ade = log.Column("val_ade"), fde = log.Column("val_fde"), secs = log.Column("seconds");
   double best_ade = 1e300, best_fde = 0, seconds = 0;
-  int epochs = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("#", 0) == 0 || line.rfind("epoch,", 0) == 0) continue;  // provenance, header
-    std::vector<double> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(std::atof(cell.c_str()));
-    if (f.size() < 8) continue;
-    ++epochs;
-    seconds += f[6];
-    if (f[4] < best_ade) best_ade = f[4], best_fde = f[5];
+  const int epochs = static_cast<int>(log.rows.size());
+  for (const std::vector<double>& r : log.rows) {
+    seconds += r[secs];
+    if (r[ade] < best_ade) best_ade = r[ade], best_fde = r[fde];
   }
   CheckUser(epochs > 0, log_path + ": no epochs logged");
   char out[160];

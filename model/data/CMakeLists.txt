@@ -14,6 +14,7 @@ modescope_add_library(modescope_data
   neighborhood.cpp
   futures.cpp
   shipped_sets.cpp
+  train_log.cpp
   metrics.cpp
   collisions.cpp
   baselines.cpp
