@@ -67,6 +67,7 @@ void ModelOptions::Check() const {
             "--null-mode: needs discrete modes (--variant v1, v3 or v5) and --modes of at least 2");
   CheckUser(null_prior == 0 || (null_mode && null_prior > 0 && null_prior < 1),
             "--null-prior: expected a probability in (0, 1), with --null-mode");
+  CheckUser(null_prior_weight > 0 && std::isfinite(null_prior_weight), "--null-prior-weight: expected a positive weight");
   CheckUser(social_nce >= 0 && std::isfinite(social_nce), "--social-nce: expected a non-negative weight");
   CheckUser(nce_temperature > 0 && std::isfinite(nce_temperature), "--nce-temperature: expected a positive length (m)");
   CheckUser(nce_horizon >= 1 && nce_horizon <= window.pred_steps,
@@ -90,6 +91,7 @@ std::string ModelOptions::ToJson() const {
   if (!mode_order.empty()) j["mode_order"] = mode_order;
   if (null_mode) j["null_mode"] = true;  // absent without one, so that older checkpoints' digests stay
   if (null_prior > 0) j["null_prior"] = null_prior;
+  if (null_prior > 0 && null_prior_weight != 1.0) j["null_prior_weight"] = null_prior_weight;  // absent: 1
   if (UsesSocialNce())
     j["social_nce"] = {{"weight", social_nce}, {"temperature", nce_temperature}, {"horizon", nce_horizon},
                        {"radius", nce_radius}, {"noise", nce_noise}};
@@ -131,6 +133,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.offset_base = j.value("offset_base", std::string("zero"));  // absent: the paper's
     o.null_mode = j.value("null_mode", false);                     // absent: none
     o.null_prior = j.value("null_prior", 0.0);
+    o.null_prior_weight = j.value("null_prior_weight", 1.0);
     if (j.contains("social_nce")) {                                // absent: no contrastive term
       const auto& n = j.at("social_nce");
       o.social_nce = n.at("weight");

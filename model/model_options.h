@@ -66,6 +66,7 @@ struct ModelOptions {
   // A prior on the modes after NRI's sparsity prior (docs/MODEL.md, "The null mode"): the probability of
   // the null mode, the others sharing the rest; training adds KL(p(G | E_ij) || prior) of every edge (0: none).
   double null_prior = 0.0;
+  double null_prior_weight = 1.0;  // its weight in L_all (1: NRI's evidence bound, where the KL comes once per edge)
   // The contrastive social term after Social-NCE (docs/MODEL.md, "A contrastive social term"): its weight
   // in L_all (0: none) and, with the paper's defaults, its temperature (m), horizon (predicted steps), the
   // radius (m) of the negatives around each neighbour's future position and the noise (m) on every sample.

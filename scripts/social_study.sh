@@ -45,11 +45,15 @@ flags_of() {
     # After seed 1 of null left the null mode empty: NRI's sparsity prior on it (docs/MODEL.md, "The null mode").
     null-prior) echo "--offset-base cv --rollout 1 --select-by single --null-mode --null-prior 0.9" ;;
     null-prior-nce) echo "--offset-base cv --rollout 1 --select-by single --null-mode --null-prior 0.9 --social-nce 1" ;;
+    # Both of those put every edge in the null mode by epoch 10 (docs/MODES.md): the prior at 1/20 of its weight,
+    # about NRI's balance, whose KL comes once per edge against a likelihood summed over ~20 steps.
+    null-prior-w005) echo "--offset-base cv --rollout 1 --select-by single --null-mode --null-prior 0.9 --null-prior-weight 0.05" ;;
+    null-prior-w005-nce) echo "--offset-base cv --rollout 1 --select-by single --null-mode --null-prior 0.9 --null-prior-weight 0.05 --social-nce 1" ;;
     null-g2) echo "--offset-base cv --rollout 1 --select-by single --null-mode --modes 2" ;;
     null-g4) echo "--offset-base cv --rollout 1 --select-by single --null-mode --modes 4" ;;
     null-nce-g2) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1 --modes 2" ;;
     null-nce-g4) echo "--offset-base cv --rollout 1 --select-by single --null-mode --social-nce 1 --modes 4" ;;
-    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single, null, null-nce, null-prior, null-prior-nce, null-g2, null-g4, null-nce-g2, null-nce-g4)" >&2; exit 2 ;;
+    *) echo "social_study.sh: unknown setting '$1' (default, shared, anchor, anchor-agent, anchor-agent-edges, cv, cv-rollout, cv-rollout-single, null, null-nce, null-prior, null-prior-nce, null-prior-w005, null-prior-w005-nce, null-g2, null-g4, null-nce-g2, null-nce-g4)" >&2; exit 2 ;;
   esac
 }
 

@@ -50,6 +50,8 @@ void AddTrainFlags(cxxopts::Options& opts, TrainOptions& o, int& nproc) {
       ("null-mode", "one mode adds exactly nothing to the agent's social state (reported mode 1; docs/MODEL.md)")
       ("null-prior", "with --null-mode: the prior probability of the null mode (the others share the rest); training "
        "adds each edge's KL(p(G | E) || prior), after NRI's sparsity prior (0: none)", cxxopts::value<double>()->default_value("0"))
+      ("null-prior-weight", "the null prior's weight in L_all (1: NRI's; its KL counts at every step of every edge)",
+       cxxopts::value<double>()->default_value("1"))
       ("social-nce", "weight of the contrastive social term after Social-NCE: the forecast pulled to the truth and "
        "pushed out of the other agents' future zones (docs/MODEL.md; 0: none)", cxxopts::value<double>()->default_value("0"))
       ("nce-temperature", "its temperature, a length (m): similarity is -distance / temperature",
@@ -86,6 +88,8 @@ void ApplyTrainFlags(const cxxopts::ParseResult& args, TrainOptions& o) {
   o.model.anchor = args["anchor"].as<double>();
   o.model.null_mode = args.count("null-mode") > 0;
   o.model.null_prior = args["null-prior"].as<double>();
+  o.model.null_prior_weight = args["null-prior-weight"].as<double>();
+  CheckUser(o.model.null_prior > 0 || args.count("null-prior-weight") == 0, "--null-prior-weight: needs --null-prior P");
   o.model.social_nce = args["social-nce"].as<double>();
   for (const char* flag : {"nce-temperature", "nce-horizon", "nce-radius", "nce-noise"})
     CheckUser(o.model.social_nce > 0 || args.count(flag) == 0, std::string("--") + flag + ": needs --social-nce WEIGHT");

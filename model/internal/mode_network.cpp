@@ -375,7 +375,8 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
   if (o_.null_prior > 0) {
     // Per agent and input step (a share of the batch's with ranks, as the MDN term).
     const double agent_steps = static_cast<double>((share ? share->batch_agents : n) * inputs);
-    out.null_prior = prior_terms.empty() ? torch::zeros({}) : torch::stack(prior_terms).sum() / agent_steps;
+    out.null_prior = prior_terms.empty() ? torch::zeros({})
+                                         : o_.null_prior_weight * torch::stack(prior_terms).sum() / agent_steps;
   }
   if (o_.anchor > 0) {
     const double agent_steps = static_cast<double>((share ? share->batch_agents : n) * (inputs - early));

@@ -26,8 +26,8 @@ struct TeacherOutput {
   // scalar, the anchor term: the cross-entropy of p(G | E) against the reference partition's labels,
   // summed over the social term's edges, over the batch's predicted agent-steps (undefined when unused).
   torch::Tensor anchor;
-  // scalar, the null-mode prior's term: KL(p(G | E) || prior) summed over every edge of the pass, over the
-  // batch's agents times its input steps (undefined unless ModelOptions::null_prior is set).
+  // scalar, the null-mode prior's term: null_prior_weight times KL(p(G | E) || prior) summed over every edge
+  // of the pass, over the batch's agents times its input steps (undefined unless ModelOptions::null_prior).
   torch::Tensor null_prior;
   // scalar, the rollout term: the mean distance (m) of the single forecast fed back with gradients (the
   // mixture's mean, as Predictor::Sample makes it) to the true positions, over the batch's predicted

@@ -26,7 +26,7 @@ StepResult StepAlone(ModeNetwork& net, torch::optim::Optimizer& optimizer, const
   if (out.anchor.defined()) loss = loss + w.anchor * out.anchor;
   if (out.rollout.defined()) loss = loss + w.rollout * out.rollout;
   if (out.nce.defined()) loss = loss + w.nce * out.nce;
-  if (out.null_prior.defined()) loss = loss + out.null_prior;  // weight 1: the KL of NRI's evidence bound
+  if (out.null_prior.defined()) loss = loss + out.null_prior;  // weighted already (null_prior_weight)
   optimizer.zero_grad();
   loss.backward();
   StepResult r;

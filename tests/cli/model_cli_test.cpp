@@ -344,6 +344,7 @@ TEST_CASE("CLI: train --null-mode --social-nce, info names the null mode, order-
       {"--null-mode --modes 1", "--null-mode: needs discrete modes"},
       {"--null-prior 0.9", "--null-prior: expected a probability in (0, 1), with --null-mode"},
       {"--null-mode --null-prior 1", "--null-prior: expected a probability in (0, 1), with --null-mode"},
+      {"--null-mode --null-prior-weight 0.1", "--null-prior-weight: needs --null-prior P"},
       {"--nce-radius 1", "--nce-radius: needs --social-nce WEIGHT"},
       {"--social-nce 1 --nce-horizon 13", "--nce-horizon: expected 1 to 12"},
       {"--social-nce -1", "--social-nce: expected a non-negative weight"},

@@ -171,3 +171,31 @@ TEST_CASE("Null prior: the KL in closed form; training with it moves edges into 
   CHECK(with > without + 0.2);
   CHECK(with > 0.5);
 }
+
+TEST_CASE("Null prior: its weight scales the term, and round-trips", "[model]") {
+  std::vector<Window> windows = BuildFolderWindows(test::EthUcyDir() + "/hotel/train", WindowOptions{});
+  windows.resize(4);
+  std::vector<const Window*> ptrs;
+  for (const Window& win : windows) ptrs.push_back(&win);
+  auto term = [&](double weight) {
+    ModelOptions o = SmallNullModel();
+    o.null_prior = 0.9;
+    o.null_prior_weight = weight;
+    Predictor model(o, 3);
+    ImplOf(model).net->train();
+    Batch b = MakeBatch(ptrs);
+    b.window_noise_seed = {1, 2, 3, 4};
+    auto gen = MakeGenerator(0);
+    return ImplOf(model).net->ForwardTeacher(b, gen).null_prior.item<double>();
+  };
+  const double one = term(1), twentieth = term(0.05);
+  CHECK(one > 0);
+  CHECK(twentieth == Approx(0.05 * one).epsilon(1e-6));
+  ModelOptions o = SmallNullModel();
+  o.null_prior = 0.9;
+  CHECK(o.ToJson().find("null_prior_weight") == std::string::npos);  // 1: absent
+  o.null_prior_weight = 0.05;
+  CHECK(ModelOptions::FromJson(o.ToJson(), "test").null_prior_weight == 0.05);
+  o.null_prior_weight = 0;
+  CHECK_THROWS_WITH(o.Check(), Catch::Contains("--null-prior-weight"));
+}
