@@ -27,7 +27,7 @@ measure() {  # measure NAME CHECKPOINT: once per checkpoint
   done
 }
 for setting in cv-rollout-single $settings; do
-  models=()
+  models=() ckpts=()
   for seed in 1 2 3; do
     name=$set-$setting-s$seed ckpt=assets/models/study/$name.pt
     if [ "$setting" != cv-rollout-single ] && [ -f "runs/study45/$name/ordered.pt" ]; then
@@ -37,11 +37,12 @@ for setting in cv-rollout-single $settings; do
     [ -f "$ckpt" ] || continue
     measure "$name" "$ckpt"
     models+=(--model "$ckpt")
+    ckpts+=("$ckpt")
   done
   [ ${#models[@]} -ge 4 ] || continue  # two runs at least
   for split in val test; do
     f=$out/agree-$set-$setting-$split.json
-    [ -f "$f" ] && [ "$(ls -t "$f" "${models[@]/--model/}" 2> /dev/null | head -1)" = "$f" ] && continue
+    [ "$(ls -t "$f" "${ckpts[@]}" 2> /dev/null | head -1)" = "$f" ] && continue  # newer than every run
     $ms agree "${models[@]}" --data "$data/$set/$split" --json --out "$f" > /dev/null 2>&1
   done
 done

@@ -1,22 +1,10 @@
 #include "model/data/train_log.h"
 
-#include <fstream>
-#include <sstream>
-
+#include "base/read_file.h"
 #include "base/user_error.h"
+#include "model/data/formats/fields.h"  // the line splitting and number parsing every file format shares
 
 namespace modescope {
-
-namespace {
-
-std::vector<std::string> Cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-  return cells;
-}
-
-}  // namespace
 
 std::string TrainLogHeader() {
   std::string header;
@@ -31,37 +19,24 @@ size_t TrainLog::Column(const std::string& name) const {
 }
 
 TrainLog ReadTrainLog(const std::string& path) {
-  std::ifstream in(path);
-  CheckUser(static_cast<bool>(in), path + ": cannot open the training log");
   TrainLog log;
   log.path = path;
-  std::string line;
-  for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (line.empty() || line.rfind("#", 0) == 0) continue;  // provenance, "resumed after"
+  const std::string text = ReadTextFile(path, "the training log");
+  formats::ForEachLine(text, [&](int lineno, std::string_view line) {
+    if (line.empty() || line.front() == '#') return;  // provenance, "resumed after"
+    const std::vector<std::string_view> cells = formats::SplitCommas(line);
+    const std::string where = formats::Where(path, lineno);
     if (log.columns.empty()) {
-      log.columns = Cells(line);
-      CheckUser(!log.columns.empty() && log.columns[0] == "epoch", path + ":" + std::to_string(lineno) +
-                                                                      ": expected the header (epoch,mdn,...)");
-      continue;
+      CheckUser(cells[0] == "epoch", where + "expected the header (epoch,mdn,...)");
+      log.columns.assign(cells.begin(), cells.end());
+      return;
     }
-    const std::vector<std::string> cells = Cells(line);
-    CheckUser(cells.size() == log.columns.size(), path + ":" + std::to_string(lineno) + ": expected " +
-                                                      std::to_string(log.columns.size()) + " cells, found " +
-                                                      std::to_string(cells.size()));
+    CheckUser(cells.size() == log.columns.size(), where + "expected " + std::to_string(log.columns.size()) +
+                                                      " cells, found " + std::to_string(cells.size()));
     std::vector<double> row;
-    for (const std::string& c : cells) {
-      size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(c, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      CheckUser(used == c.size() && !c.empty(), path + ":" + std::to_string(lineno) + ": expected a number, found \"" + c + "\"");
-      row.push_back(v);
-    }
+    for (size_t c = 0; c < cells.size(); ++c) row.push_back(formats::ParseNumber(cells[c], log.columns[c], where));
     log.rows.push_back(std::move(row));
-  }
+  });
   CheckUser(!log.columns.empty(), path + ": no header: not a training log");
   return log;
 }

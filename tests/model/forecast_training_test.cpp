@@ -11,12 +11,13 @@
 #include "model/predictor.h"
 #include "model/data/scene.h"
 #include "model/trainer.h"
-#include "tests/model/network_parameter.h"
+#include "tests/model/model_test_util.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
 using namespace modescope::internal;
 using modescope::test::Parameter;
+using modescope::test::SmallCvModel;
 using modescope::test::MakeWalkWindow;
 
 namespace {
@@ -29,14 +30,6 @@ std::vector<Window> HotelWindows(size_t n) {
   return w;
 }
 
-ModelOptions SmallCvModel(const std::string& variant = "v1") {
-  ModelOptions o;
-  o.variant = variant;
-  o.offset_base = "cv";
-  o.mode_dim = o.embed = 8;
-  o.hidden = 16;
-  return o;
-}
 
 }  // namespace
 

@@ -10,7 +10,7 @@
 #include "model/internal/train_step.h"
 #include "model/predictor.h"
 #include "model/data/scene.h"
-#include "tests/model/network_parameter.h"
+#include "tests/model/model_test_util.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
@@ -20,11 +20,8 @@ using modescope::test::Parameter;
 namespace {
 
 ModelOptions SmallNullModel() {
-  ModelOptions o;
+  ModelOptions o = test::SmallCvModel();
   o.null_mode = true;
-  o.offset_base = "cv";
-  o.mode_dim = o.embed = 8;
-  o.hidden = 16;
   return o;
 }
 

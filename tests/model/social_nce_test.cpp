@@ -9,6 +9,7 @@
 #include "model/internal/predictor_impl.h"
 #include "model/internal/social_nce.h"
 #include "model/predictor.h"
+#include "tests/model/model_test_util.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
@@ -60,21 +61,10 @@ TEST_CASE("Social-NCE: its gradient matches central differences, with noise on t
   const auto [pi, pj] = AllPairs(n);
   const auto truth = torch::randn({n, h, 2}, torch::kDouble);
   const NceNoise noise{torch::randn({n, h, 2}, torch::kDouble), torch::randn({pi.size(0), h, 9, 2}, torch::kDouble)};
-  auto forecast = (truth + 0.3 * torch::randn({n, h, 2}, torch::kDouble)).requires_grad_(true);
-  auto total = [&](const torch::Tensor& f) { return SocialNceLoss(f, truth, pi, pj, 0.1, 0.2, 0.1, noise).sum(); };
-  total(forecast).backward();
-  const auto grad = forecast.grad().reshape(-1);
-  auto flat = forecast.detach().clone().reshape(-1);
-  const double step = 1e-6;
-  for (int64_t k = 0; k < flat.size(0); ++k) {
-    auto plus = flat.clone(), minus = flat.clone();
-    plus[k] += step;
-    minus[k] -= step;
-    const double numeric =
-        (total(plus.view({n, h, 2})).item<double>() - total(minus.view({n, h, 2})).item<double>()) / (2 * step);
-    INFO("entry " << k);
-    CHECK(grad[k].item<double>() == Approx(numeric).epsilon(1e-6).margin(1e-8));
-  }
+  const auto forecast = truth + 0.3 * torch::randn({n, h, 2}, torch::kDouble);
+  const auto grad = test::CheckGradient(
+      [&](const torch::Tensor& f) { return SocialNceLoss(f, truth, pi, pj, 0.1, 0.2, 0.1, noise).sum(); }, forecast,
+      "forecast", 1e-6, 1e-8);
   CHECK(grad.abs().max().item<double>() > 0.1);  // not a vanishing gradient checked against itself
 }
 

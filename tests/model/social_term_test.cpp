@@ -9,33 +9,12 @@
 #include "model/internal/predictor_impl.h"
 #include "model/internal/social_term.h"
 #include "model/predictor.h"
+#include "tests/model/model_test_util.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
 using namespace modescope::internal;
-
-namespace {
-
-// Central differences of f along every entry of x, against autograd's gradient.
-void CheckGradient(const std::function<torch::Tensor(const torch::Tensor&)>& f, const torch::Tensor& x0,
-                   const char* name) {
-  auto x = x0.detach().clone().requires_grad_(true);
-  f(x).backward();
-  auto grad = x.grad().clone().view(-1);
-  auto flat = x0.detach().clone().view(-1);
-  const double h = 1e-6;
-  for (int64_t i = 0; i < flat.size(0); ++i) {
-    auto plus = flat.clone(), minus = flat.clone();
-    plus[i] += h;
-    minus[i] -= h;
-    const double numeric =
-        (f(plus.view(x0.sizes())).item<double>() - f(minus.view(x0.sizes())).item<double>()) / (2 * h);
-    INFO(name << "[" << i << "]");
-    CHECK(grad[i].item<double>() == Approx(numeric).epsilon(1e-5).margin(1e-7));
-  }
-}
-
-}  // namespace
+using modescope::test::CheckGradient;
 
 TEST_CASE("Social term: the balance term is the KL of a step's mean membership from uniform", "[model]") {
   auto pi = torch::zeros({6, 3}, torch::kDouble);

@@ -26,7 +26,7 @@ TEST_CASE("train log: columns by name, provenance and resumption lines skipped",
   CHECK(ReadTrainLog(path).rows[0][ReadTrainLog(path).Column("val_fde")] == 0.8);
   // Damage: one line naming the file and line.
   std::ofstream(path) << TrainLogHeader() << "1,-1.5,x,20,0.35,0.59,35.1,1,0.49,1.07\n";
-  CHECK_THROWS_WITH(ReadTrainLog(path), Catch::Contains("train.log:2: expected a number, found \"x\""));
+  CHECK_THROWS_WITH(ReadTrainLog(path), Catch::Contains("train.log:2: column social: expected a number, found \"x\""));
   std::ofstream(path) << TrainLogHeader() << "1,-1.5\n";
   CHECK_THROWS_WITH(ReadTrainLog(path), Catch::Contains("train.log:2: expected 10 cells, found 2"));
   std::ofstream(path) << "mdn,social\n";

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to model/data/formats/: the field parsers, line splitting and number
+// Internal to model/data/: the field parsers, line splitting and number
 // printing every format shares, and each format's reader and writer.
 #include <nlohmann/json_fwd.hpp>
 #include <string>
