@@ -164,7 +164,7 @@ double OwnEffects::At(int step, int agent, int neighbor) const {
 }
 
 bool HasEdgeEffects(const Predictor& model) {
-  return model.Options().variant == "v1" || model.Options().variant == "v3";
+  return model.Options().DiscreteModes();
 }
 
 std::vector<double> EdgeEffectsAtFrame(const Predictor& model, const Scene& scene, int frame, const FrameModes& modes) {
@@ -292,38 +292,6 @@ std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& he
     labels.push_back(label.empty() ? "unlabelled" : label);
   }
   return labels;
-}
-
-std::string EffectCsvHeader(int modes) {
-  std::string h = "scene,frame,agent,neighbor,mode,scenario,interaction";
-  for (int c = 0; c <= modes; ++c) {
-    const std::string name = c < modes ? "mode" + std::to_string(c + 1) : "own";
-    for (const char* part : {"final_m", "path_m", "away_m", "along_m", "side_m"}) h += "," + name + "_" + part;
-  }
-  return h + "\n";
-}
-
-std::string ToCsv(const EffectRow& r) {
-  std::ostringstream o;
-  o << r.scene << "," << r.frame << "," << r.agent << "," << r.neighbor << "," << r.mode + 1 << "," << Name(r.rel.scenario)
-    << "," << (r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
-  char buf[32];
-  auto put = [&](double v) {
-    if (std::isnan(v)) o << ",";
-    else {
-      std::snprintf(buf, sizeof buf, ",%.5f", v);
-      o << buf;
-    }
-  };
-  for (const EffectParts& p : r.effect) {
-    put(p.final_m);
-    put(p.path_m);
-    put(p.away_m);
-    put(p.along_m);
-    put(p.side_m);
-  }
-  o << "\n";
-  return o.str();
 }
 
 namespace {

@@ -18,6 +18,7 @@
 #include "analysis/frame_modes.h"
 #include "analysis/relation.h"
 #include "analysis/track_bootstrap.h"
+#include "base/column_table.h"
 #include "model/predictor.h"
 #include "model/data/scene.h"
 
@@ -158,10 +159,11 @@ std::string FormatEffectStat(const EffectStat& s, double scale, const char* form
 // model puts in it as it has them (ModeEffects::labels), or every edge held in it (held_labels).
 std::vector<std::string> LabelModesByEffect(const std::vector<EffectSummary>& effects, double nothing_m);
 
-// The per-edge table: scene, frame, agent, neighbour, mode (1-based), scenario, interaction, then per
-// counterfactual (mode 1..G, then "own") its final, path, away, along and side effect in metres.
-std::string EffectCsvHeader(int modes);
-std::string ToCsv(const EffectRow& r);
+// The per-edge table's columns (base/column_table.h; effects.csv and the Python module's
+// effects): scene, frame, agent, neighbour, mode (1-based), scenario, interaction, then per
+// counterfactual (mode1..modeG, then "own") its final, path, away, along and side effect in metres,
+// blank where there is none (along and side of a standing agent).
+ColumnTable<EffectRow> EffectTableColumns(int modes);
 std::string ToJson(const ModeEffects& e);
 std::string ToMarkdown(const ModeEffects& e);
 

@@ -9,6 +9,7 @@
 #include "analysis/frame_modes.h"
 #include "analysis/neighborhood.h"
 #include "analysis/relation.h"
+#include "base/column_table.h"
 #include "model/predictor.h"
 #include "model/data/scene.h"
 
@@ -90,18 +91,20 @@ void StreamConsensusModeRows(const std::vector<Scene>& scenes, const std::vector
                              const std::function<void(const ModeRow&)>& row,
                              const std::function<void(size_t, size_t, const std::string&, long)>& on_scene = {});
 
-// The columns interaction and effect_m are absent in tables before they existed; consensus_mode
-// and agreement follow them in tables of several runs.
-std::string ModeCsvHeader(int modes, bool consensus = false);
-std::string ToCsv(const ModeRow& r);
-std::string ToJsonLine(const ModeRow& r);
+// The modes table's columns (base/column_table.h), from which `modes` writes its CSV header, rows
+// and JSON lines, ReadModeCsv parses and the Python module makes its columns: the probabilities
+// p1..pG (one JSON array, "probs"), mode and the consensus mode 1-based, effect_m blank (JSON null)
+// where there is none. interaction and effect_m are absent in tables before they existed;
+// consensus_mode and agreement follow them in tables of several runs.
+ColumnTable<ModeRow> ModeTableColumns(int modes, bool consensus = false);
 
-// Parses a line of our own CSV (after the header); throws UserError naming file and line.
+// Parses a line (no newline) under the whole current header; throws UserError naming `where`
+// ("FILE:LINE") and the column at fault.
 ModeRow ParseModeCsv(const std::string& line, int modes, const std::string& where, bool consensus = false);
 
-// Reads a table `modes` wrote as CSV (with or without the consensus columns): `on_modes` once with
-// the mode count its header names,
-// then `row` per row in file order. Throws UserError naming the file and line at fault.
+// Reads a table `modes` wrote as CSV, by its header's column names (older tables and the consensus
+// columns included): `on_modes` once with the mode count its header names, then `row` per row in
+// file order. Throws UserError naming the file and line at fault.
 void ReadModeCsv(const std::string& path, const std::function<void(int modes)>& on_modes,
                  const std::function<void(const ModeRow&)>& row);
 

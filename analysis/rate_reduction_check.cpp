@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "analysis/frame_modes.h"
+#include "model/rate_reduction.h"
 #include "base/user_error.h"
 
 namespace modescope {
@@ -99,8 +100,8 @@ RateCheck SummariseRateCheck(const std::vector<StepRateReduction>& steps, long e
 RateCheck CheckRateReduction(const Predictor& model, const std::vector<Scene>& scenes, const Neighborhood* rule,
                              RateCheckOptions o) {
   const ModelOptions& mo = model.Options();
-  CheckUser(mo.UsesModes(), "rate-check: the model has no modes (variant " + mo.variant + ")");
-  o.own_is_shared = mo.social_feature == "shared";
+  CheckUser(mo.UsesModes(), std::string("rate-check: the model has no modes (variant ") + Name(mo.variant) + ")");
+  o.own_is_shared = mo.social_feature == SocialFeature::kShared;
   o.Check();
   std::mt19937_64 rng(o.seed);
   std::vector<StepRateReduction> steps;

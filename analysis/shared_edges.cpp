@@ -14,7 +14,7 @@ SharedEdgeModes ModesOnSharedEdges(const std::vector<const Predictor*>& models, 
                                    const std::vector<ReferencePartition>& references, bool effects) {
   for (size_t i = 0; i < models.size(); ++i) {
     CheckUser(models[i]->Options().UsesModes(),
-              names[i] + ": variant " + models[i]->Options().variant + " has no interaction modes");
+              names[i] + ": variant " + Name(models[i]->Options().variant) + " has no interaction modes");
   }
   SharedEdgeModes out;
   out.modes.resize(models.size() + references.size());

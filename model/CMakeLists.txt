@@ -9,6 +9,8 @@ modescope_add_library(modescope_model
   model_options.cpp
   edge_descriptor.cpp
   predictor.cpp
+  rate_reduction.cpp
+  compute_threads.cpp
   evaluate.cpp
   edge_effects.cpp
   sigma_calibration.cpp

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "base/atomic_file.h"
+#include "model/edge_effects.h"
 #include "model/distributed/ranks.h"
 #include "model/internal/predictor_impl.h"
 #include "model/internal/train_step.h"
@@ -58,6 +59,47 @@ std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::v
     CommitTemporary(tmp, trace_path);
   }
   return rates;
+}
+
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<const Window*> PointersTo(const std::vector<Window>& windows) {
+  std::vector<const Window*> ptrs;
+  for (const Window& w : windows) ptrs.push_back(&w);
+  return ptrs;
+}
+
+}  // namespace
+
+std::vector<double> TimeSamplingPasses(const Predictor& model, const std::vector<Window>& windows, int k, int repeats) {
+  const std::vector<const Window*> ptrs = PointersTo(windows);
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < ptrs.size(); i += 64) {
+      std::vector<const Window*> chunk(ptrs.begin() + i, ptrs.begin() + std::min(ptrs.size(), i + 64));
+      model.Sample(chunk, k, r);
+    }
+    rates.push_back(windows.size() / SecondsSince(t0));
+  }
+  return rates;
+}
+
+std::vector<double> TimeEdgeEffects(const Predictor& model, const std::vector<Window>& windows, int repeats, long& edges) {
+  const std::vector<const Window*> ptrs = PointersTo(windows);
+  std::vector<double> seconds;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto effects = EdgeEffects(model, ptrs);
+    seconds.push_back(SecondsSince(t0));
+    edges = 0;
+    for (const auto& e : effects) edges += static_cast<long>(e.size());
+  }
+  return seconds;
 }
 
 }  // namespace modescope

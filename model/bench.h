@@ -5,6 +5,7 @@
 
 #include "model/distributed/rank_options.h"
 #include "model/model_options.h"
+#include "model/predictor.h"
 #include "model/data/window.h"
 
 namespace modescope {
@@ -20,5 +21,13 @@ std::vector<double> TimeTrainingPasses(const ModelOptions& options, const std::v
                                        int repeats, uint64_t seed, const std::string& trace_path = "",
                                        const RankOptions* ranks = nullptr, int warmup = 0,
                                        RankTiming* timing = nullptr);
+
+// Sampling throughput: `repeats` passes of K joint futures for every window, in batches of 64
+// windows (pass r draws with seed r); windows per second of each pass.
+std::vector<double> TimeSamplingPasses(const Predictor& model, const std::vector<Window>& windows, int k, int repeats);
+
+// Seconds of each of `repeats` passes of every edge's counterfactual forecasts (model/edge_effects.h,
+// G + 2 rollouts per edge) over `windows`; `edges` is set to their count.
+std::vector<double> TimeEdgeEffects(const Predictor& model, const std::vector<Window>& windows, int repeats, long& edges);
 
 }  // namespace modescope

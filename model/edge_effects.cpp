@@ -123,8 +123,7 @@ std::vector<std::vector<EdgeEffect>> EffectsOfChunk(const Predictor& model, inte
 
 std::vector<std::vector<EdgeEffect>> EdgeEffects(const Predictor& model, const std::vector<const Window*>& windows) {
   const ModelOptions& o = model.Options();
-  CheckUser(o.variant == "v1" || o.variant == "v3",
-            "effects: needs a model with discrete modes (v1 or v3), not " + o.variant);
+  CheckUser(o.DiscreteModes(), std::string("effects: needs a model with discrete modes (v1 or v3), not ") + Name(o.variant));
   torch::NoGradGuard no_grad;
   auto& net = ImplOf(model).net;
   std::vector<std::vector<EdgeEffect>> out;

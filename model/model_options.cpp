@@ -8,14 +8,6 @@
 
 namespace modescope {
 
-const char* Name(ReferenceFrame f) { return f == ReferenceFrame::kAgent ? "agent" : "world"; }
-
-ReferenceFrame ParseReferenceFrame(const std::string& name, const std::string& option) {
-  if (name == "world") return ReferenceFrame::kWorld;
-  if (name == "agent") return ReferenceFrame::kAgent;
-  throw UserError(option + ": expected world or agent, got '" + name + "'");
-}
-
 int ReferencePartition::Label(const double* x) const {
   int best = 0;
   double best_d = 0;
@@ -34,8 +26,6 @@ int ReferencePartition::Label(const double* x) const {
 }
 
 void ModelOptions::Check() const {
-  CheckUser(variant == "v1" || variant == "v3" || variant == "v4" || variant == "v5" || variant == "lstm",
-            "--variant: expected v1, v3, v4, v5 or lstm, got \"" + variant + "\"");
   CheckUser(modes >= 1, "--modes: expected at least 1, got " + std::to_string(modes));
   CheckUser(mode_dim >= 1 && hidden >= 1 && components >= 1, "--mode-dim/--hidden/--components: expected positive sizes");
   CheckUser(embed == mode_dim, "--embed: must equal --mode-dim (f_i + eta_i adds them)");
@@ -50,12 +40,6 @@ void ModelOptions::Check() const {
     CheckUser(permutation, "mode order: expected a permutation of the " + std::to_string(modes) + " modes");
   }
   CheckUser(beta >= 0 && lambda >= 0, "--beta/--lambda: expected non-negative weights");
-  CheckUser(social_feature == "slice" || social_feature == "shared",
-            "--social-feature: expected slice or shared, got \"" + social_feature + "\"");
-  CheckUser(social_membership == "sampled" || social_membership == "soft" || social_membership == "hard",
-            "--social-membership: expected sampled, soft or hard, got \"" + social_membership + "\"");
-  CheckUser(offset_base == "zero" || offset_base == "cv",
-            "--offset-base: expected zero or cv, got \"" + offset_base + "\"");
   CheckUser(balance >= 0, "--balance: expected a non-negative weight");
   CheckUser(anchor >= 0, "--anchor: expected a non-negative weight");
   CheckUser(anchor == 0 || reference.Modes() == modes,
@@ -79,7 +63,7 @@ void ModelOptions::Check() const {
 }
 
 std::string ModelOptions::ToJson() const {
-  nlohmann::json j = {{"variant", variant},           {"modes", modes},
+  nlohmann::json j = {{"variant", Name(variant)},           {"modes", modes},
                       {"mode_dim", mode_dim},         {"hidden", hidden},
                       {"embed", embed},               {"components", components},
                       {"tau", tau},                   {"eps2", eps2},
@@ -95,11 +79,11 @@ std::string ModelOptions::ToJson() const {
   if (UsesSocialNce())
     j["social_nce"] = {{"weight", social_nce}, {"temperature", nce_temperature}, {"horizon", nce_horizon},
                        {"radius", nce_radius}, {"noise", nce_noise}};
-  if (offset_base != "zero") j["offset_base"] = offset_base;
+  if (offset_base != OffsetBase::kZero) j["offset_base"] = Name(offset_base);
   if (edge_frame != ReferenceFrame::kWorld) j["edge_frame"] = Name(edge_frame);  // absent for the paper's  // absent for the paper's: older digests stay
   if (!PaperSocialTerm()) {  // absent for the paper's term, so that older checkpoints' digests stay as they were
-    j["social_feature"] = social_feature;
-    j["social_membership"] = social_membership;
+    j["social_feature"] = Name(social_feature);
+    j["social_membership"] = Name(social_membership);
     j["social_detach"] = social_detach;
     j["balance"] = balance;
     j["anchor"] = anchor;
@@ -117,7 +101,7 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
   ModelOptions o;
   try {
     const auto j = nlohmann::json::parse(text);
-    o.variant = j.at("variant");
+    o.variant = ParseName<Variant>(kVariantNames, j.at("variant").get<std::string>(), source + ": variant");
     o.modes = j.at("modes");
     o.mode_dim = j.at("mode_dim");
     o.hidden = j.at("hidden");
@@ -130,7 +114,8 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
     o.log_sigma_min = j.at("log_sigma_min");
     o.sample_sigma_scale = j.value("sample_sigma_scale", 1.0);  // absent in checkpoints before it existed
     o.mode_order = j.value("mode_order", std::vector<int>{});  // absent before mode orders existed
-    o.offset_base = j.value("offset_base", std::string("zero"));  // absent: the paper's
+    o.offset_base = ParseName<OffsetBase>(kOffsetBaseNames, j.value("offset_base", std::string("zero")),  // absent: the paper's
+                                          source + ": offset base");
     o.null_mode = j.value("null_mode", false);                     // absent: none
     o.null_prior = j.value("null_prior", 0.0);
     o.null_prior_weight = j.value("null_prior_weight", 1.0);
@@ -143,8 +128,11 @@ ModelOptions ModelOptions::FromJson(const std::string& text, const std::string& 
       o.nce_noise = n.at("noise");
     }
     o.edge_frame = ParseReferenceFrame(j.value("edge_frame", std::string("world")), source + ": edge frame");
-    o.social_feature = j.value("social_feature", std::string("slice"));  // these four absent: the paper's term
-    o.social_membership = j.value("social_membership", std::string("sampled"));
+    // These four absent: the paper's term.
+    o.social_feature = ParseName<SocialFeature>(kSocialFeatureNames, j.value("social_feature", std::string("slice")),
+                                                source + ": social feature");
+    o.social_membership = ParseName<SocialMembership>(
+        kSocialMembershipNames, j.value("social_membership", std::string("sampled")), source + ": social membership");
     o.social_detach = j.value("social_detach", false);
     o.balance = j.value("balance", 0.0);
     o.anchor = j.value("anchor", 0.0);

@@ -308,22 +308,6 @@ Eigen::MatrixXf Predictor::ModeSlices(const std::vector<Eigen::Vector2d>& pos_m,
   return out;
 }
 
-double RateReductionOfRows(const Eigen::MatrixXf& rows, const std::vector<int>& mode, int modes, double eps2) {
-  const int64_t m = rows.rows(), d = rows.cols();
-  CheckUser(m >= 2 && static_cast<int64_t>(mode.size()) == m, "RateReductionOfRows: expected two or more rows, one mode each");
-  torch::NoGradGuard no_grad;
-  auto z = torch::empty({m, d}, torch::kDouble);
-  auto pi = torch::zeros({m, modes}, torch::kDouble);
-  auto pz = z.accessor<double, 2>();
-  auto pp = pi.accessor<double, 2>();
-  for (int64_t i = 0; i < m; ++i) {
-    CheckUser(mode[i] >= 0 && mode[i] < modes, "RateReductionOfRows: mode out of range");
-    for (int64_t c = 0; c < d; ++c) pz[i][c] = rows(i, c);
-    pp[i][mode[i]] = 1.0;
-  }
-  return internal::RateReductionOfSlices(z, pi, {m}, eps2).item<double>();
-}
-
 namespace {
 
 // The per-step edges of a batch from a rule on each window's agents.
@@ -407,9 +391,3 @@ std::vector<Futures> Predictor::Sample(const std::vector<const Window*>& windows
 
 }  // namespace modescope
 
-namespace modescope {
-void SetComputeThreads(int threads) {
-  torch::set_num_threads(threads);
-  torch::set_num_interop_threads(threads);
-}
-}  // namespace modescope

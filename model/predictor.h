@@ -105,15 +105,4 @@ class Predictor {
   std::unique_ptr<Impl> impl_;
 };
 
-// R(Z) - R_c(Z | Pi) of one set of rows (paper Eqs. 5-7) as the social loss takes it: each
-// row L2-normalised, one mode per row (0-based, below `modes`; an empty mode is skipped).
-// Needs at least two rows.
-double RateReductionOfRows(const Eigen::MatrixXf& rows, const std::vector<int>& mode, int modes, double eps2);
-
-
-}  // namespace modescope
-
-namespace modescope {
-// LibTorch intra-op threads; one is fastest on this 2-core machine (two oversubscribe).
-void SetComputeThreads(int threads);
 }  // namespace modescope

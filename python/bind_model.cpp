@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 
 #include "analysis/interaction_types.h"
 #include "analysis/mode_effects.h"
@@ -36,92 +37,25 @@ py::dict ModeColumns(const std::string& model_path, const std::string& data, con
   ModeSource source;
   source.model_path = model_path;
   source.neighborhood = neighborhood;
-  int modes = 0;
-  std::vector<std::string> scene, direction, position, approach, scenario, interaction;
-  std::vector<int> step, frame, agent, neighbor, mode;
-  std::vector<std::vector<float>> probs;
-  std::vector<double> distance, rel_speed, effect;
+  std::optional<ColumnBuffers<ModeRow>> columns;
   {
     py::gil_scoped_release free;
     StreamModeRows(
-        data, source, RelationOptions{}, SceneOptions{}, [&](int g) { modes = g; probs.assign(g, {}); },
-        [&](const ModeRow& r) {
-          scene.push_back(r.scene);
-          step.push_back(r.step);
-          frame.push_back(r.frame);
-          agent.push_back(r.agent);
-          neighbor.push_back(r.neighbor);
-          for (int g = 0; g < modes; ++g) probs[g].push_back(r.probs[g]);
-          mode.push_back(r.mode + 1);
-          distance.push_back(r.rel.distance_m);
-          rel_speed.push_back(r.rel.rel_speed_mps);
-          direction.push_back(Name(r.rel.direction));
-          position.push_back(Name(r.rel.position));
-          approach.push_back(r.rel.approaching ? "approaching" : "receding");
-          scenario.push_back(Name(r.rel.scenario));
-          interaction.push_back(r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
-          effect.push_back(r.effect_m);  // NaN where the CSV is blank
-        });
+        data, source, RelationOptions{}, SceneOptions{}, [&](int g) { columns.emplace(ModeTableColumns(g)); },
+        [&](const ModeRow& r) { columns->Add(r); });
   }
-  py::dict d;
-  d["scene"] = scene;
-  d["step"] = Column(step);
-  d["frame"] = Column(frame);
-  d["agent"] = Column(agent);
-  d["neighbor"] = Column(neighbor);
-  for (int g = 0; g < modes; ++g) d[py::str("p" + std::to_string(g + 1))] = Column(probs[g]);
-  d["mode"] = Column(mode);
-  d["distance_m"] = Column(distance);
-  d["rel_speed_mps"] = Column(rel_speed);
-  d["direction"] = direction;
-  d["position"] = position;
-  d["approach"] = approach;
-  d["scenario"] = scenario;
-  d["interaction"] = interaction;
-  d["effect_m"] = Column(effect);
-  return d;
+  return columns ? columns->ToDict() : py::dict();
 }
 
-// Every edge's effects (`modescope effects`'s effects.csv) as columns of the same names: per
-// counterfactual (mode1..modeG, own) its final, path, away, along and side effect in metres (NaN
-// where the CSV leaves a cell empty: along and side of a standing agent).
+// Every edge's effects (`modescope effects`'s effects.csv) as columns of the same names.
 py::dict EffectColumns(const Predictor& model, const std::string& data) {
-  const int modes = model.Options().modes;
-  std::vector<std::string> scene, scenario, interaction;
-  std::vector<int> frame, agent, neighbor, mode;
-  const char* const parts[] = {"final_m", "path_m", "away_m", "along_m", "side_m"};
-  std::vector<std::vector<double>> effect((modes + 1) * 5);
+  ColumnBuffers<EffectRow> columns(EffectTableColumns(model.Options().modes));
   {
     py::gil_scoped_release free;
     const std::vector<Scene> scenes = LoadScenes(data);
-    ForEachEffectRow(model, scenes, EffectsOptions{}, [&](const EffectRow& r) {
-      scene.push_back(r.scene);
-      frame.push_back(r.frame);
-      agent.push_back(r.agent);
-      neighbor.push_back(r.neighbor);
-      mode.push_back(r.mode + 1);
-      scenario.push_back(Name(r.rel.scenario));
-      interaction.push_back(r.interaction >= 0 ? Name(static_cast<InteractionType>(r.interaction)) : "-");
-      for (int c = 0; c <= modes; ++c) {
-        const EffectParts& e = r.effect[c];
-        const double v[] = {e.final_m, e.path_m, e.away_m, e.along_m, e.side_m};
-        for (int k = 0; k < 5; ++k) effect[c * 5 + k].push_back(v[k]);
-      }
-    });
+    ForEachEffectRow(model, scenes, EffectsOptions{}, [&](const EffectRow& r) { columns.Add(r); });
   }
-  py::dict d;
-  d["scene"] = scene;
-  d["frame"] = Column(frame);
-  d["agent"] = Column(agent);
-  d["neighbor"] = Column(neighbor);
-  d["mode"] = Column(mode);
-  d["scenario"] = scenario;
-  d["interaction"] = interaction;
-  for (int c = 0; c <= modes; ++c)
-    for (int k = 0; k < 5; ++k)
-      d[py::str((c < modes ? "mode" + std::to_string(c + 1) : std::string("own")) + "_" + parts[k])] =
-          Column(effect[c * 5 + k]);
-  return d;
+  return columns.ToDict();
 }
 
 // A model and the path it came from (the modes table loads it by path, as the CLI does).

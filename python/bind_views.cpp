@@ -29,7 +29,7 @@ Image Render(const std::string& data, const std::optional<std::string>& model, i
              const std::string& neighborhood, const py::object& predictions, double min_effect) {
   CheckUser(size.size() == 2, "size: expected (width, height)");
   ViewOptions o;
-  o.view = view;
+  o.view = ParseName<View>(kViewNames, view, "view");
   o.agent = agent;
   o.k = k;
   o.seed = seed;
@@ -41,7 +41,7 @@ Image Render(const std::string& data, const std::optional<std::string>& model, i
   o.min_effect_m = min_effect;
   o.Check();
   CheckUser(model || !predictions.is_none(), "model: None needs predictions (the fan is then theirs alone)");
-  CheckUser(predictions.is_none() || view == "fan" || view == "both",
+  CheckUser(predictions.is_none() || o.DrawsFan(),
             "predictions: they are drawn as a fan; give view='fan' or 'both'");
   std::shared_ptr<Predictions> p;
   std::string label;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "model/compute_threads.h"
 #include "base/build_info.h"
 #include "base/user_error.h"
 #include "model/numerics.h"

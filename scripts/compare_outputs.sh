@@ -31,6 +31,10 @@ run sheet sheet --data $z --model $m --view edges --count 4 --size 320x180 --out
 run video video --data $z --model $m --from 0 --to 400 --out OUT/v.avi
 run modes modes --data $d/zara1/test --model $m --out OUT/modes.csv
 run modes-ref modes --data $d/zara1/test --reference $d/zara1/train --out OUT/ref.csv
+run modes-jsonl modes --data $z --model $m --format jsonl --out OUT/modes.jsonl
+run modes-consensus modes --data $z --model assets/models/study/zara1-cv-rollout-single-s1.pt \
+  --model assets/models/study/zara1-cv-rollout-single-s2.pt --out OUT/consensus.csv
+run effects effects --model $m --data $z --out OUT/effects
 run stats stats --modes "$work/old/modes.csv" --out OUT/stats --resamples 200 --permutations 200
 run neighborhoods neighborhoods --data $d/zara1/test --model $m --k 0
 run agree agree --model $m --model assets/models/zara2-v1.pt --data $d/zara1/test --json

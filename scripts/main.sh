@@ -3,11 +3,14 @@
 # writing everything into out/ (or the folder given as $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# MODESCOPE=BINARY runs that binary instead and builds nothing (scripts/compare_main.sh).
 out="${1:-out}"
-./scripts/build.sh --no-browser  # the main job opens no browser: the browser test's packages are the test's
+if [ -z "${MODESCOPE:-}" ]; then
+  ./scripts/build.sh --no-browser  # the main job opens no browser: the browser test's packages are the test's
+fi
 export OPENBLAS_NUM_THREADS=1 GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 mkdir -p "$out"
-ms=build/viewer/modescope
+ms=${MODESCOPE:-build/viewer/modescope}
 model=assets/models/zara1-v1.pt
 zara1=assets/data/eth_ucy/zara1/test/crowds_zara01.txt
 

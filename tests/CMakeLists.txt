@@ -9,12 +9,14 @@ modescope_add_test(test_base
   SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp base/base64_test.cpp
   LIBS modescope_base Eigen3::Eigen)
 
-# model/data: scenes, formats, windows, neighbourhoods, collisions; no LibTorch, so this process starts at once.
+# model/data: scenes, formats, windows, neighbourhoods, collisions, and the dataset audit on them; no
+# LibTorch, so this process starts at once.
 modescope_add_test(test_data
-  TAGS data
+  TAGS data audit
   SOURCES model_data/scene_test.cpp model_data/window_test.cpp model_data/neighborhood_test.cpp
           model_data/collisions_test.cpp model_data/formats_test.cpp model_data/train_log_test.cpp
-  LIBS modescope_data Eigen3::Eigen)
+          analysis/audit_test.cpp
+  LIBS modescope_audit modescope_data Eigen3::Eigen)
 
 modescope_add_test(test_model
   TAGS model
@@ -29,21 +31,21 @@ set_target_properties(test_model PROPERTIES POSITION_INDEPENDENT_CODE OFF)  # no
 target_compile_options(test_model PRIVATE -fPIC)
 
 modescope_add_test(test_analysis
-  TAGS audit analysis
-  SOURCES analysis/audit_test.cpp analysis/relation_test.cpp analysis/voronoi_test.cpp
+  TAGS analysis fuzz
+  SOURCES analysis/relation_test.cpp analysis/voronoi_test.cpp
           analysis/rule_accuracy_test.cpp analysis/mode_agreement_test.cpp analysis/track_bootstrap_test.cpp
           analysis/interaction_types_test.cpp analysis/mode_order_test.cpp analysis/rate_reduction_check_test.cpp
           analysis/mode_stats_test.cpp analysis/mode_effects_test.cpp analysis/reference_partition_test.cpp analysis/mode_table_test.cpp analysis/mode_gallery_test.cpp
           analysis/mode_consensus_test.cpp analysis/social_share_test.cpp analysis/interval_coverage_test.cpp
-          analysis/accuracy_request_test.cpp
+          analysis/accuracy_request_test.cpp fuzz/mode_table_fuzz_test.cpp
   LIBS modescope_analysis)
 
-# Seeded mutations of real files through every reader (tests/fuzz/mutate.h); the checkpoint reader's are in
-# tests/model/checkpoint_test.cpp.
+# Seeded mutations of real files through every reader (tests/fuzz/fuzz.h); no LibTorch. The checkpoint
+# reader's are in tests/model/checkpoint_test.cpp, the modes table's in test_analysis (analysis's reader).
 modescope_add_test(test_fuzz
   TAGS fuzz
   SOURCES fuzz/readers_fuzz_test.cpp
-  LIBS modescope_analysis modescope_renderer)
+  LIBS modescope_data modescope_renderer)
 # No reader may hang on a mutation: the whole entry takes seconds, so five minutes is a hang.
 set_tests_properties(test_fuzz:fuzz PROPERTIES TIMEOUT 300)
 

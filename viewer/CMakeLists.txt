@@ -6,7 +6,7 @@ modescope_add_library(modescope_viewer
   command_audit.cpp
   command_train.cpp
   command_eval.cpp
-  command_calibrate_sigma.cpp
+  command_calibrate.cpp
   command_sample.cpp
   sample_output.cpp
   command_bench.cpp
@@ -15,6 +15,9 @@ modescope_add_library(modescope_viewer
   scene_view.cpp
   scene_camera.cpp
   command_render.cpp
+  command_video.cpp
+  command_sheet.cpp
+  view_flags.cpp
   command_modes.cpp
   mode_flags.cpp
   command_stats.cpp
@@ -35,7 +38,7 @@ modescope_add_library(modescope_viewer
   interrupt.cpp
   progress.cpp
   command_convert.cpp
-  command_calibrate_camera.cpp
+  command_calibrate_scene.cpp
   command_info.cpp
 )
 target_link_libraries(modescope_viewer PUBLIC modescope_analysis modescope_renderer cxxopts::cxxopts PRIVATE nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "model/compute_threads.h"
 #include "analysis/agreement_table.h"
 #include "analysis/edges_that_matter.h"
 #include "analysis/reference_partition.h"

@@ -1,4 +1,3 @@
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -6,19 +5,18 @@
 #include <filesystem>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cxxopts.hpp>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
+#include "model/compute_threads.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "model/data/train_log.h"
 #include "model/bench.h"
 #include "model/distributed/launch.h"
-#include "model/edge_effects.h"
 #include "model/predictor.h"
 #include "model/data/scene.h"
 #include "renderer/image_sink.h"
@@ -64,7 +62,7 @@ int BenchRender(const std::string& model_path, const ModelOptions& options, int 
   std::printf("bench render: edges view of %s, 4x MSAA, %d passes (median)\n", scene.name.c_str(), repeats);
   for (const bool photo : {false, true}) {
     ViewOptions o;
-    o.view = "edges";
+    o.view = View::kEdges;
     if (photo) {
       o.background = "scene";
       o.size_from_image = true;
@@ -105,7 +103,8 @@ int BenchRender(const std::string& model_path, const ModelOptions& options, int 
 }
 
 // What every bench reads: its options and the windows it times.
-struct BenchArgs {
+struct BenchOptions {
+  std::string what;  // train, training, sample, render, inspect or effects
   std::string folder, model_path, trace, rates_out, set, val, keep;
   int repeats = 5, windows = 400, k = 20, nproc = 1, batch = 8, epochs = 40;
   RankOptions ranks;
@@ -116,7 +115,7 @@ struct BenchArgs {
 
 // One rank of `bench train --nproc N`: rank 0 writes its passes' windows/s for the launcher, and
 // every rank where its time went (RATES.timing.RANK).
-int BenchTrainRank(BenchArgs& a) {
+int BenchTrainRank(BenchOptions& a) {
   a.ranks.world_size = a.nproc;
   RankTiming t;
   const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", &a.ranks, /*warmup=*/1, &t);
@@ -153,7 +152,7 @@ void PrintRankTimings(const std::string& rates_out, int nproc, bool split_wait) 
 
 // One process and N ranks on the same windows, each after a warm-up pass, one process
 // before and after the ranks so that a drifting machine shows in its spread.
-int BenchTrainRanks(BenchArgs& a, int argc, char** argv) {
+int BenchTrainRanks(BenchOptions& a, int argc, char** argv) {
   const auto before = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", nullptr, /*warmup=*/1);
   const std::string out = std::filesystem::temp_directory_path() / ("modescope-bench-rates-" + std::to_string(::getpid()));
   std::vector<std::string> rank_args(argv, argv + argc);
@@ -169,7 +168,7 @@ int BenchTrainRanks(BenchArgs& a, int argc, char** argv) {
   auto single = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, "", nullptr, /*warmup=*/1);
   single.insert(single.end(), before.begin(), before.end());
   std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes each after a warm-up\n",
-              a.ws.size(), a.agents, a.folder.c_str(), a.model.variant.c_str(), a.batch, a.repeats);
+              a.ws.size(), a.agents, a.folder.c_str(), Name(a.model.variant), a.batch, a.repeats);
   std::printf("  1 process: windows/s median %.1f (min %.1f, max %.1f; passes before and after the ranks)\n",
               Median(single), *std::min_element(single.begin(), single.end()),
               *std::max_element(single.begin(), single.end()));
@@ -199,29 +198,31 @@ std::string RunSummary(const std::string& log_path) {
 
 // A whole `modescope train` run of the shipped recipe (--rotate, validation every epoch), once with one
 // process and once with --nproc N, in this order, wall clock each: what a user gains from the ranks.
-int BenchTraining(BenchArgs& a) {
+int BenchTraining(BenchOptions& a) {
   CheckUser(a.nproc >= 2, "bench training: --nproc N (2 or more) names the ranks to compare with one process");
   CheckUser(!a.set.empty() || (!a.folder.empty() && !a.val.empty()),
             "bench training: expected --set SET, or --data TRAIN_FOLDER with --val VAL_FOLDER");
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe");
   const std::string dir = !a.keep.empty() ? a.keep
                                           : std::string(std::filesystem::temp_directory_path() /
                                                         ("modescope-bench-training-" + std::to_string(::getpid())));
   std::filesystem::create_directories(dir);
-  const std::string data = a.set.empty() ? "--train '" + a.folder + "' --val '" + a.val + "'" : "--set " + a.set;
+  const std::vector<std::string> data =
+      a.set.empty() ? std::vector<std::string>{"--train", a.folder, "--val", a.val} : std::vector<std::string>{"--set", a.set};
   std::printf("bench training: modescope train %s --epochs %d --seed 1 --rotate --batch %d, one process, then --nproc %d\n",
-              data.c_str(), a.epochs, a.batch, a.nproc);
+              a.set.empty() ? ("--train " + a.folder + " --val " + a.val).c_str() : ("--set " + a.set).c_str(), a.epochs,
+              a.batch, a.nproc);
   std::fflush(stdout);
   double seconds[2] = {0, 0};
   for (int run = 0; run < 2; ++run) {
     const int n = run == 0 ? 1 : a.nproc;
     const std::string out = dir + "/nproc" + std::to_string(n);
     std::filesystem::remove_all(out);
-    const std::string cmd = "'" + self + "' train " + data + " --epochs " + std::to_string(a.epochs) +
-                            " --seed 1 --rotate --batch " + std::to_string(a.batch) + " --nproc " + std::to_string(n) +
-                            " --out '" + out + "' > '" + dir + "/nproc" + std::to_string(n) + ".out' 2>&1";
+    std::vector<std::string> train{"train"};
+    train.insert(train.end(), data.begin(), data.end());
+    train.insert(train.end(), {"--epochs", std::to_string(a.epochs), "--seed", "1", "--rotate", "--batch",
+                               std::to_string(a.batch), "--nproc", std::to_string(n), "--out", out});
     const auto t0 = Clock::now();
-    const int rc = std::system(cmd.c_str());
+    const int rc = RunSelf(train, dir + "/nproc" + std::to_string(n) + ".out");
     seconds[run] = Since(t0);
     CheckUser(rc == 0, "bench training: the --nproc " + std::to_string(n) + " training failed (see " + dir + "/nproc" +
                            std::to_string(n) + ".out)");
@@ -243,10 +244,9 @@ void WriteRates(const std::string& path, const std::vector<double>& rates) {
 // `bench train|sample --compare-numerics`: the same bench on the portable and the fastest numerical
 // path (model/numerics.h), one pass per child process, alternating, so that a drifting machine
 // weighs on both alike; medians and their ratio.
-int BenchNumericPaths(const std::string& what, const BenchArgs& a, int argc, char** argv) {
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe");
+int BenchNumericPaths(const std::string& what, const BenchOptions& a, int argc, char** argv) {
   const std::string tmp = std::filesystem::temp_directory_path() / ("modescope-bench-numerics-" + std::to_string(::getpid()));
-  std::string rest;
+  std::vector<std::string> rest;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--compare-numerics") continue;
@@ -255,15 +255,16 @@ int BenchNumericPaths(const std::string& what, const BenchArgs& a, int argc, cha
       continue;
     }
     if (arg.rfind("--repeats=", 0) == 0) continue;
-    rest += " '" + arg + "'";
+    rest.push_back(arg);
   }
   std::map<std::string, std::vector<double>> rates;
   for (int r = 0; r < a.repeats; ++r) {
     for (int j = 0; j < 2; ++j) {
       const std::string path = (r + j) % 2 == 0 ? "portable" : "fastest";
-      const std::string cmd = "'" + self + "' --numerics " + path + " bench" + rest + " --repeats 1 --rates-out '" + tmp +
-                              "' > /dev/null";
-      CheckUser(std::system(cmd.c_str()) == 0, "bench " + what + " --compare-numerics: the " + path + " run failed");
+      std::vector<std::string> child{"--numerics", path, "bench"};
+      child.insert(child.end(), rest.begin(), rest.end());
+      child.insert(child.end(), {"--repeats", "1", "--rates-out", tmp});
+      CheckUser(RunSelf(child, "/dev/null") == 0, "bench " + what + " --compare-numerics: the " + path + " run failed");
       std::ifstream in(tmp);
       for (double v; in >> v;) rates[path].push_back(v);
     }
@@ -282,30 +283,20 @@ int BenchNumericPaths(const std::string& what, const BenchArgs& a, int argc, cha
   return 0;
 }
 
-int BenchTrain(BenchArgs& a) {
+int BenchTrain(BenchOptions& a) {
   const auto rates = TimeTrainingPasses(a.model, a.ws, a.batch, a.repeats, 1, a.trace);
   if (!a.rates_out.empty()) WriteRates(a.rates_out, rates);
   std::printf("bench train: %zu windows (%ld agents) of %s, variant %s, batch %d, %d passes\n", a.ws.size(), a.agents,
-              a.folder.c_str(), a.model.variant.c_str(), a.batch, a.repeats);
+              a.folder.c_str(), Name(a.model.variant), a.batch, a.repeats);
   std::printf("  windows/s median %.1f (min %.1f, max %.1f); eth epoch (2785 windows) ~ %.1f s\n", Median(rates),
               *std::min_element(rates.begin(), rates.end()), *std::max_element(rates.begin(), rates.end()),
               2785.0 / Median(rates));
   return 0;
 }
 
-int BenchSample(BenchArgs& a) {
+int BenchSample(BenchOptions& a) {
   const Predictor p = a.model_path.empty() ? Predictor(a.model, 1) : Predictor::Load(a.model_path);
-  std::vector<const Window*> ptrs;
-  for (const Window& w : a.ws) ptrs.push_back(&w);
-  std::vector<double> rates;
-  for (int r = 0; r < a.repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (size_t i = 0; i < ptrs.size(); i += 64) {
-      std::vector<const Window*> chunk(ptrs.begin() + i, ptrs.begin() + std::min(ptrs.size(), i + 64));
-      p.Sample(chunk, a.k, r);
-    }
-    rates.push_back(a.ws.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
+  const std::vector<double> rates = TimeSamplingPasses(p, a.ws, a.k, a.repeats);
   if (!a.rates_out.empty()) WriteRates(a.rates_out, rates);
   std::printf("bench sample: %zu windows (%ld agents) of %s, K = %d, batches of 64 windows, %d passes\n", a.ws.size(),
               a.agents, a.folder.c_str(), a.k, a.repeats);
@@ -316,7 +307,7 @@ int BenchSample(BenchArgs& a) {
 
 // The inspector page of a whole test scene: its size, then its first draw and scrubbing in headless
 // Chromium (assets/inspector/measure.py, Selenium).
-int BenchInspect(BenchArgs& a) {
+int BenchInspect(BenchOptions& a) {
   InspectorOptions o;
   o.data = a.folder.empty() ? AssetsDir() + "/data/eth_ucy/zara1/test/crowds_zara01.txt" : a.folder;
   o.model_path = a.model_path.empty() ? AssetsDir() + "/models/zara1-v1.pt" : a.model_path;
@@ -330,34 +321,24 @@ int BenchInspect(BenchArgs& a) {
   std::printf("bench inspect: %s, K = %d: %ld frames, %ld edges, %ld windows; page and data %.2f MB, written in %.1f s\n",
               o.data.c_str(), o.k, s.frames, s.edges, s.windows, s.bytes / 1e6, write_s);
   std::fflush(stdout);
-  const std::string cmd = "/usr/bin/python3 '" + o.page_dir + "/measure.py' '" + dir + "' " + std::to_string(a.repeats) + " 300";
-  const int rc = std::system(cmd.c_str());
+  const int rc = RunProgram("/usr/bin/python3", {o.page_dir + "/measure.py", dir, std::to_string(a.repeats), "300"});
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
-  CheckUser(rc == 0, "bench inspect: the browser measurement failed (exit " + std::to_string(WEXITSTATUS(rc)) +
+  CheckUser(rc == 0, "bench inspect: the browser measurement failed (exit " + std::to_string(rc) +
                          "; scripts/setup.sh installs chromium, chromium-driver and python3-selenium)");
   return 0;
 }
 
 // The effects of every edge of a split's windows (model/edge_effects.h): G + 2 counterfactual
 // rollouts per edge. Medians of `repeats` passes.
-int BenchEffects(BenchArgs& a) {
+int BenchEffects(BenchOptions& a) {
   const std::string path = a.model_path.empty() ? AssetsDir() + "/models/zara1-v1.pt" : a.model_path;
   const Predictor model = Predictor::Load(path);
   const std::string folder = a.folder.empty() ? AssetsDir() + "/data/eth_ucy/zara1/test" : a.folder;
   const std::vector<Window> windows = BuildFolderWindows(folder, model.Options().window);
   CheckUser(!windows.empty(), folder + ": no windows");
-  std::vector<const Window*> ptrs;
-  for (const Window& w : windows) ptrs.push_back(&w);
-  std::vector<double> seconds;
   long edges = 0;
-  for (int r = 0; r < a.repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto effects = EdgeEffects(model, ptrs);
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    edges = 0;
-    for (const auto& e : effects) edges += static_cast<long>(e.size());
-  }
+  const std::vector<double> seconds = TimeEdgeEffects(model, windows, a.repeats, edges);
   const double median = Median(seconds);
   std::printf("bench effects: %s on %s: %zu windows, %ld edges, %d counterfactuals each: %.2f s (median of %d), "
               "%.0f edges/s\n",
@@ -366,18 +347,9 @@ int BenchEffects(BenchArgs& a) {
   return 0;
 }
 
-}  // namespace
-
-int RunBench(int argc, char** argv) {
-  cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
-                                           "`bench training` (a whole training, one process against --nproc N), "
-                                           "`bench sample` (K-sample rollouts of windows per second), `bench render` (frames per second) or "
-                                           "`bench inspect` (the inspector page's size, first draw and scrubbing in headless Chromium) or "
-                                           "`bench effects` (every edge's counterfactual forecasts of a split, `effects`).");
-  std::string what;
-  BenchArgs a;
+void AddBenchFlags(cxxopts::Options& opts, BenchOptions& a) {
   opts.add_options()
-      ("what", "train, training, sample, render, inspect or effects", cxxopts::value(what))
+      ("what", "train, training, sample, render, inspect or effects", cxxopts::value(a.what))
       ("data", "split folder", cxxopts::value(a.folder))
       ("model", "checkpoint for bench sample (default: a fresh network)", cxxopts::value(a.model_path))
       ("windows", "windows per pass", cxxopts::value(a.windows)->default_value("400"))
@@ -402,6 +374,35 @@ int RunBench(int argc, char** argv) {
       ("h,help", "show this help");
   AddModelFlags(opts, a.model);
   opts.parse_positional({"what"});
+}
+
+// The bench `a.what` names, after the flags (argv: what a child process of the bench is given again).
+int Bench(BenchOptions& a, bool compare_numerics, int argc, char** argv) {
+  if (a.what == "render") return BenchRender(a.model_path, a.model, a.repeats);
+  if (a.what == "inspect") return BenchInspect(a);
+  if (a.what == "training") return BenchTraining(a);
+  if (a.what == "effects") return BenchEffects(a);
+  if (a.folder.empty()) a.folder = AssetsDir() + "/data/eth_ucy/" + (a.what == "train" ? "eth/train" : "zara1/test");
+  a.ws = FolderWindows(a.folder, a.model.window, a.windows);
+  CheckUser(!a.ws.empty(), a.folder + ": no windows");
+  for (const Window& w : a.ws) a.agents += w.NumAgents();
+  if ((a.what == "train" || a.what == "sample") && compare_numerics) return BenchNumericPaths(a.what, a, argc, argv);
+  if (a.what == "train" && !a.ranks.store_file.empty()) return BenchTrainRank(a);
+  if (a.what == "train" && a.nproc > 1) return BenchTrainRanks(a, argc, argv);
+  if (a.what == "train") return BenchTrain(a);
+  return BenchSample(a);
+}
+
+}  // namespace
+
+int RunBench(int argc, char** argv) {
+  cxxopts::Options opts("modescope bench", "Speed of the model: `bench train` (windows/s of forward, backward, step) "
+                                           "`bench training` (a whole training, one process against --nproc N), "
+                                           "`bench sample` (K-sample rollouts of windows per second), `bench render` (frames per second) or "
+                                           "`bench inspect` (the inspector page's size, first draw and scrubbing in headless Chromium) or "
+                                           "`bench effects` (every edge's counterfactual forecasts of a split, `effects`).");
+  BenchOptions a;
+  AddBenchFlags(opts, a);
   auto args = opts.parse(argc, argv);
   if (HelpShown(opts, args, {
                      "modescope bench train",
@@ -410,24 +411,13 @@ int RunBench(int argc, char** argv) {
                      "modescope bench inspect --repeats 5",
                      "modescope bench effects --repeats 5   (the shipped zara1 model on zara1/test)"}))
     return 0;
+  const std::string& what = a.what;
   CheckUser(what == "train" || what == "training" || what == "sample" || what == "render" || what == "inspect" ||
                 what == "effects",
             "bench: expected `train`, `training`, `sample`, `render`, `inspect` or `effects`, got \"" + what + "\"");
   ApplyModelFlags(args, a.model);
   SetComputeThreads(1);
-  if (what == "render") return BenchRender(a.model_path, a.model, a.repeats);
-  if (what == "inspect") return BenchInspect(a);
-  if (what == "training") return BenchTraining(a);
-  if (what == "effects") return BenchEffects(a);
-  if (a.folder.empty()) a.folder = AssetsDir() + "/data/eth_ucy/" + (what == "train" ? "eth/train" : "zara1/test");
-  a.ws = FolderWindows(a.folder, a.model.window, a.windows);
-  CheckUser(!a.ws.empty(), a.folder + ": no windows");
-  for (const Window& w : a.ws) a.agents += w.NumAgents();
-  if ((what == "train" || what == "sample") && args.count("compare-numerics")) return BenchNumericPaths(what, a, argc, argv);
-  if (what == "train" && !a.ranks.store_file.empty()) return BenchTrainRank(a);
-  if (what == "train" && a.nproc > 1) return BenchTrainRanks(a, argc, argv);
-  if (what == "train") return BenchTrain(a);
-  return BenchSample(a);
+  return Bench(a, args.count("compare-numerics") > 0, argc, argv);
 }
 
 }  // namespace modescope

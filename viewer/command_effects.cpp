@@ -4,6 +4,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "model/compute_threads.h"
 #include "analysis/mode_effects.h"
 #include "base/atomic_file.h"
 #include "base/output_folder.h"
@@ -50,12 +51,13 @@ int RunEffects(int argc, char** argv) {
   const Predictor model = Predictor::Load(model_path);
   const std::vector<Scene> scenes = LoadScenes(data, SceneOptionsOf(scene));
   ModeEffectsBuilder builder(model.Options().modes, o);
-  std::string csv = EffectCsvHeader(model.Options().modes);
+  const ColumnTable<EffectRow> columns = EffectTableColumns(model.Options().modes);
+  std::string csv = CsvHeader(columns);
   ForEachEffectRow(
       model, scenes, o,
       [&](const EffectRow& r) {
         builder.Add(r);
-        if (!out.empty()) csv += ToCsv(r);
+        if (!out.empty()) csv += CsvLine(columns, r);
       },
       [](size_t i, size_t n, const std::string& name, long edges) {
         std::fprintf(stderr, "effects: scene %zu of %zu (%s): %ld edges\n", i + 1, n, name.c_str(), edges);

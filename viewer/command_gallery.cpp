@@ -3,6 +3,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "model/compute_threads.h"
 #include "analysis/edges_that_matter.h"
 #include "analysis/mode_effects.h"
 #include "base/output_folder.h"

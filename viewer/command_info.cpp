@@ -77,7 +77,7 @@ int RunInfo(int argc, char** argv) {
   std::string null_mode;
   for (int k = 0; mo.null_mode && k < mo.modes; ++k)
     if (mo.NetworkMode(k) == mo.NullNetworkMode()) null_mode = ", mode " + std::to_string(k + 1) + " the null mode";
-  std::printf("  variant: %s, %d modes%s (options: %s)\n", mo.variant.c_str(), mo.modes, null_mode.c_str(),
+  std::printf("  variant: %s, %d modes%s (options: %s)\n", Name(mo.variant), mo.modes, null_mode.c_str(),
               mo.ToJson().c_str());
   std::printf("training\n  set: %s (training files' SHA-256 %s)\n", info.train_set.c_str(), info.train_checksum.c_str());
   std::printf("  command: %s\n", info.command.empty() ? "not recorded" : info.command.c_str());

@@ -3,6 +3,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "model/compute_threads.h"
 #include "base/user_error.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"

@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "model/compute_threads.h"
 #include "analysis/edges_that_matter.h"
 #include "analysis/mode_consensus.h"
 #include "analysis/mode_effects.h"
@@ -75,25 +76,26 @@ int RunModes(int argc, char** argv) {
   CheckUser(min_agreement == 0 || models.size() >= 2, "--min-agreement: needs several --model runs");
   rel.Check();
   AtomicFile file(out);  // streamed: a scene's rows can outgrow memory
-  int modes = 0;
-  bool header = false;
   const bool consensus = models.size() >= 2;
+  ColumnTable<ModeRow> columns;  // known once the mode count is
+  bool header = false;
+  auto on_modes = [&](int m) { columns = ModeTableColumns(m, consensus); };
   auto write = [&](const ModeRow& r) {
-    if (!header && format == "csv") file.stream() << ModeCsvHeader(modes, consensus);
+    if (!header && format == "csv") file.stream() << CsvHeader(columns);
     header = true;
     if (consensus && r.agreement < min_agreement) return;
-    file.stream() << (format == "csv" ? ToCsv(r) : ToJsonLine(r));
+    file.stream() << (format == "csv" ? CsvLine(columns, r) : JsonLine(columns, r));
   };
   SetComputeThreads(1);
   if (consensus) {
     StreamConsensusModeRows(
-        data, SourcesOf(source, models), rel, SceneOptionsOf(scene), [&](int m) { modes = m; },
+        data, SourcesOf(source, models), rel, SceneOptionsOf(scene), on_modes,
         [&](const ModeConsensus& c) { PrintConsensus(c, models); }, write, ScenesProgress);
   } else {
     if (!models.empty()) source.model_path = models[0];
-    StreamModeRows(data, source, rel, SceneOptionsOf(scene), [&](int m) { modes = m; }, write, ScenesProgress);
+    StreamModeRows(data, source, rel, SceneOptionsOf(scene), on_modes, write, ScenesProgress);
   }
-  if (!header && format == "csv") file.stream() << ModeCsvHeader(modes, consensus);
+  if (!header && format == "csv") file.stream() << CsvHeader(columns);
   file.Commit();
   std::cerr << "modes: -> " << out << "\n";
   return 0;

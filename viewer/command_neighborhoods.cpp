@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "model/compute_threads.h"
 #include "analysis/neighborhood_compare.h"
 #include "analysis/rule_accuracy.h"
 #include "base/atomic_file.h"

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "model/compute_threads.h"
 #include "analysis/mode_order.h"
 #include "base/user_error.h"
 #include "viewer/command_help.h"
@@ -77,7 +78,7 @@ int RunOrderModes(int argc, char** argv) {
   CheckUser(set.empty() || data.empty(), "order-modes: give --set or --data, not both");
   SetComputeThreads(1);
   Predictor model = Predictor::Load(model_path);
-  CheckUser(model.Options().UsesModes(), model_path + ": variant " + model.Options().variant + " has no modes to order");
+  CheckUser(model.Options().UsesModes(), model_path + ": variant " + Name(model.Options().variant) + " has no modes to order");
   if (data.empty()) {
     if (set.empty()) set = model.Info().train_set;
     CheckUser(!set.empty(), model_path + ": the checkpoint names no training set; give --set or --data");

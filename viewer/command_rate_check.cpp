@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "model/compute_threads.h"
 #include "analysis/rate_reduction_check.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"

@@ -3,6 +3,7 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
+#include "model/compute_threads.h"
 #include "analysis/reference_partition.h"
 #include "base/user_error.h"
 #include "model/distributed/launch.h"

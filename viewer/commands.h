@@ -20,7 +20,7 @@ const std::vector<Command>& Commands();
 int RunAudit(int argc, char** argv);
 int RunTrain(int argc, char** argv);
 int RunEval(int argc, char** argv);
-int RunCalibrateSigma(int argc, char** argv);
+int RunCalibrate(int argc, char** argv);
 int RunSample(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunRender(int argc, char** argv);
@@ -36,7 +36,7 @@ int RunEffects(int argc, char** argv);
 int RunOrderModes(int argc, char** argv);
 int RunGallery(int argc, char** argv);
 int RunConvert(int argc, char** argv);
-int RunCalibrateCamera(int argc, char** argv);
+int RunCalibrateScene(int argc, char** argv);
 int RunInspect(int argc, char** argv);
 int RunInfo(int argc, char** argv);
 // `modescope --version`.

@@ -35,7 +35,7 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
                                       const GalleryOptions& go, const GallerySheetOptions& so,
                                       const std::vector<const Predictor*>& others, double min_agreement,
                                       const std::vector<OwnEffects>* given_own) {
-  CheckUser(model.Options().UsesModes(), "gallery: variant " + model.Options().variant + " has no modes");
+  CheckUser(model.Options().UsesModes(), std::string("gallery: variant ") + Name(model.Options().variant) + " has no modes");
   const int g = model.Options().modes;
   std::vector<GalleryEdge> candidates;
   std::map<std::string, SceneRuns> runs;  // per scene name, with several runs
@@ -111,7 +111,7 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
     for (int i = 0; i < n; ++i) {
       const GalleryEdge& e = chosen[m][i];
       ViewOptions vo;
-      vo.view = "modes";
+      vo.view = View::kModes;
       vo.width = tw;
       vo.height = th;
       vo.agent = e.row.agent;

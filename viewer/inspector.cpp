@@ -119,7 +119,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   std::optional<Predictor> loaded_model;
   if (!o.model_path.empty()) loaded_model = Predictor::Load(o.model_path);
   const Predictor* model = loaded_model ? &*loaded_model : nullptr;
-  CheckUser(!model || model->Options().UsesModes(), "inspect: variant " + (model ? model->Options().variant : "") + " has no modes");
+  CheckUser(!model || model->Options().UsesModes(), std::string("inspect: variant ") + (model ? Name(model->Options().variant) : "") + " has no modes");
   const WindowOptions window = model ? model->Options().window : WindowOptions{};
   const int modes = model ? model->Options().modes : 0;
   const Scene scene = LoadScene(o.data);
@@ -132,7 +132,7 @@ InspectorSummary WriteInspector(const InspectorOptions& o, const std::function<v
   vo.homography = o.homography;
   vo.dim = o.dim;
   vo.size_from_image = !o.background.empty();
-  vo.view = model ? "modes" : "fan";
+  vo.view = model ? View::kModes : View::kFan;
   const SceneViewer viewer(scene, model, vo);  // the renderer's own world-to-pixel mapping
 
   nlohmann::json j;

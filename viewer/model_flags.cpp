@@ -12,7 +12,7 @@ void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
   };
   opts.add_options("Model")
       ("variant", "v1 (full), v3 (no social loss), v4 (attention, no modes), v5 (MSE, soft modes), lstm (no social term)",
-       cxxopts::value<std::string>()->default_value(d.variant))
+       cxxopts::value<std::string>()->default_value(Name(d.variant)))
       ("modes", "G, number of interaction modes", cxxopts::value<int>()->default_value(std::to_string(d.modes)))
       ("mode-dim", "R, feature size of each mode", cxxopts::value<int>()->default_value(std::to_string(d.mode_dim)))
       ("hidden", "LSTM hidden size", cxxopts::value<int>()->default_value(std::to_string(d.hidden)))
@@ -22,15 +22,15 @@ void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
       ("lambda", "weight inside L_social", cxxopts::value<double>()->default_value(s(d.lambda)))
       ("beta", "weight of L_social in L_all", cxxopts::value<double>()->default_value(s(d.beta)))
       ("social-feature", "Z of L_social: slice (the chosen mode's, the paper's) or shared (the mean of the G slices)",
-       cxxopts::value<std::string>()->default_value(d.social_feature))
+       cxxopts::value<std::string>()->default_value(Name(d.social_feature)))
       ("social-membership", "Pi of L_social: sampled (straight-through Gumbel, the paper's), soft (p) or hard (argmax, "
-       "straight-through gradient of p)", cxxopts::value<std::string>()->default_value(d.social_membership))
+       "straight-through gradient of p)", cxxopts::value<std::string>()->default_value(Name(d.social_membership)))
       ("social-detach", "stop L_social's gradient at Z, so that only the memberships learn from it")
       ("balance", "weight of KL(a step's mean membership || uniform) in L_social, against collapse",
        cxxopts::value<double>()->default_value(s(d.balance)))
       ("offset-base", "what the mixture is over: zero (the next offset, the paper's) or cv (its deviation from the "
        "agent's last observed offset: an unsure model forecasts constant velocity)",
-       cxxopts::value<std::string>()->default_value(d.offset_base))
+       cxxopts::value<std::string>()->default_value(Name(d.offset_base)))
       ("edge-frame", "the network's edge features: world ([p_i - p_j, v_i - v_j], the paper's) or agent (the same "
        "in agent i's frame: its heading along x; docs/MODEL.md)", cxxopts::value<std::string>()->default_value(Name(d.edge_frame)))
       ("log-sigma-min", "floor of log sigma", cxxopts::value<double>()->default_value(s(d.log_sigma_min)))
@@ -38,7 +38,7 @@ void AddModelFlags(cxxopts::Options& opts, const ModelOptions& d) {
 }
 
 void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
-  o.variant = a["variant"].as<std::string>();
+  o.variant = ParseName<Variant>(kVariantNames, a["variant"].as<std::string>(), "--variant");
   o.modes = a["modes"].as<int>();
   o.mode_dim = a["mode-dim"].as<int>();
   o.embed = o.mode_dim;
@@ -49,14 +49,16 @@ void ApplyModelFlags(const cxxopts::ParseResult& a, ModelOptions& o) {
   o.lambda = a["lambda"].as<double>();
   o.beta = a["beta"].as<double>();
   o.log_sigma_min = a["log-sigma-min"].as<double>();
-  o.offset_base = a["offset-base"].as<std::string>();
+  o.offset_base = ParseName<OffsetBase>(kOffsetBaseNames, a["offset-base"].as<std::string>(), "--offset-base");
   o.edge_frame = ParseReferenceFrame(a["edge-frame"].as<std::string>(), "--edge-frame");
-  o.social_feature = a["social-feature"].as<std::string>();
-  o.social_membership = a["social-membership"].as<std::string>();
+  o.social_feature =
+      ParseName<SocialFeature>(kSocialFeatureNames, a["social-feature"].as<std::string>(), "--social-feature");
+  o.social_membership = ParseName<SocialMembership>(kSocialMembershipNames, a["social-membership"].as<std::string>(),
+                                                   "--social-membership");
   o.social_detach = a.count("social-detach") > 0;
   o.balance = a["balance"].as<double>();
   o.neighborhood = Neighborhood::ParseModelRule(a["neighborhood"].as<std::string>());
-  if (o.variant == "v3" || o.variant == "v5") o.beta = 0;  // ablations without the social loss
+  if (o.variant == Variant::kV3 || o.variant == Variant::kV5) o.beta = 0;  // ablations without the social loss
   o.Check();
 }
 

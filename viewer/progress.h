@@ -6,4 +6,7 @@ namespace modescope {
 // Whether item `done` of `total` (1-based) gets a line.
 bool ShowsProgress(int done, int total);
 
+// A progress bar on a terminal; on a log, ShowsProgress's lines ("video 12/40").
+void ProgressBar(const char* what, int done, int total);
+
 }  // namespace modescope

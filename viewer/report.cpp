@@ -81,7 +81,7 @@ void Header(Report& r) {
             "img{max-width:100%;border:1px solid #ddd;margin:4px 0}</style></head><body>\n"
          << "<h1>modescope report: " << EscapeHtml(r.o.set_name) << "</h1>\n<p>Model <code>" << EscapeHtml(r.o.model_path)
          << "</code>, trained on " << EscapeHtml(r.model.Info().train_set) << ", checkpoint of epoch " << r.model.Info().epoch
-         << " (variant " << EscapeHtml(mo.variant) << ", neighbourhood " << mo.neighborhood.ToString()
+         << " (variant " << EscapeHtml(Name(mo.variant)) << ", neighbourhood " << mo.neighborhood.ToString()
          << ", sampled offsets' sigma scaled by " << mo.sample_sigma_scale << ").</p>\n";
   // What made the checkpoint (model/provenance.h), and what made this report.
   const std::string& made = r.model.Info().provenance;
@@ -354,7 +354,7 @@ void ConsensusSection(Report& r, const std::vector<BusyFrame>& busy) {
   if (!busy.empty()) {
     const BusyFrame b = *std::max_element(busy.begin(), busy.end());
     ViewOptions vo;
-    vo.view = "edges";
+    vo.view = View::kEdges;
     vo.background = r.o.background;
     vo.dim = r.o.dim;
     vo.size_from_image = !r.o.background.empty();
@@ -406,7 +406,7 @@ void NeighborhoodSection(Report& r, const Metrics& own, const ViewOptions& vo, c
   if (shown.empty()) return;
   // The busiest view again, with the Voronoi cells and the Voronoi rule's edges.
   ViewOptions vc = vo;
-  vc.view = "edges";
+  vc.view = View::kEdges;
   vc.cells = true;
   vc.neighborhood = "voronoi";
   const Scene& scene = r.scenes[first_scene];
@@ -420,7 +420,7 @@ void NeighborhoodSection(Report& r, const Metrics& own, const ViewOptions& vo, c
 void VideoSection(Report& r, const ViewOptions& vo) {
   std::cerr << "report: video\n";
   ViewOptions v2 = vo;
-  v2.view = "edges";
+  v2.view = View::kEdges;
   v2.width = 960;
   v2.height = 540;
   SceneViewer viewer(r.scenes[0], r.model, v2);
@@ -482,7 +482,7 @@ void WriteReport(const ReportOptions& o) {
   ConsensusSection(r, busy);
   GallerySection(r);
   ViewOptions vo;
-  vo.view = "both";
+  vo.view = View::kBoth;
   vo.k = o.k;
   vo.seed = o.seed;
   vo.background = o.background;

@@ -56,8 +56,6 @@ void ViewOptions::ParseSize(const std::string& text) {
 }
 
 void ViewOptions::Check() const {
-  CheckUser(view == "modes" || view == "edges" || view == "fan" || view == "both",
-            "--view: expected modes, edges, fan or both, got \"" + view + "\"");
   CheckUser(width >= 16 && height >= 16 && width <= 3840 && height <= 2160,
             "--size: expected 16x16 .. 3840x2160, got " + std::to_string(width) + "x" + std::to_string(height));
   CheckUser(k >= 1, "--k: expected at least 1 sample");
@@ -75,7 +73,7 @@ SceneViewer::SceneViewer(const Scene& scene, const Predictor& model, const ViewO
 SceneViewer::SceneViewer(const Scene& scene, const Predictor* model, const ViewOptions& options)
     : scene_(scene), model_(model), window_(model ? model->Options().window : WindowOptions{}), o_(options) {
   o_.Check();
-  CheckUser(model_ || o_.view == "fan", "--view " + o_.view +
+  CheckUser(model_ || o_.view == View::kFan, std::string("--view ") + Name(o_.view) +
                                             ": the edges' modes are a model's; give --model (without one, only --view fan "
                                             "of --predictions)");
   if (!o_.neighborhood.empty()) rule_ = std::make_unique<Neighborhood>(Neighborhood::Parse(o_.neighborhood));
@@ -165,7 +163,7 @@ void SceneViewer::DrawBackground(Canvas& c, int frame) {
   const int step = (frame - scene_.first_frame) / scene_.options.frame_step;
   char title[256];
   std::snprintf(title, sizeof title, "%s   frame %d   t = %.1f s   view: %s", scene_.name.c_str(), frame,
-                scene_.TimeOfStep_s(step), o_.view.c_str());
+                scene_.TimeOfStep_s(step), Name(o_.view));
   c.BeginLayer("title");
   c.FillRect({0, 0}, {static_cast<float>(o_.width), unit * 2.0f}, kBacking);
   c.DrawText(title, {unit * 0.8f, unit * 1.4f}, unit * 1.0f, kText);
@@ -305,8 +303,8 @@ FrameContent SceneViewer::Compute(int frame, bool strict) const {
   FrameRequest r;
   r.agent = o_.agent;
   r.trail_steps = o_.trail_steps;
-  r.edges = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
-  r.fan = o_.view == "fan" || o_.view == "both";
+  r.edges = o_.DrawsEdges();
+  r.fan = o_.DrawsFan();
   r.k = o_.k;
   r.seed = o_.seed;
   r.single = o_.single;
@@ -335,8 +333,8 @@ void SceneViewer::Draw(const FrameContent& content, Canvas& c) {
   const int agent = content.agent;
   // Following: centred on the agent where present, else where it was last seen.
   if (o_.follow_m > 0 && agent >= 0) camera_ = base_camera_.ZoomedOn(V(fm.pos_m[agent]), static_cast<float>(o_.follow_m));
-  const bool modes = o_.view == "modes" || o_.view == "edges" || o_.view == "both";
-  const bool fan = o_.view == "fan" || o_.view == "both";
+  const bool modes = o_.DrawsEdges();
+  const bool fan = o_.DrawsFan();
   const float unit = o_.height / 40.0f, dot = std::max(3.0f, unit * 0.35f);
   DrawBackground(c, content.frame);
   if (o_.cells) {

@@ -7,6 +7,7 @@
 
 #include "analysis/frame_content.h"
 #include "analysis/neighborhood.h"
+#include "base/name_table.h"
 #include "model/data/predictions/predictions.h"
 #include "model/predictor.h"
 #include "model/data/scene.h"
@@ -17,8 +18,14 @@
 
 namespace modescope {
 
+// What a view draws: the edges coloured by mode ("modes" and "edges" alike), the sampled futures'
+// fan, or both.
+enum class View { kModes, kEdges, kFan, kBoth };
+inline constexpr std::array<const char*, 4> kViewNames = {"modes", "edges", "fan", "both"};
+inline const char* Name(View v) { return kViewNames[static_cast<int>(v)]; }
+
 struct ViewOptions {
-  std::string view = "modes";  // modes | edges | fan | both
+  View view = View::kModes;
   int agent = -1;              // pedestrian id; -1: all agents
   int k = 20;                  // sampled futures in fans
   SingleForecast single = kDefaultSingleForecast;  // the fan's thick line
@@ -43,6 +50,8 @@ struct ViewOptions {
   // Parses "1280x720" into width and height; throws UserError naming --size.
   void ParseSize(const std::string& text);
   void Check() const;
+  bool DrawsEdges() const { return view != View::kFan; }
+  bool DrawsFan() const { return view == View::kFan || view == View::kBoth; }
 };
 
 // The paper's colours: mode 1 green, mode 2 magenta, mode 3 orange (then more for G > 3).

@@ -1,3 +1,4 @@
+#include "model/compute_threads.h"
 #include "viewer/stats_job.h"
 
 #include <filesystem>

@@ -24,7 +24,7 @@ TrainLog ReadTrainLog(const std::string& path) {
   const std::string text = ReadTextFile(path, "the training log");
   formats::ForEachLine(text, [&](int lineno, std::string_view line) {
     if (line.empty() || line.front() == '#') return;  // provenance, "resumed after"
-    const std::vector<std::string_view> cells = formats::SplitCommas(line);
+    const std::vector<std::string_view> cells = SplitCsvCells(line);
     const std::string where = formats::Where(path, lineno);
     if (log.columns.empty()) {
       CheckUser(cells[0] == "epoch", where + "expected the header (epoch,mdn,...)");

@@ -1,6 +1,10 @@
 #include "model/distributed/launch.h"
 
+#include <fcntl.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <spawn.h>
@@ -104,6 +108,33 @@ int LaunchLocalRanks(const std::vector<std::string>& args, int nproc) {
   CheckUser(failure.empty(), "--nproc " + std::to_string(nproc) + ": " + failure +
                                  "; the run stopped (each rank's own error is above)");
   return 0;
+}
+
+int RunProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& output) {
+  std::vector<std::string> argv_s{exe};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv_c;
+  for (auto& a : argv_s) argv_c.push_back(a.data());
+  argv_c.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  if (!output.empty()) {
+    posix_spawn_file_actions_addopen(&files, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&files, 1, 2);
+  }
+  pid_t pid = 0;
+  const int started = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv_c.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  CheckUser(started == 0, "cannot start " + exe + ": " + std::strerror(started));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+int RunSelf(const std::vector<std::string>& args, const std::string& output) {
+  return RunProgram(std::filesystem::read_symlink("/proc/self/exe").string(), args, output);
 }
 
 }  // namespace modescope

@@ -1,6 +1,8 @@
 #pragma once
 // `train --nproc N` (and `bench train --nproc N`): N local ranks of this very program, each given the user's
-// arguments plus its --rank and the run's store file; the one place processes start.
+// arguments plus its --rank and the run's store file; and one child process of a bench (a whole
+// training, a pass on another numerical path, the browser measurement). The one place processes start:
+// arguments go as argv, never through a shell.
 #include <string>
 #include <vector>
 
@@ -12,5 +14,13 @@ namespace modescope {
 // together. Returns 0 when all succeed; else throws UserError naming the first
 // rank that failed and how.
 int LaunchLocalRanks(const std::vector<std::string>& args, int nproc);
+
+// Runs `exe` (a path) with `args` (argv without the program) and waits. With `output`, its stdout
+// and stderr go to that file (created or truncated; "/dev/null" drops them), else to this process's.
+// Returns its exit status; a child killed by a signal is 128 + the signal, as a shell says. Throws
+// UserError when it cannot start.
+int RunProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& output = "");
+// The same for this very program (/proc/self/exe).
+int RunSelf(const std::vector<std::string>& args, const std::string& output = "");
 
 }  // namespace modescope

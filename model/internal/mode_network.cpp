@@ -16,7 +16,7 @@ at::Generator MakeGenerator(uint64_t seed) { return at::detail::createCPUGenerat
 ModeNetworkImpl::ModeNetworkImpl(const ModelOptions& o) : o_(o) {
   const int g = o.modes, r = o.mode_dim;
   edge_embed_ = register_module("edge_embed", torch::nn::Linear(4, g * r));
-  if (o.variant == "v4") {
+  if (o.AttentionPooling()) {
     attn_score_ = register_module("attn_score", torch::nn::Linear(g * r, 1));
     attn_value_ = register_module("attn_value", torch::nn::Linear(g * r, r));
   } else {
@@ -58,7 +58,7 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
                                      bool training, ModePick pick, at::Generator& gen, const torch::Tensor& gumbel) {
   const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
   SocialOutput out;
-  if (o_.variant == "v4") {
+  if (o_.AttentionPooling()) {
     // Step 2: E_hat_ij = ReLU(FC(4 -> G*R)).
     // Ablation V4: attention over neighbours instead of modes (softmax per agent row).
     auto flat = torch::relu(edge_embed_(features));
@@ -106,7 +106,7 @@ SocialOutput ModeNetworkImpl::Social(const torch::Tensor& features, const torch:
 
 torch::Tensor ModeNetworkImpl::Eta(const torch::Tensor& features, const torch::Tensor& row_of_edge, int64_t rows,
                                    ModePick pick, at::Generator& gen) {
-  if (o_.variant == "v4" || o_.SoftModes()) return Social(features, row_of_edge, rows, false, pick, gen).eta;
+  if (o_.AttentionPooling() || o_.SoftModes()) return Social(features, row_of_edge, rows, false, pick, gen).eta;
   torch::NoGradGuard no_grad;
   const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
   auto eta = torch::zeros({rows, r}, features.options());
@@ -131,7 +131,7 @@ torch::Tensor ModeNetworkImpl::Eta(const torch::Tensor& features, const torch::T
 
 torch::Tensor ModeNetworkImpl::EtaWithModes(const torch::Tensor& features, const torch::Tensor& row_of_edge,
                                            int64_t rows, const torch::Tensor& forced) {
-  TORCH_CHECK(o_.variant == "v1" || o_.variant == "v3", "modes can be set only in v1 and v3");
+  TORCH_CHECK(o_.DiscreteModes(), "modes can be set only in v1 and v3");
   torch::NoGradGuard no_grad;
   const int64_t e = features.size(0), g = o_.modes, r = o_.mode_dim;
   auto eta = torch::zeros({rows, r}, features.options());
@@ -214,7 +214,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     for (int w = 0; w < b.num_windows; ++w) window_of_agent.narrow(0, b.first_agent[w], b.first_agent[w + 1] - b.first_agent[w]).fill_(w);
   }
   auto noise_for = [&](const Edges& edges) {
-    return o_.variant == "v4" || o_.SoftModes() ? torch::Tensor()
+    return o_.AttentionPooling() || o_.SoftModes() ? torch::Tensor()
                                                  : EdgeGumbel(edges.agent, o_.modes, window_of_agent, window_gen, gen);
   };
   // Observed steps before the last: every input is known, so their edges are built at once.
@@ -256,7 +256,7 @@ TeacherOutput ModeNetworkImpl::ForwardTeacher(const Batch& b, at::Generator& gen
     if (o_.anchor > 0 && s.log_p.defined())
       anchor_terms.push_back(-s.log_p.gather(1, ReferenceLabels(edges, pos, offset, features).unsqueeze(1)).sum());
     if (o_.UsesSocialLoss() && (share || edges.agent.size(0) >= 2)) {
-      auto z = o_.social_feature == "shared" ? SharedFeature(features) : s.slice;
+      auto z = o_.social_feature == SocialFeature::kShared ? SharedFeature(features) : s.slice;
       auto pi = SocialMemberships(s.log_p, s.chosen, o_);
       (share ? out.step_slices : social_slices).push_back(z);
       (share ? out.step_modes : social_modes).push_back(pi);

@@ -32,9 +32,9 @@ torch::Tensor SocialTermOverSteps(const torch::Tensor& z, const torch::Tensor& p
 }
 
 torch::Tensor SocialMemberships(const torch::Tensor& log_p, const torch::Tensor& chosen, const ModelOptions& o) {
-  if (o.social_membership == "sampled") return chosen;
+  if (o.social_membership == SocialMembership::kSampled) return chosen;
   auto p = log_p.exp();
-  if (o.social_membership == "soft") return p;
+  if (o.social_membership == SocialMembership::kSoft) return p;
   // "hard": the argmax in value, p's gradient (straight-through).
   auto hard = OneHot(std::get<1>(p.detach().max(1)), p);
   return hard + (p - p.detach());

@@ -13,6 +13,101 @@
 
 using namespace modescope;
 
+namespace {
+
+// A row as `modes` writes it in CSV, without its newline (the parser takes lines without one).
+std::string Line(const ModeRow& r, int modes) {
+  std::string line = CsvLine(ModeTableColumns(modes), r);
+  line.pop_back();
+  return line;
+}
+
+ModeRow SomeRow() {
+  ModeRow r;
+  r.scene = "crowds_zara01";
+  r.step = 80;
+  r.frame = 800;
+  r.agent = 17;
+  r.neighbor = 18;
+  r.probs = {0.1f, 0.2f, 0.7f};
+  r.mode = 2;
+  r.rel.distance_m = 1.25;
+  r.rel.rel_speed_mps = 0.4;
+  r.rel.direction = Direction::kCrossing;
+  r.rel.position = Position::kFront;
+  r.rel.approaching = true;
+  r.rel.scenario = Scenario::kB;
+  r.interaction = -1;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("Modes table: the one list of columns gives the header, CSV, JSON lines and the reader, written out by "
+          "hand here", "[analysis]") {
+  const ColumnTable<ModeRow> columns = ModeTableColumns(3);
+  CHECK(CsvHeader(columns) ==
+        "scene,step,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,approach,scenario,"
+        "interaction,effect_m\n");
+  CHECK(CsvHeader(ModeTableColumns(2, true)) ==
+        "scene,step,frame,agent,neighbor,p1,p2,mode,distance_m,rel_speed_mps,direction,position,approach,scenario,"
+        "interaction,effect_m,consensus_mode,agreement\n");
+  ModeRow r = SomeRow();
+  // No effect: a blank CSV cell and a JSON null; modes 1-based.
+  CHECK(CsvLine(columns, r) == "crowds_zara01,80,800,17,18,0.10000,0.20000,0.70000,3,1.2500,0.4000,crossing,front,"
+                               "approaching,B,-,\n");
+  CHECK(JsonLine(columns, r) ==
+        "{\"scene\":\"crowds_zara01\",\"step\":80,\"frame\":800,\"agent\":17,\"neighbor\":18,\"probs\":[0.1,0.2,0.7],"
+        "\"mode\":3,\"distance_m\":1.25,\"rel_speed_mps\":0.4,\"direction\":\"crossing\",\"position\":\"front\","
+        "\"approach\":\"approaching\",\"scenario\":\"B\",\"interaction\":\"-\",\"effect_m\":null}\n");
+  r.effect_m = 0.0625;
+  r.consensus = 0;
+  r.agreement = 2.0 / 3;
+  CHECK(JsonLine(ModeTableColumns(3, true), r).find("\"effect_m\":0.0625,\"consensus_mode\":1,\"agreement\":0.666667}") !=
+        std::string::npos);
+  CHECK(CsvLine(ModeTableColumns(3, true), r).find(",B,-,0.06250,1,0.6667\n") != std::string::npos);
+
+  // The reader goes by the header's names: a table written before interaction and effect_m
+  // existed reads with those fields at their defaults, and a consensus table with them.
+  const test::TempDir dir;
+  const std::string old_path = dir.Path("old.csv");
+  std::ofstream(old_path) << "scene,step,frame,agent,neighbor,p1,p2,p3,mode,distance_m,rel_speed_mps,direction,position,"
+                             "approach,scenario\ncrowds_zara01,80,800,17,18,0.1,0.2,0.7,3,1.25,0.4,crossing,front,approaching,B\n";
+  std::vector<ModeRow> read;
+  int modes = 0;
+  ReadModeCsv(old_path, [&](int g) { modes = g; }, [&](const ModeRow& row) { read.push_back(row); });
+  REQUIRE(read.size() == 1);
+  CHECK(modes == 3);
+  CHECK(read[0].mode == 2);
+  CHECK(read[0].probs[2] == 0.7f);
+  CHECK(read[0].rel.direction == Direction::kCrossing);
+  CHECK(read[0].rel.approaching);
+  CHECK(read[0].interaction == -1);
+  CHECK(std::isnan(read[0].effect_m));
+  CHECK(read[0].consensus == -1);
+  const std::string consensus_path = dir.Path("consensus.csv");
+  std::ofstream(consensus_path) << CsvHeader(ModeTableColumns(3, true)) << CsvLine(ModeTableColumns(3, true), r);
+  read.clear();
+  ReadModeCsv(consensus_path, [](int) {}, [&](const ModeRow& row) { read.push_back(row); });
+  REQUIRE(read.size() == 1);
+  CHECK(read[0].effect_m == Approx(0.0625));
+  CHECK(read[0].consensus == 0);
+  CHECK(read[0].agreement == Approx(0.6667));
+  // Each fault is one line naming the file, the line and the column.
+  const std::string bad = dir.Path("bad.csv");
+  std::ofstream(bad) << CsvHeader(columns) << "crowds_zara01,80,800,17,18,0.1,0.2,0.7,4,1.25,0.4,crossing,front,approaching,B,-,\n";
+  CHECK_THROWS_WITH(ReadModeCsv(bad, [](int) {}, [](const ModeRow&) {}), bad + ":2: mode out of range");
+  std::ofstream(bad) << CsvHeader(columns) << "crowds_zara01,80,8x0,17,18,0.1,0.2,0.7,3,1.25,0.4,crossing,front,approaching,B,-,\n";
+  CHECK_THROWS_WITH(ReadModeCsv(bad, [](int) {}, [](const ModeRow&) {}),
+                    bad + ":2: expected an integer in the frame column, found \"8x0\"");
+  std::ofstream(bad) << CsvHeader(columns) << "crowds_zara01,80,800,17,18,0.1,0.2,0.7,3,1.25,0.4,sideways,front,approaching,B,-,\n";
+  CHECK_THROWS_WITH(ReadModeCsv(bad, [](int) {}, [](const ModeRow&) {}), bad + ":2: unknown direction \"sideways\"");
+  std::ofstream(bad) << CsvHeader(columns) << "crowds_zara01,80,800\n";
+  CHECK_THROWS_WITH(ReadModeCsv(bad, [](int) {}, [](const ModeRow&) {}), bad + ":2: expected 17 columns, found 3");
+  std::ofstream(bad) << "scene,step,frame,agent,neighbor,p1,colour\n";
+  CHECK_THROWS_WITH(ReadModeCsv(bad, [](int) {}, [](const ModeRow&) {}), bad + ":1: unknown column \"colour\"");
+}
+
 TEST_CASE("Modes table: one row per edge of the rule, probabilities sum to 1", "[analysis]") {
   std::string text;
   for (int s = 0; s < 6; ++s) {
@@ -40,7 +135,7 @@ TEST_CASE("Modes table: one row per edge of the rule, probabilities sum to 1", "
       for (float p : r.probs) sum += p;
       CHECK(sum == Approx(1.0).epsilon(1e-5));
       CHECK(seen.insert({r.frame, r.agent, r.neighbor}).second);
-      const ModeRow back = ParseModeCsv(ToCsv(r).substr(0, ToCsv(r).size() - 1), 3, "x");
+      const ModeRow back = ParseModeCsv(Line(r, 3), 3, "x");
       CHECK(back.neighbor == r.neighbor);
       CHECK(back.step == r.step);
       CHECK(back.frame == r.frame);
@@ -97,15 +192,13 @@ TEST_CASE("Modes table: effect_m is the edge's own effect of `effects`, and by h
     const double dy = near.MostLikely(a, last, 1) - far.MostLikely(a, last, 1);
     CHECK(r.effect_m == Approx(std::hypot(dx, dy)).margin(1e-5));
     // The CSV round trip keeps it to its five digits.
-    const std::string line = ToCsv(r);
-    CHECK(ParseModeCsv(line.substr(0, line.size() - 1), o.modes, "x").effect_m == Approx(r.effect_m).margin(5e-6));
+    CHECK(ParseModeCsv(Line(r, o.modes), o.modes, "x").effect_m == Approx(r.effect_m).margin(5e-6));
   }
   CHECK(with_effect == static_cast<long>(own.size()));
   CHECK(with_effect >= 8);
   // A damaged effect_m is one clear line; a blank one is no effect.
   const ModeRow some = rows.front();
-  std::string line = ToCsv(some);
-  line.pop_back();
+  const std::string line = Line(some, o.modes);
   const size_t interaction_end = line.rfind(',');
   CHECK_THROWS_WITH(ParseModeCsv(line.substr(0, interaction_end) + ",abc", o.modes, "m.csv:2"),
                     Catch::Contains("m.csv:2: expected a distance in metres or a blank in the effect_m column"));

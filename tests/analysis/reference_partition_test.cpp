@@ -60,7 +60,7 @@ TEST_CASE("Reference: the agent frame's k-means on zara1 finds same heading, opp
   ModelOptions o;
   o.reference = a;
   o.anchor = 1;
-  o.social_feature = "shared";
+  o.social_feature = SocialFeature::kShared;
   CHECK(ModelOptions::FromJson(o.ToJson(), "test").reference.frame == ReferenceFrame::kAgent);
   o.reference.frame = ReferenceFrame::kWorld;
   CHECK(o.ToJson().find("\"frame\"") == std::string::npos);

@@ -28,7 +28,7 @@ TEST_CASE("Assets: every shipped checkpoint loads and predicts its own test spli
     INFO(path);
     const Predictor model = Predictor::Load(path);
     CHECK(model.Info().train_set == set);
-    CHECK(model.Options().variant == "v1");
+    CHECK(model.Options().variant == Variant::kV1);
     // Shipped with the spread `calibrate` chose on val from its grid (docs/RESULTS.md).
     CHECK(model.Options().sample_sigma_scale > 0.1);
     CHECK(model.Options().sample_sigma_scale <= 1.0);

@@ -185,8 +185,8 @@ TEST_CASE("the social-term options train alike on one process and two ranks", "[
   CHECK(d.apart < 1e-3 * d.moved);
   // The checkpoint says how it was trained, reference partition included.
   const ModelOptions o = Predictor::Load(two + "/last.pt").Options();
-  CHECK(o.social_feature == "shared");
-  CHECK(o.social_membership == "soft");
+  CHECK(o.social_feature == SocialFeature::kShared);
+  CHECK(o.social_membership == SocialMembership::kSoft);
   CHECK(o.balance == 0.5);
   CHECK(o.reference.Modes() == 3);
 }

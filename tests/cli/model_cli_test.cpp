@@ -292,7 +292,7 @@ TEST_CASE("CLI: --select-by single keeps the epoch with the best single-forecast
   const Predictor kept = Predictor::Load(run + "/best.pt");
   CHECK(kept.Info().epoch == best_epoch);
   CHECK(kept.Info().val_ade == Approx(best).epsilon(1e-5));
-  CHECK(kept.Options().offset_base == "cv");
+  CHECK(kept.Options().offset_base == OffsetBase::kCv);
   r = Modescope("train --set hotel --epochs 1 --max-windows 24 --select-by fde --out " + dir.Path("bad"), dir);
   CHECK(r.code != 0);
   CHECK(r.err.find("--select-by") != std::string::npos);

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/mode_table.h"
 #include "base/user_error.h"
 #include "model/data/formats/trajectory_file.h"
 #include "model/data/baselines.h"
@@ -18,48 +17,14 @@
 #include "model/data/scene.h"
 #include "renderer/camera/homography.h"
 #include "renderer/image_sink.h"
-#include "tests/fuzz/mutate.h"
+#include "tests/fuzz/fuzz.h"
 #include "tests/test_util.h"
 
 using namespace modescope;
+using test::Fuzz;
 using test::Head;
+using test::Tally;
 
-namespace {
-
-struct Tally {
-  int ok = 0, refused = 0;
-  double slowest_s = 0;
-};
-
-// Runs `parse` on `mutations` mutated copies of `text`; a refusal must be one line starting with `name`.
-template <typename Parse>
-Tally Fuzz(const std::string& text, const std::string& name, int mutations, uint64_t seed, Parse parse) {
-  test::Mutator m(seed);
-  Tally t;
-  for (int i = 0; i < mutations; ++i) {
-    std::string kind;
-    const std::string input = m.Mutate(text, &kind);
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      parse(input);
-      ++t.ok;
-    } catch (const UserError& e) {
-      const std::string msg = e.what();
-      INFO("mutation " << i << " (" << kind << "): " << msg.substr(0, 200));
-      CHECK(msg.rfind(name, 0) == 0);
-      CHECK(msg.find('\n') == std::string::npos);
-      CHECK(msg.size() < 400);
-      ++t.refused;
-    }
-    t.slowest_s = std::max(t.slowest_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  // The counts docs/RELIABILITY.md quotes.
-  std::printf("fuzz %s: %d mutations, %d parsed, %d refused, slowest %.1f ms\n", name.c_str(), mutations, t.ok, t.refused,
-              1000 * t.slowest_s);
-  return t;
-}
-
-}  // namespace
 
 TEST_CASE("Fuzz: the trajectory reader survives 3000 mutations of a real file", "[fuzz]") {
   const std::string text = Head(test::EthUcyDir() + "/zara1/test/crowds_zara01.txt", 300);
@@ -71,31 +36,6 @@ TEST_CASE("Fuzz: the trajectory reader survives 3000 mutations of a real file", 
       for (const Presence& p : step) REQUIRE(p.index < static_cast<int>(scene.tracks[p.track].steps.size()));
   });
   CHECK(t.ok > 0);
-  CHECK(t.refused > 0);
-}
-
-TEST_CASE("Fuzz: the modes-table row reader survives 5000 mutations of real rows", "[fuzz]") {
-  ModeRow r;
-  r.scene = "crowds_zara01.txt";
-  r.step = 80;
-  r.frame = 800;
-  r.agent = 17;
-  r.neighbor = 18;
-  r.probs = {0.1f, 0.2f, 0.7f};
-  r.mode = 2;
-  r.rel.distance_m = 1.25;
-  r.rel.rel_speed_mps = 0.4;
-  r.rel.scenario = Scenario::kB;
-  r.interaction = 2;
-  std::string line = ToCsv(r);
-  line.pop_back();  // the reader takes a line without its newline
-  const Tally t = Fuzz(line, "modes.csv:2", 5000, 2, [](const std::string& s) {
-    const ModeRow back = ParseModeCsv(s, 3, "modes.csv:2");
-    REQUIRE(back.mode >= 0);
-    REQUIRE(back.mode < 3);
-    REQUIRE(back.interaction >= -1);
-    REQUIRE(back.interaction < 6);
-  });
   CHECK(t.refused > 0);
 }
 

@@ -51,22 +51,22 @@ const TrainCase kCases[] = {
     {"eth-paper-rotate", "eth", [](ModelOptions&) {}, true, false},
     {"hotel-shared-soft-detach-balance", "hotel",
      [](ModelOptions& o) {
-       o.social_feature = "shared";
-       o.social_membership = "soft";
+       o.social_feature = SocialFeature::kShared;
+       o.social_membership = SocialMembership::kSoft;
        o.social_detach = true;
        o.balance = 1;
      },
      true, false},
-    {"univ-hard", "univ", [](ModelOptions& o) { o.social_membership = "hard"; }, false, false},
+    {"univ-hard", "univ", [](ModelOptions& o) { o.social_membership = SocialMembership::kHard; }, false, false},
     {"zara1-anchor", "zara1",
      [](ModelOptions& o) {
-       o.social_feature = "shared";
-       o.social_membership = "soft";
+       o.social_feature = SocialFeature::kShared;
+       o.social_membership = SocialMembership::kSoft;
        o.anchor = 1;
      },
      false, false},
     {"zara2-free-run-rotate", "zara2", [](ModelOptions&) {}, true, true},
-    {"hotel-cv-rollout-rotate", "hotel", [](ModelOptions& o) { o.offset_base = "cv"; }, true, false, 1.0},
+    {"hotel-cv-rollout-rotate", "hotel", [](ModelOptions& o) { o.offset_base = OffsetBase::kCv; }, true, false, 1.0},
 };
 
 struct TrainRecord {

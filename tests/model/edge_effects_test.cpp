@@ -47,8 +47,9 @@ Window Meeting() { return MakeWalkWindow({{0, 0}, {6, 0.5f}}, {{0.4f, 0}, {-0.4f
 TEST_CASE("Effects: the edge's counterfactuals are the single-forecast path's own forecasts", "[model]") {
   const Window both = Meeting();
   // The paper's features and the agent-frame ones (--edge-frame agent) take the same paths.
-  for (const auto& [base, frame] : std::vector<std::pair<const char*, ReferenceFrame>>{
-           {"zero", ReferenceFrame::kWorld}, {"cv", ReferenceFrame::kWorld}, {"zero", ReferenceFrame::kAgent}}) {
+  for (const auto& [base, frame] : std::vector<std::pair<OffsetBase, ReferenceFrame>>{{OffsetBase::kZero, ReferenceFrame::kWorld},
+                                                                {OffsetBase::kCv, ReferenceFrame::kWorld},
+                                                                {OffsetBase::kZero, ReferenceFrame::kAgent}}) {
     ModelOptions o;
     o.offset_base = base;
     o.edge_frame = frame;
@@ -57,7 +58,7 @@ TEST_CASE("Effects: the edge's counterfactuals are the single-forecast path's ow
     REQUIRE(effects.size() == 1);
     REQUIRE(effects[0].size() == 2);  // 0 -> 1 and 1 -> 0
     for (const EdgeEffect& e : effects[0]) {
-      INFO("offset base " << base << ", edge frame " << Name(frame) << ", agent " << e.agent);
+      INFO("offset base " << Name(base) << ", edge frame " << Name(frame) << ", agent " << e.agent);
       REQUIRE(e.forecast_m.size() == static_cast<size_t>(o.modes + 2));
       // As the model has it: the joint single forecast of the two.
       CheckClose(e.forecast_m[AsModelledIndex(o.modes)], AgentForecast(model.Sample({&both}, 1, 1)[0], e.agent), 1e-5);
@@ -129,7 +130,7 @@ TEST_CASE("Effects: a window with one agent has no edges; far agents none; no mo
   CHECK(effects[0].empty());
   CHECK(effects[1].empty());
   ModelOptions attention;
-  attention.variant = "v4";
+  attention.variant = Variant::kV4;
   CHECK_THROWS_WITH(EdgeEffects(Predictor(attention, 1), {&one}), Catch::Contains("discrete modes"));
 }
 

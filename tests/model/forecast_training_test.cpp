@@ -56,7 +56,7 @@ TEST_CASE("Offsets from CV: with the mixture's means at zero the single forecast
   }
   // A paper-based model (offsets from zero) with the same zero head stands still instead.
   ModelOptions paper = SmallCvModel();
-  paper.offset_base = "zero";
+  paper.offset_base = OffsetBase::kZero;
   Predictor still(paper, 3);
   {
     torch::NoGradGuard no_grad;
@@ -80,8 +80,8 @@ TEST_CASE("Offsets from CV: the training target is the offset's deviation, and t
         w.pos_m[i] = (a == 0 ? 0.0f : 6.0f) + vel[a][xy] * t;  // exact in float: quarters
         w.offset_m[i] = t == 0 ? 0.0f : vel[a][xy];
       }
-  auto mdn_of = [&](const std::string& base) {
-    ModelOptions o = SmallCvModel("lstm");
+  auto mdn_of = [&](OffsetBase base) {
+    ModelOptions o = SmallCvModel(Variant::kLstm);
     o.offset_base = base;
     Predictor model(o, 1);
     {
@@ -96,16 +96,20 @@ TEST_CASE("Offsets from CV: the training target is the offset's deviation, and t
   const Mixture m = SplitMixture(torch::zeros({2, 25}), 5, ModelOptions{}.log_sigma_min);
   const double at_zero = MixtureNll(m, torch::zeros({2, 2})).mean().item<double>();
   const double at_offset = MixtureNll(m, torch::tensor({{0.5f, 0.25f}, {-0.25f, 0.5f}})).mean().item<double>();
-  CHECK(mdn_of("cv") == Approx(at_zero).epsilon(1e-6));
-  CHECK(mdn_of("zero") == Approx(at_offset).epsilon(1e-6));
+  CHECK(mdn_of(OffsetBase::kCv) == Approx(at_zero).epsilon(1e-6));
+  CHECK(mdn_of(OffsetBase::kZero) == Approx(at_offset).epsilon(1e-6));
   CHECK(at_offset > at_zero + 0.1);
   ModelOptions o = SmallCvModel();
-  CHECK(ModelOptions::FromJson(o.ToJson(), "test").offset_base == "cv");
-  o.offset_base = "zero";
+  CHECK(ModelOptions::FromJson(o.ToJson(), "test").offset_base == OffsetBase::kCv);
+  o.offset_base = OffsetBase::kZero;
   CHECK(o.ToJson().find("offset_base") == std::string::npos);  // older checkpoints' options as they were
-  CHECK(ModelOptions::FromJson(o.ToJson(), "test").offset_base == "zero");
-  o.offset_base = "half";
-  CHECK_THROWS_WITH(o.Check(), Catch::Contains("--offset-base"));
+  CHECK(ModelOptions::FromJson(o.ToJson(), "test").offset_base == OffsetBase::kZero);
+  // A name not in the table is one line naming the option, from the command line or a checkpoint.
+  CHECK_THROWS_WITH(ParseName<OffsetBase>(kOffsetBaseNames, "half", "--offset-base"),
+                    "--offset-base: expected zero or cv, got \"half\"");
+  std::string damaged = o.ToJson();
+  damaged.insert(1, "\"offset_base\":\"half\",");
+  CHECK_THROWS_WITH(ModelOptions::FromJson(damaged, "m.pt"), "m.pt: offset base: expected zero or cv, got \"half\"");
 }
 
 TEST_CASE("Rollout term: the mean distance of the fed-back single forecast, equal to its ADE in eval", "[model]") {
@@ -113,8 +117,8 @@ TEST_CASE("Rollout term: the mean distance of the fed-back single forecast, equa
   const std::vector<Window> windows = HotelWindows(5);
   std::vector<const Window*> ptrs;
   for (const Window& w : windows) ptrs.push_back(&w);
-  for (const char* base : {"zero", "cv"}) {
-    ModelOptions o = SmallCvModel("lstm");
+  for (const OffsetBase base : {OffsetBase::kZero, OffsetBase::kCv}) {
+    ModelOptions o = SmallCvModel(Variant::kLstm);
     o.offset_base = base;
     Predictor model(o, 2);
     Batch b = MakeBatch(ptrs);
@@ -128,7 +132,7 @@ TEST_CASE("Rollout term: the mean distance of the fed-back single forecast, equa
         for (int t = 0; t < f[i].pred_steps; ++t, ++agent_steps)
           sum += std::hypot(f[i].MostLikely(a, t, 0) - windows[i].Pos(a, 8 + t, 0),
                             f[i].MostLikely(a, t, 1) - windows[i].Pos(a, 8 + t, 1));
-    INFO("offset base " << base);
+    INFO("offset base " << Name(base));
     CHECK(rollout == Approx(sum / agent_steps).epsilon(1e-5));
   }
 }
@@ -140,9 +144,9 @@ TEST_CASE("Rollout term: its gradient through the fed-back rollout matches finit
   const std::vector<Window> windows = HotelWindows(3);
   std::vector<const Window*> ptrs;
   for (const Window& w : windows) ptrs.push_back(&w);
-  const std::pair<const char*, std::vector<const char*>> cases[] = {
-      {"v1", {"head.bias", "lstm.weight_hh", "offset_embed.weight", "pattern_embed.weight"}},
-      {"v5", {"edge_embed.weight", "mode_score.weight"}}};
+  const std::pair<Variant, std::vector<const char*>> cases[] = {
+      {Variant::kV1, {"head.bias", "lstm.weight_hh", "offset_embed.weight", "pattern_embed.weight"}},
+      {Variant::kV5, {"edge_embed.weight", "mode_score.weight"}}};
   for (const auto& [variant, names] : cases) {
     Predictor model(SmallCvModel(variant), 4);
     auto& net = ImplOf(model).net;
@@ -176,7 +180,7 @@ TEST_CASE("Rollout term: its gradient through the fed-back rollout matches finit
           *x = keep;
         }
         const double numeric = (plus - minus) / (2 * h), analytic = grad[at].item<double>();
-        INFO(variant << " " << name << "[" << at << "]: analytic " << analytic << ", finite differences " << numeric);
+        INFO(Name(variant) << " " << name << "[" << at << "]: analytic " << analytic << ", finite differences " << numeric);
         CHECK(analytic == Approx(numeric).epsilon(0.02).margin(2e-4));
       }
     }

@@ -20,10 +20,10 @@ inline torch::Tensor Parameter(internal::ModeNetwork& net, const std::string& na
 }
 
 // The model options small enough to train in a test: offsets from constant velocity, R = 8, 16 hidden.
-inline ModelOptions SmallCvModel(const std::string& variant = "v1") {
+inline ModelOptions SmallCvModel(Variant variant = Variant::kV1) {
   ModelOptions o;
   o.variant = variant;
-  o.offset_base = "cv";
+  o.offset_base = OffsetBase::kCv;
   o.mode_dim = o.embed = 8;
   o.hidden = 16;
   return o;

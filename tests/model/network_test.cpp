@@ -279,8 +279,8 @@ TEST_CASE("Network: the loss of a few windows falls far in a few seconds of trai
 TEST_CASE("Network: every variant's training pass is finite and reaches the weights it uses", "[model]") {
   const Window w1 = ThreeWalkers();
   Batch b = MakeBatch({&w1});
-  for (const std::string variant : {"v1", "v3", "v4", "v5", "lstm"}) {
-    INFO("variant " << variant);
+  for (const Variant variant : {Variant::kV1, Variant::kV3, Variant::kV4, Variant::kV5, Variant::kLstm}) {
+    INFO("variant " << Name(variant));
     ModelOptions o;
     o.variant = variant;
     Predictor model(o, 3);
@@ -293,14 +293,14 @@ TEST_CASE("Network: every variant's training pass is finite and reaches the weig
       (out.mdn + o.beta * out.social).backward();
       CHECK(std::isfinite(out.mdn.item<double>()));
       CHECK(std::isfinite(out.social.item<double>()));
-      CHECK((out.social.item<double>() != 0) == (variant == "v1"));
+      CHECK((out.social.item<double>() != 0) == (variant == Variant::kV1));
       for (const auto& p : net->named_parameters()) {
         // Three walkers within 4 m: every edge-side weight of the variant takes part; the
         // no-social LSTM keeps the edge layers unused.
         INFO(p.key() << (free_run ? " (free run)" : ""));
         const bool edge_layer = p.key().rfind("edge_embed", 0) == 0 || p.key().rfind("mode_score", 0) == 0 ||
                                 p.key().rfind("pattern_embed", 0) == 0;
-        if (variant == "lstm" && edge_layer) {
+        if (variant == Variant::kLstm && edge_layer) {
           CHECK(!p.value().grad().defined());
           continue;
         }

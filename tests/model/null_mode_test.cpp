@@ -108,7 +108,7 @@ TEST_CASE("Null mode and the contrastive term: options round-trip, old checkpoin
   CHECK(loaded.Options().ToJson() == o.ToJson());
   // Bad values: one line naming the option.
   ModelOptions bad = o;
-  bad.variant = "v4";
+  bad.variant = Variant::kV4;
   CHECK_THROWS_WITH(bad.Check(), Catch::Contains("--null-mode"));
   bad = o;
   bad.modes = 1;

@@ -93,16 +93,16 @@ TEST_CASE("Social term over ranks: every rank's value and the ranks' gradients a
       {{2, 3}, {0, 1}, {17, 13}, {9, 0}},
       {{1, 2, 2}, {1, 0, 0}, {10, 10, 10}, {0, 4, 5}},
   };
-  for (const char* membership : {"soft", "sampled"})
+  for (const SocialMembership membership : {SocialMembership::kSoft, SocialMembership::kSampled})
     for (double balance : {0.0, 0.7})
       for (const auto& cut : cuts) {
         o.social_membership = membership;
         o.balance = balance;
-        INFO("memberships " << membership << ", balance " << balance << ", " << cut[0].size() << " ranks");
+        INFO("memberships " << Name(membership) << ", balance " << balance << ", " << cut[0].size() << " ranks");
         auto z = z0.clone().requires_grad_(true), logits = logits0.clone().requires_grad_(true);
         // Sampled: one-hot rows with the straight-through gradient, as the edge head hands them over.
         auto p = torch::softmax(logits, 1);
-        auto pi = std::string(membership) == "soft" ? p : OneHot(logits0.argmax(1), logits0) + (p - p.detach());
+        auto pi = membership == SocialMembership::kSoft ? p : OneHot(logits0.argmax(1), logits0) + (p - p.detach());
         auto whole = OneProcess(z, pi, rows, o);
         auto dz_whole = torch::autograd::grad({whole}, {z, logits}, {}, /*retain_graph=*/true);
 

@@ -104,7 +104,7 @@ TEST_CASE("Social-NCE: the training pass gives the term only when it weighs, and
   std::vector<const Window*> ptrs;
   for (const Window& w : windows) ptrs.push_back(&w);
   ModelOptions o;
-  o.offset_base = "cv";
+  o.offset_base = OffsetBase::kCv;
   o.mode_dim = o.embed = 8;
   o.hidden = 16;
   auto pass = [&](double weight) {

@@ -38,7 +38,7 @@ TEST_CASE("Social term: value and gradient of every option against finite differ
   ModelOptions o;
   o.lambda = 1.3;
   o.balance = 0.7;
-  o.social_membership = "soft";
+  o.social_membership = SocialMembership::kSoft;
   // Soft memberships: smooth in both Z and the scores.
   CheckGradient([&](const torch::Tensor& z) { return SocialTermOverSteps(z, torch::softmax(logits0, 1), rows, o).sum(); },
                 z0, "z");
@@ -65,7 +65,7 @@ TEST_CASE("Social term: value and gradient of every option against finite differ
   }
   SECTION("hard memberships: the argmax in value, the soft memberships' gradient") {
     ModelOptions h = o;
-    h.social_membership = "hard";
+    h.social_membership = SocialMembership::kHard;
     auto lp = torch::log_softmax(logits0, 1).requires_grad_(true);
     auto pi_hard = SocialMemberships(lp, torch::Tensor(), h);
     CHECK(torch::equal(pi_hard.detach(), OneHot(logits0.argmax(1), logits0)));
@@ -76,7 +76,7 @@ TEST_CASE("Social term: value and gradient of every option against finite differ
     CHECK(torch::allclose(lp.grad(), lp2.grad()));
     // sampled hands back the draw itself; soft, p.
     ModelOptions s = o;
-    s.social_membership = "sampled";
+    s.social_membership = SocialMembership::kSampled;
     auto draw = OneHot(torch::zeros({19}, torch::kLong), logits0);
     CHECK(torch::equal(SocialMemberships(lp, draw, s), draw));
     CHECK(torch::allclose(SocialMemberships(lp, draw, o), lp.exp()));
@@ -95,9 +95,9 @@ TEST_CASE("Social term: the edge head's path with every option matches finite di
   auto s0 = torch::randn({r}, torch::kDouble);
   auto gen = MakeGenerator(4);
   auto noise = GumbelNoise(torch::empty({e, g}, torch::kDouble), gen);
-  for (const char* feature : {"slice", "shared"}) {
-    for (const char* membership : {"soft", "hard"}) {
-      INFO(feature << " " << membership);
+  for (const SocialFeature feature : {SocialFeature::kSlice, SocialFeature::kShared}) {
+    for (const SocialMembership membership : {SocialMembership::kSoft, SocialMembership::kHard}) {
+      INFO(Name(feature) << " " << Name(membership));
       ModelOptions o;
       o.social_feature = feature;
       o.social_membership = membership;
@@ -108,10 +108,10 @@ TEST_CASE("Social term: the edge head's path with every option matches finite di
         // The slice feeds the term through the argmax (hard) or the drawn mode: fixed here, as the
         // draw is, so the value is smooth in the weights.
         auto chosen = OneHot((log_p.detach() + noise).argmax(1), log_p);
-        auto z = std::string(feature) == "shared" ? hat.mean(1) : (hat * chosen.unsqueeze(2)).sum(1);
+        auto z = feature == SocialFeature::kShared ? hat.mean(1) : (hat * chosen.unsqueeze(2)).sum(1);
         return SocialTermOverSteps(z, SocialMemberships(log_p, chosen, o), rows, o).sum();
       };
-      if (std::string(membership) == "soft") {
+      if (membership == SocialMembership::kSoft) {
         CheckGradient([&](const torch::Tensor& w) { return term(w, s0); }, w0, "edge_embed.weight");
         CheckGradient([&](const torch::Tensor& sw) { return term(w0, sw); }, s0, "mode_score.weight");
       } else {
@@ -134,11 +134,11 @@ TEST_CASE("Social term: the network's term with each option matches finite diffe
   Batch b = MakeBatch({&w});
   // The shared Z only: with the chosen slice, the straight-through draw adds a surrogate gradient
   // that differences do not see.
-  for (const char* feature : {"shared"}) {
-    INFO("feature " << feature);
+  for (const SocialFeature feature : {SocialFeature::kShared}) {
+    INFO("feature " << Name(feature));
     ModelOptions o;
     o.social_feature = feature;
-    o.social_membership = "soft";
+    o.social_membership = SocialMembership::kSoft;
     o.balance = 0.5;
     Predictor model(o, 11);
     auto& net = ImplOf(model).net;
@@ -181,8 +181,8 @@ TEST_CASE("Social term: detach leaves only the memberships' path to the edge emb
   const Window w = test::MakeWalkWindow({{0, 0}, {1.5f, 0.5f}, {3, -1}}, {{0.4f, 0}, {-0.3f, 0.1f}, {0.1f, 0.35f}});
   Batch b = MakeBatch({&w});
   ModelOptions o;
-  o.social_feature = "shared";
-  o.social_membership = "soft";
+  o.social_feature = SocialFeature::kShared;
+  o.social_membership = SocialMembership::kSoft;
   o.social_detach = true;
   Predictor model(o, 2);
   auto& net = ImplOf(model).net;

@@ -27,7 +27,7 @@ const std::uint8_t* NeighbourDisc(SceneViewer& viewer, const Image& img, const S
 
 Image ModeView(const Scene& scene, const Predictor& model, double min_effect, int frame, SceneViewer** keep = nullptr) {
   ViewOptions o;
-  o.view = "modes";
+  o.view = View::kModes;
   o.agent = 1;
   o.width = 640;
   o.height = 480;

@@ -40,7 +40,7 @@ Eigen::Vector2f RedCentroid(const Image& img, const Eigen::Vector2f& at, int r) 
 
 ViewOptions AgentView() {
   ViewOptions o;
-  o.view = "modes";
+  o.view = View::kModes;
   o.agent = 1;
   o.width = 640;
   o.height = 480;

@@ -14,7 +14,7 @@ TEST_CASE("Mode overlay: agent red, neighbours in their edge's mode colour, othe
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
   ViewOptions o;
-  o.view = "modes";
+  o.view = View::kModes;
   o.agent = 1;
   o.width = 640;
   o.height = 480;
@@ -51,7 +51,7 @@ TEST_CASE("Voronoi cells: boundaries drawn on the bisectors under the overlay, o
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
   ViewOptions o;
-  o.view = "modes";
+  o.view = View::kModes;
   o.width = 640;
   o.height = 480;
   o.neighborhood = "voronoi";
@@ -87,7 +87,7 @@ TEST_CASE("Follow: the camera keeps the agent at the image centre, frame after f
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
   ViewOptions o;
-  o.view = "modes";
+  o.view = View::kModes;
   o.agent = 2;
   o.width = 320;
   o.height = 240;
@@ -109,7 +109,7 @@ TEST_CASE("Fan: the same seed renders the same image, another seed another", "[v
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
   ViewOptions o;
-  o.view = "fan";
+  o.view = View::kFan;
   o.width = 320;
   o.height = 240;
   o.k = 5;
@@ -125,15 +125,14 @@ TEST_CASE("Views: no window, unknown agent, bad size and bad view give clear err
   const Scene scene = SyntheticScene();
   const Predictor model(ModelOptions{}, 3);
   ViewOptions o;
-  o.view = "fan";
+  o.view = View::kFan;
   SceneViewer v(scene, model, o);
   CHECK_THROWS_AS(v.Render(250), UserError);  // step 25: fewer than 12 future steps left
-  o.view = "modes";
+  o.view = View::kModes;
   o.agent = 99;
   SceneViewer w(scene, model, o);
   CHECK_THROWS_WITH(w.Render(100), Catch::Contains("--agent: pedestrian 99 is not present"));
   ViewOptions bad;
   CHECK_THROWS_WITH(bad.ParseSize("12x"), "--size: expected WIDTHxHEIGHT, got \"12x\"");
-  bad.view = "pie";
-  CHECK_THROWS_WITH(bad.Check(), Catch::Contains("--view"));
+  CHECK_THROWS_WITH(ParseName<View>(kViewNames, "pie", "--view"), "--view: expected modes, edges, fan or both, got \"pie\"");
 }

@@ -10,9 +10,9 @@
 namespace modescope::formats {
 namespace {
 
-// SplitCommas, each field without surrounding spaces and quotes.
+// SplitCsvCells, each field without surrounding spaces and quotes.
 std::vector<std::string_view> Split(std::string_view s) {
-  std::vector<std::string_view> out = SplitCommas(s);
+  std::vector<std::string_view> out = SplitCsvCells(s);
   for (std::string_view& f : out) {
     while (!f.empty() && (f.front() == ' ' || f.front() == '"')) f.remove_prefix(1);
     while (!f.empty() && (f.back() == ' ' || f.back() == '"')) f.remove_suffix(1);

@@ -73,17 +73,6 @@ void CheckText(std::string_view s, const std::string& where, const char* expecte
   }
 }
 
-std::vector<std::string_view> SplitCommas(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  for (size_t i = 0; i <= s.size(); ++i)
-    if (i == s.size() || s[i] == ',') {
-      out.push_back(s.substr(start, i - start));
-      start = i + 1;
-    }
-  return out;
-}
-
 std::vector<std::string_view> SplitFields(std::string_view s) {
   std::vector<std::string_view> fields;
   size_t i = 0;

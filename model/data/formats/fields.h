@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "base/column_table.h"
+
 #include "model/data/formats/trajectory_file.h"
 
 namespace modescope::formats {
@@ -45,8 +47,7 @@ void ForEachLine(const std::string& text, F f) {
 
 // The fields of a line separated by spaces or tabs.
 std::vector<std::string_view> SplitFields(std::string_view s);
-// The fields of a line separated by commas, as they stand (an empty line is one empty field).
-std::vector<std::string_view> SplitCommas(std::string_view s);
+// The fields of a line separated by commas: base/column_table.h, SplitCsvCells.
 
 // The shortest text that reads back as the same double.
 std::string Number(double v);

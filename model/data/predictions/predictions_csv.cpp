@@ -32,7 +32,7 @@ Predictions ParsePredictionsCsv(const std::string& text, const std::string& path
       header = true;
       return;
     }
-    const auto f = formats::SplitCommas(s);
+    const auto f = SplitCsvCells(s);
     CheckUser(f.size() == 7, where + "expected 7 columns (" + kHeader + "), got " + std::to_string(f.size()));
     CheckUser(!f[0].empty(), where + "empty scene");
     PredictionRow r;

@@ -1,7 +1,7 @@
 // `calibrate-scene` (the camera calibration; the fit is renderer/camera/homography_fit.h): a
 // camera folder for --background views (the image, the world-to-image homography, the fit's
 // record), from point pairs, from a scene's tracks against its pixel annotation, or from an
-// image-to-world H. Not the sigma calibration, which is `calibrate` (command_calibrate_sigma.cpp).
+// image-to-world H. Not the sigma calibration, which is `calibrate` (command_calibrate.cpp).
 #include <cxxopts.hpp>
 #include <iostream>
 
@@ -11,7 +11,7 @@
 
 namespace modescope {
 
-int RunCalibrateCamera(int argc, char** argv) {
+int RunCalibrateScene(int argc, char** argv) {
   cxxopts::Options opts("modescope calibrate-scene",
                         "Writes a camera folder for `--background IMAGE --homography FILE` (or, under assets/scenes/, "
                         "`--background scene`): reference.png, world_to_image.txt (3x3, our metres to the image's "

@@ -1,11 +1,12 @@
 // `calibrate` (the sigma calibration, model/sigma_calibration.h): the spread of sampled futures chosen
-// on a val split. Not the camera calibration, which is `calibrate-scene` (command_calibrate_camera.cpp).
+// on a val split. Not the camera calibration, which is `calibrate-scene` (command_calibrate_scene.cpp).
 #include <cstdio>
 #include <cxxopts.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/compute_threads.h"
 #include "base/user_error.h"
 #include "model/sigma_calibration.h"
 #include "viewer/command_help.h"
@@ -35,7 +36,7 @@ std::vector<double> ParseScales(const std::string& text) {
 
 }  // namespace
 
-int RunCalibrateSigma(int argc, char** argv) {
+int RunCalibrate(int argc, char** argv) {
   cxxopts::Options opts("modescope calibrate",
                         "Choose the spread of sampled futures on a set's val split: each drawn offset's sigma is "
                         "multiplied by a scale, and the scale with the best best-of-K per-pedestrian ADE is kept.");
