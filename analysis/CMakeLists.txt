@@ -17,6 +17,7 @@ modescope_add_library(modescope_analysis
   social_share.cpp
   edges_that_matter.cpp
   agreement_table.cpp
+  agreement_request.cpp
   neighborhood_compare.cpp
   rule_accuracy.cpp
   relation.cpp

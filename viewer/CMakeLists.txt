@@ -20,6 +20,7 @@ modescope_add_library(modescope_viewer
   view_flags.cpp
   command_modes.cpp
   mode_flags.cpp
+  mode_table_file.cpp
   command_stats.cpp
   stats_job.cpp
   command_neighborhoods.cpp

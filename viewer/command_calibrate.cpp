@@ -34,6 +34,32 @@ std::vector<double> ParseScales(const std::string& text) {
   return scales;
 }
 
+// The trials and the chosen scale as `calibrate --json` prints them.
+std::string TrialsJson(const std::vector<SpreadTrial>& trials, const SpreadTrial& best, const std::string& model_path,
+                       const std::string& set, int k, uint64_t seed, size_t windows, const std::string& out) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const SpreadTrial& t : trials) {
+    const Metrics& m = t.metrics;
+    rows.push_back({{"sigma_scale", t.sigma_scale}, {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
+                    {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}});
+  }
+  nlohmann::json j = {{"model", model_path}, {"set", set}, {"split", "val"}, {"k", k}, {"seed", seed},
+                      {"windows", windows}, {"trials", rows}, {"chosen_sigma_scale", best.sigma_scale}};
+  if (!out.empty()) j["out"] = out;
+  return j.dump(2);
+}
+
+void PrintTrials(const std::vector<SpreadTrial>& trials, const SpreadTrial& best, const std::string& set, int k,
+                 size_t windows) {
+  std::printf("%-6s val, %zu windows, K = %d\n%8s   %s   %s\n", set.c_str(), windows, k, "scale", "ADE/FDE per-ped",
+              "ADE/FDE joint");
+  for (const SpreadTrial& t : trials) {
+    const Metrics& m = t.metrics;
+    std::printf("%8.3g   %.3f / %.3f     %.3f / %.3f%s\n", t.sigma_scale, m.ade_ped, m.fde_ped, m.ade_joint,
+                m.fde_joint, &t == &best ? "   *chosen" : "");
+  }
+}
+
 }  // namespace
 
 int RunCalibrate(int argc, char** argv) {
@@ -78,26 +104,11 @@ int RunCalibrate(int argc, char** argv) {
   model.SetSampleSigmaScale(best.sigma_scale);
   if (!out.empty()) model.Save(out);
 
-  nlohmann::json rows = nlohmann::json::array();
-  for (const SpreadTrial& t : trials) {
-    const Metrics& m = t.metrics;
-    rows.push_back({{"sigma_scale", t.sigma_scale}, {"ade_per_pedestrian", m.ade_ped}, {"fde_per_pedestrian", m.fde_ped},
-                    {"ade_joint", m.ade_joint}, {"fde_joint", m.fde_joint}});
-  }
   if (args.count("json")) {
-    nlohmann::json j = {{"model", model_path}, {"set", set}, {"split", "val"}, {"k", k}, {"seed", seed},
-                        {"windows", windows.size()}, {"trials", rows}, {"chosen_sigma_scale", best.sigma_scale}};
-    if (!out.empty()) j["out"] = out;
-    std::cout << j.dump(2) << "\n";
+    std::cout << TrialsJson(trials, best, model_path, set, k, seed, windows.size(), out) << "\n";
     return 0;
   }
-  std::printf("%-6s val, %zu windows, K = %d\n%8s   %s   %s\n", set.c_str(), windows.size(), k, "scale",
-              "ADE/FDE per-ped", "ADE/FDE joint");
-  for (const SpreadTrial& t : trials) {
-    const Metrics& m = t.metrics;
-    std::printf("%8.3g   %.3f / %.3f     %.3f / %.3f%s\n", t.sigma_scale, m.ade_ped, m.fde_ped, m.ade_joint,
-                m.fde_joint, &t == &best ? "   *chosen" : "");
-  }
+  PrintTrials(trials, best, set, k, windows.size());
   if (!out.empty()) std::printf("wrote %s (sample_sigma_scale %g)\n", out.c_str(), best.sigma_scale);
   return 0;
 }

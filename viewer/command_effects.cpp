@@ -17,6 +17,23 @@
 
 namespace modescope {
 
+namespace {
+
+// effects.json, .md, .csv (their text given, in that order) and the figure as PNG and SVG, in a folder
+// that lands whole or not at all.
+void WriteEffectsFolder(const std::string& out, const ModeEffects& effects, const std::vector<std::string>& texts,
+                        const std::string& title) {
+  OutputFolder folder(out);
+  WriteFileAtomically(folder.File("effects.json"), texts[0]);
+  WriteFileAtomically(folder.File("effects.md"), texts[1]);
+  WriteFileAtomically(folder.File("effects.csv"), texts[2]);
+  for (const char* f : {"effects.png", "effects.svg"})
+    WriteFigure(folder.File(f), 960, 600, 1.0f, [&](Canvas& c) { DrawEffectsFigure(c, effects, title); });
+  folder.Commit();
+}
+
+}  // namespace
+
 int RunEffects(int argc, char** argv) {
   cxxopts::Options opts("modescope effects",
                         "What each mode does to the forecast: for every agent-neighbour edge at each window's last "
@@ -67,14 +84,7 @@ int RunEffects(int argc, char** argv) {
   const std::string json = ToJson(effects), md = ToMarkdown(effects);
   std::cout << (args.count("json") ? json : md);
   if (!out.empty()) {
-    OutputFolder folder(out);  // the tables and figures land together or not at all
-    WriteFileAtomically(folder.File("effects.json"), json);
-    WriteFileAtomically(folder.File("effects.md"), md);
-    WriteFileAtomically(folder.File("effects.csv"), csv);
-    const std::string title = "What each mode does: " + model_path;
-    for (const char* f : {"effects.png", "effects.svg"})
-      WriteFigure(folder.File(f), 960, 600, 1.0f, [&](Canvas& c) { DrawEffectsFigure(c, effects, title); });
-    folder.Commit();
+    WriteEffectsFolder(out, effects, {json, md, csv}, "What each mode does: " + model_path);
     std::fprintf(stderr, "effects: %ld edges -> %s/effects.md\n", effects.edges, out.c_str());
   }
   return 0;

@@ -58,12 +58,7 @@ int RunInspect(int argc, char** argv) {
   o.other_models.assign(models.begin() + (models.empty() ? 0 : 1), models.end());
   CheckUser(o.min_agreement > 0 && o.min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
   CheckUser(models.size() >= 2 || args.count("min-agreement") == 0, "--min-agreement: needs several --model runs");
-  ViewOptions sized;
-  sized.ParseSize(size);
-  sized.dim = o.dim;
-  sized.background = o.background;
-  sized.homography = o.homography;
-  sized.Check();
+  const ViewOptions sized = SizedView(size, o.dim, o.background, o.homography);
   o.width = sized.width;
   o.height = sized.height;
   o.single = SingleForecastOf(args);

@@ -11,7 +11,9 @@
 
 #include "analysis/mode_consensus.h"
 #include "analysis/mode_effects.h"
+#include "analysis/edges_that_matter.h"
 #include "base/atomic_file.h"
+#include "base/output_folder.h"
 #include "base/user_error.h"
 #include "renderer/image_sink.h"
 #include "viewer/scene_view.h"
@@ -146,6 +148,39 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
   }
   WriteFileAtomically(dir + "/gallery.json", index.dump(2) + "\n");
   return written;
+}
+
+void GalleryJob::Check() {
+  CheckUser(!models.empty() && !data.empty() && !out.empty(), "gallery: --model, --data and --out are required");
+  CheckUser(min_agreement > 0 && min_agreement <= 1, "--min-agreement: expected a share in (0, 1]");
+  CheckUser(models.size() >= 2 || !min_agreement_given, "--min-agreement: needs several --model runs");
+  const ViewOptions sized = SizedView(size, so.dim, so.background, so.homography);
+  so.tile_width = sized.width;
+  so.tile_height = sized.height;
+  CheckUser(so.cols >= 1 && so.cols <= 12, "--cols: expected 1 to 12 tiles per row");
+  CheckUser(so.span_m > 0, "--span: expected a positive number of metres");
+  CheckMinEffect(so.min_effect_m);
+  go.Check();
+}
+
+void MakeGallery(GalleryJob job) {
+  job.Check();
+  const Predictor model = Predictor::Load(job.models[0]);
+  std::vector<Predictor> loaded;
+  for (size_t m = 1; m < job.models.size(); ++m) loaded.push_back(Predictor::Load(job.models[m]));
+  std::vector<const Predictor*> others;
+  for (const Predictor& p : loaded) others.push_back(&p);
+  const std::vector<Scene> scenes = LoadScenes(job.data);
+  std::vector<OwnEffects> own;  // with effects, from the same pass, for the gallery's min_effect_m
+  if (job.effects) {
+    std::fprintf(stderr, "gallery: effects of every edge (modescope effects)\n");
+    const ModeEffects e = MeasureModeEffects(model, scenes, EffectsOptions{}, {}, &own);
+    CheckUser(e.edges > 0, "--effects: no edge of the data is in a full window");
+    job.so.effect_labels = e.labels;
+  }
+  OutputFolder folder(job.out);  // the sheets and their index land together or not at all
+  WriteGallery(model, scenes, folder.path(), job.go, job.so, others, job.min_agreement, own.empty() ? nullptr : &own);
+  folder.Commit();
 }
 
 }  // namespace modescope

@@ -36,4 +36,21 @@ std::vector<std::string> WriteGallery(const Predictor& model, const std::vector<
                                       const std::vector<const Predictor*>& others = {}, double min_agreement = 1,
                                       const std::vector<OwnEffects>* own = nullptr);
 
+// `gallery` as one job: the runs, the data, the output folder and the sheets' options.
+struct GalleryJob {
+  std::vector<std::string> models;  // the first is the model; the others runs of its recipe
+  std::string data, out, size = "480x320";  // size: WIDTHxHEIGHT of a tile
+  double min_agreement = 1;
+  bool effects = false;  // title each sheet with its mode's label by effect
+  bool min_agreement_given = false;
+  GalleryOptions go;
+  GallerySheetOptions so;
+  // Checks every option (the CLI's names) and completes so's tile size from `size`.
+  void Check();
+};
+
+// Loads the models and scenes, measures the effects when asked, and writes the gallery into
+// job.out whole (a folder that lands complete or not at all).
+void MakeGallery(GalleryJob job);
+
 }  // namespace modescope

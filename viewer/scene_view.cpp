@@ -55,6 +55,16 @@ void ViewOptions::ParseSize(const std::string& text) {
   height = h;
 }
 
+ViewOptions SizedView(const std::string& size, float dim, const std::string& background, const std::string& homography) {
+  ViewOptions sized;
+  sized.ParseSize(size);
+  sized.dim = dim;
+  sized.background = background;
+  sized.homography = homography;
+  sized.Check();
+  return sized;
+}
+
 void ViewOptions::Check() const {
   CheckUser(width >= 16 && height >= 16 && width <= 3840 && height <= 2160,
             "--size: expected 16x16 .. 3840x2160, got " + std::to_string(width) + "x" + std::to_string(height));

@@ -57,6 +57,10 @@ struct ViewOptions {
 // The paper's colours: mode 1 green, mode 2 magenta, mode 3 orange (then more for G > 3).
 Color ModeColor(int mode);
 
+// The view options of a --size flag (WIDTHxHEIGHT) over a photo (--background, --homography, --dim),
+// checked: what the gallery's tiles and the inspector's page take their size from.
+ViewOptions SizedView(const std::string& size, float dim, const std::string& background, const std::string& homography);
+
 class SceneViewer {
  public:
   SceneViewer(const Scene& scene, const Predictor& model, const ViewOptions& options);
