@@ -22,7 +22,7 @@ modescope_add_test(test_model
   TAGS model
   SOURCES model/coding_rate_test.cpp model/edge_head_test.cpp model/network_test.cpp model/social_term_test.cpp model/rate_reduction_over_ranks_test.cpp model/single_forecast_test.cpp model/lstm_sequence_test.cpp model/fast_linalg_test.cpp
           model/evaluate_test.cpp model/edge_effects_test.cpp model/forecast_training_test.cpp model/mode_order_test.cpp model/checkpoint_test.cpp 
-          model/null_mode_test.cpp model/social_nce_test.cpp
+          model/null_mode_test.cpp model/social_nce_test.cpp model/launch_test.cpp
   LIBS modescope_model torch)
 target_precompile_headers(test_model REUSE_FROM modescope_model)
 # The library's precompiled header is built as position-independent code (-fPIC, for the Python

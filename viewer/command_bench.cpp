@@ -264,7 +264,7 @@ int BenchNumericPaths(const std::string& what, const BenchOptions& a, int argc, 
       std::vector<std::string> child{"--numerics", path, "bench"};
       child.insert(child.end(), rest.begin(), rest.end());
       child.insert(child.end(), {"--repeats", "1", "--rates-out", tmp});
-      CheckUser(RunSelf(child, "/dev/null") == 0, "bench " + what + " --compare-numerics: the " + path + " run failed");
+      CheckUser(RunSelf(child, "/dev/null", /*keep_stderr=*/true) == 0, "bench " + what + " --compare-numerics: the " + path + " run failed");
       std::ifstream in(tmp);
       for (double v; in >> v;) rates[path].push_back(v);
     }

@@ -110,7 +110,8 @@ int LaunchLocalRanks(const std::vector<std::string>& args, int nproc) {
   return 0;
 }
 
-int RunProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& output) {
+int RunProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& output,
+               bool keep_stderr) {
   std::vector<std::string> argv_s{exe};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv_c;
@@ -120,7 +121,7 @@ int RunProgram(const std::string& exe, const std::vector<std::string>& args, con
   posix_spawn_file_actions_init(&files);
   if (!output.empty()) {
     posix_spawn_file_actions_addopen(&files, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&files, 1, 2);
+    if (!keep_stderr) posix_spawn_file_actions_adddup2(&files, 1, 2);
   }
   pid_t pid = 0;
   const int started = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv_c.data(), environ);
@@ -133,8 +134,8 @@ int RunProgram(const std::string& exe, const std::vector<std::string>& args, con
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
-int RunSelf(const std::vector<std::string>& args, const std::string& output) {
-  return RunProgram(std::filesystem::read_symlink("/proc/self/exe").string(), args, output);
+int RunSelf(const std::vector<std::string>& args, const std::string& output, bool keep_stderr) {
+  return RunProgram(std::filesystem::read_symlink("/proc/self/exe").string(), args, output, keep_stderr);
 }
 
 }  // namespace modescope

@@ -16,11 +16,12 @@ namespace modescope {
 int LaunchLocalRanks(const std::vector<std::string>& args, int nproc);
 
 // Runs `exe` (a path) with `args` (argv without the program) and waits. With `output`, its stdout
-// and stderr go to that file (created or truncated; "/dev/null" drops them), else to this process's.
-// Returns its exit status; a child killed by a signal is 128 + the signal, as a shell says. Throws
-// UserError when it cannot start.
-int RunProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& output = "");
+// goes to that file (created or truncated; "/dev/null" drops it), and its stderr too unless
+// `keep_stderr`; else both are this process's. Returns its exit status; a child killed by a signal
+// is 128 + the signal, as a shell says. Throws UserError when it cannot start.
+int RunProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& output = "",
+               bool keep_stderr = false);
 // The same for this very program (/proc/self/exe).
-int RunSelf(const std::vector<std::string>& args, const std::string& output = "");
+int RunSelf(const std::vector<std::string>& args, const std::string& output = "", bool keep_stderr = false);
 
 }  // namespace modescope
