@@ -6,7 +6,7 @@ target_link_libraries(modescope_catch_main PUBLIC Catch2::Catch2)
 # base/: the writers and readers every layer uses; no LibTorch, so this process starts at once.
 modescope_add_test(test_base
   TAGS base
-  SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp base/base64_test.cpp
+  SOURCES base/atomic_file_test.cpp base/output_folder_test.cpp base/base64_test.cpp base/column_table_test.cpp
   LIBS modescope_base Eigen3::Eigen)
 
 # model/data: scenes, formats, windows, neighbourhoods, collisions, and the dataset audit on them; no
