@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "model/compute_threads.h"
 #include "base/build_info.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "model/numerics.h"
 #include "model/predictor.h"
 #include "python/bindings.h"

@@ -3,10 +3,10 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
-#include "model/compute_threads.h"
 #include "analysis/agreement_request.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 

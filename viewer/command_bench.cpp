@@ -11,14 +11,14 @@
 #include <map>
 #include <sstream>
 
-#include "model/compute_threads.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
-#include "model/data/train_log.h"
 #include "model/bench.h"
+#include "model/compute_threads.h"
+#include "model/data/scene.h"
+#include "model/data/train_log.h"
 #include "model/distributed/launch.h"
 #include "model/predictor.h"
-#include "model/data/scene.h"
 #include "renderer/image_sink.h"
 #include "renderer/video_sink.h"
 #include "viewer/command_help.h"

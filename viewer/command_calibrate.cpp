@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "model/compute_threads.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "model/sigma_calibration.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"

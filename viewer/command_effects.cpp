@@ -4,11 +4,11 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
-#include "model/compute_threads.h"
 #include "analysis/mode_effects.h"
 #include "base/atomic_file.h"
 #include "base/output_folder.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "renderer/figure_file.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"

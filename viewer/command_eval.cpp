@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "model/compute_threads.h"
 #include "analysis/accuracy_table.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "model/data/baselines.h"  // kHeadingSigmaDeg
 #include "model/data/shipped_sets.h"
 #include "model/predictor.h"

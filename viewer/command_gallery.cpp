@@ -3,8 +3,8 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
-#include "model/compute_threads.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 #include "viewer/gallery.h"

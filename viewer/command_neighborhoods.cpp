@@ -4,11 +4,11 @@
 #include <memory>
 #include <sstream>
 
-#include "model/compute_threads.h"
 #include "analysis/neighborhood_compare.h"
 #include "analysis/rule_accuracy.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "model/compute_threads.h"
 #include "analysis/mode_order.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 

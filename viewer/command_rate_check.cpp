@@ -4,10 +4,10 @@
 #include <iostream>
 #include <memory>
 
-#include "model/compute_threads.h"
 #include "analysis/rate_reduction_check.h"
 #include "base/atomic_file.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"
 

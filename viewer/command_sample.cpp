@@ -1,8 +1,8 @@
 // `sample`: parses and calls WriteSamples (viewer/sample_output.h).
 #include <cxxopts.hpp>
 
-#include "model/compute_threads.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "model/predictor.h"
 #include "viewer/command_help.h"
 #include "viewer/commands.h"

@@ -3,9 +3,9 @@
 #include <cxxopts.hpp>
 #include <iostream>
 
-#include "model/compute_threads.h"
 #include "analysis/reference_partition.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "model/distributed/launch.h"
 #include "model/predictor.h"
 #include "model/trainer.h"

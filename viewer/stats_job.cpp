@@ -1,4 +1,3 @@
-#include "model/compute_threads.h"
 #include "viewer/stats_job.h"
 
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "base/output_folder.h"
 #include "base/read_file.h"
 #include "base/user_error.h"
+#include "model/compute_threads.h"
 #include "viewer/mode_flags.h"
 #include "viewer/stats_charts.h"
 
