@@ -30,6 +30,27 @@ nlohmann::ordered_json ProvenanceJson(const std::string& recorded) {
   return nlohmann::ordered_json::parse(recorded);
 }
 
+// What `info --json` prints.
+nlohmann::ordered_json InfoJson(const Predictor& model, const std::string& model_path, int epochs) {
+  const CheckpointInfo& info = model.Info();
+  nlohmann::ordered_json j;
+  j["file"] = model_path;
+  j["format_version"] = info.format_version;
+  j["options"] = nlohmann::ordered_json::parse(model.Options().ToJson());
+  j["training"] = {{"set", info.train_set},
+                   {"train_checksum", info.train_checksum},
+                   {"command", info.command},
+                   {"epochs", epochs > 0 ? nlohmann::ordered_json(epochs) : nlohmann::ordered_json("not recorded")},
+                   {"epoch", info.epoch},
+                   {"val_ade", info.val_ade},
+                   {"world_size", info.world_size}};
+  j["provenance"] = ProvenanceJson(info.provenance);
+  j["payload_sha256"] = info.payload_digest.empty() ? nlohmann::ordered_json("not recorded") : nlohmann::ordered_json(info.payload_digest);
+  j["verified"] = info.verified;
+  j["weights_sha256"] = model.WeightsDigest();
+  return j;
+}
+
 }  // namespace
 
 int RunInfo(int argc, char** argv) {
@@ -54,22 +75,7 @@ int RunInfo(int argc, char** argv) {
   // before provenance record only the first command, which a resumption may have overruled.
   const int epochs = info.provenance.empty() ? 0 : EpochsOfCommand(ProvenanceFromJson(info.provenance, model_path).command);
   if (args.count("json")) {
-    nlohmann::ordered_json j;
-    j["file"] = model_path;
-    j["format_version"] = info.format_version;
-    j["options"] = nlohmann::ordered_json::parse(model.Options().ToJson());
-    j["training"] = {{"set", info.train_set},
-                     {"train_checksum", info.train_checksum},
-                     {"command", info.command},
-                     {"epochs", epochs > 0 ? nlohmann::ordered_json(epochs) : nlohmann::ordered_json("not recorded")},
-                     {"epoch", info.epoch},
-                     {"val_ade", info.val_ade},
-                     {"world_size", info.world_size}};
-    j["provenance"] = ProvenanceJson(info.provenance);
-    j["payload_sha256"] = info.payload_digest.empty() ? nlohmann::ordered_json("not recorded") : nlohmann::ordered_json(info.payload_digest);
-    j["verified"] = info.verified;
-    j["weights_sha256"] = model.WeightsDigest();
-    std::cout << j.dump(2) << "\n";
+    std::cout << InfoJson(model, model_path, epochs).dump(2) << "\n";
     return 0;
   }
   std::printf("%s\n", model_path.c_str());
