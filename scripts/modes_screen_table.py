@@ -58,6 +58,18 @@ def agreement(set_, setting, split):
             statistics.median(p["edges_that_matter"]["ari"] for p in pairs), len(pairs))
 
 
+def measured_so_far(set_, setting, split="val"):
+    """Before every run is in: the seeds already measured that fail bar 2 (bar 2 asks every seed, so one
+    such seed fails it whatever the others give), and the seed pairs already compared (a, b, ARI on all
+    edges, on those that matter)."""
+    rows = {seed: seed_row(set_, setting, seed, split) for seed in (1, 2, 3)}
+    unlabelled = [seed for seed, r in rows.items() if r is not None and not r["labelled"]]
+    j = load(f"agree-{set_}-{setting}-{split}.json")
+    pairs = [(p["a"], p["b"], p["ari"], p["edges_that_matter"]["ari"]) for p in (j or {"pairs": []})["pairs"]
+             if "reference" not in p["a"] + p["b"]]
+    return unlabelled, pairs
+
+
 def mean(rows, key):
     return statistics.mean(r[key] for r in rows)
 
@@ -103,7 +115,15 @@ def main(sets):
         for setting in settings:
             bars = verdict(set_, setting)
             if bars is None:
-                print(f"- {set_}, {setting}: not every run is measured yet")
+                unlabelled, pairs = measured_so_far(set_, setting)
+                line = f"- {set_}, {setting}: not every run is measured yet"
+                if unlabelled:
+                    line += ("; fails bar 2 already: no mode besides the null one labelled by its effect in seed "
+                             + ", ".join(str(seed) for seed in unlabelled))
+                print(line)
+                for a, b, ari, matter in pairs:
+                    print(f"  - seeds {os.path.basename(a)} and {os.path.basename(b)}: ARI {ari:.3f} all, "
+                          f"{matter:.3f} on edges that matter")
                 continue
             passed = [k for k, (ok, _) in bars.items() if ok]
             print(f"- {set_}, {setting}: " + ("passes all four bars" if len(passed) == 4 else

@@ -59,6 +59,11 @@ def test_a_setting_passes_only_where_every_bar_holds(tmp_path):
     for seed in (1, 2, 3):
         write_run(out, f"zara1-good-s{seed}", 0.305, 0.455, 0.061, 0.60, ["no interaction", "unlabelled", "avoiding"])
     assert not m.verdict("zara1", "good")[3][0]
-    # A run not measured yet: no verdict.
+    # A run not measured yet: no verdict, but a seed without a labelled mode fails bar 2 already.
     os.remove(os.path.join(out, "zara1-good-s2.val.json"))
     assert m.verdict("zara1", "good") is None
+    assert m.measured_so_far("zara1", "good")[0] == []
+    os.remove(os.path.join(out, "zara1-bad-s1.val.json"))
+    unlabelled, pairs = m.measured_so_far("zara1", "bad")
+    assert unlabelled == [3]  # seed 3: only the null mode is labelled
+    assert [p[:2] for p in pairs] == [("s1", "s2"), ("s2", "s3"), ("s3", "s4")]
