@@ -66,4 +66,4 @@ def test_a_setting_passes_only_where_every_bar_holds(tmp_path):
     os.remove(os.path.join(out, "zara1-bad-s1.val.json"))
     unlabelled, pairs = m.measured_so_far("zara1", "bad")
     assert unlabelled == [3]  # seed 3: only the null mode is labelled
-    assert [p[:2] for p in pairs] == [("s1", "s2"), ("s2", "s3"), ("s3", "s4")]
+    assert [p[:2] for p in pairs] == [("s0", "s1"), ("s1", "s2"), ("s2", "s3")]  # the reference left out
